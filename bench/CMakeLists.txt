@@ -1,0 +1,4 @@
+# One benchmark binary, fwuav_bench, from every bench/*_bench.cc.
+file(GLOB FWUAV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+add_executable(fwuav_bench ${FWUAV_BENCH_SOURCES})
+target_link_libraries(fwuav_bench PRIVATE fwuav_experiments benchmark::benchmark benchmark::benchmark_main)

@@ -1,0 +1,45 @@
+#ifndef FWUAV_MODEL_CHANNEL_H_
+#define FWUAV_MODEL_CHANNEL_H_
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "model/channel_params.h"
+
+namespace fwuav {
+
+// Received power of a user from a UAV (SPEC §3 eq. 2), line-of-sight:
+//   S = p * c * mu(theta) * (d^2 + h^2)^(-alpha/2)   [W]
+// with c and mu converted from dB to linear. Scalar reference implementation.
+double ReceivedPowerW(double horizontal_distance_m, double height_m, const ChannelParams& params);
+
+// SINR of the serving link (SPEC §3 eq. 3): S_serving / (sum of other S + sigma^2).
+double Sinr(double serving_w, double interference_w, const ChannelParams& params);
+
+// Bits delivered to one user in one timestep (SPEC §3 eq. 4): tau * B * log2(1 + SINR).
+double ThroughputBits(double sinr, double timestep_s, const ChannelParams& params);
+
+// Per-user result buffers of the vectorised channel step, sized once and reused, so that a
+// step allocates nothing.
+struct LinkWorkspace {
+  std::vector<double> best_w;        // strongest received power per user [W]
+  std::vector<double> total_w;       // sum of received powers per user [W]
+  std::vector<double> bits;          // throughput per user this step [bits]
+  std::vector<std::int32_t> serving; // index of the serving UAV per user
+  void Resize(std::size_t users);
+};
+
+// The hot loop: one timestep of SPEC §3 for all users and all UAVs, U x N link evaluations.
+// Each user associates to the UAV of largest received power (ties: lowest index), gets
+// tau B log2(1 + SINR) bits; per-UAV sums are written to throughput_bits[i] and users_served[i].
+// Positions in metres; heights must be > 0. Compiled with vector math (see channel_kernel.cc).
+void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const double> user_x_m,
+                 std::span<const double> user_y_m, std::span<const double> uav_x_m,
+                 std::span<const double> uav_y_m, std::span<const double> uav_height_m,
+                 LinkWorkspace& workspace, std::span<double> throughput_bits,
+                 std::span<std::int32_t> users_served);
+
+}  // namespace fwuav
+
+#endif  // FWUAV_MODEL_CHANNEL_H_

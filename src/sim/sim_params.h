@@ -1,0 +1,30 @@
+#ifndef FWUAV_SIM_SIM_PARAMS_H_
+#define FWUAV_SIM_SIM_PARAMS_H_
+
+namespace fwuav {
+
+// How a Monte-Carlo trial is drawn (SPEC §1).
+struct TrialParams {
+  double uav_density_per_km2 = 0.2;    // lambda_uav: sets the area side L = sqrt(U / lambda_uav)
+  double user_density_per_km2 = 10.0;  // lambda_user: PPP intensity of users
+  int kmeans_max_iterations = 300;     // Lloyd iteration cap
+  int neighbours = 6;                  // |U_i|: nearest center-points per UAV
+  int max_redraws = 1000;              // redraws allowed when N < U before giving up
+};
+
+// Kinematics and episode timing (SPEC §2).
+struct FlightParams {
+  double timestep_s = 2.0;           // tau [s]
+  int steps = 250;                   // T: measured timesteps per episode
+  double radius_min_m = 50.0;        // r_min [m]
+  double radius_max_m = 1000.0;      // r_max [m]
+  double height_min_m = 20.0;        // h_min [m]
+  double height_max_m = 300.0;       // h_max [m]
+  double radius_step_m = 10.0;       // r_inc [m]
+  double height_step_m = 5.0;        // h_inc [m]
+  double initial_height_m = 100.0;   // h at t = 1 [m]
+};
+
+}  // namespace fwuav
+
+#endif  // FWUAV_SIM_SIM_PARAMS_H_
