@@ -2,7 +2,9 @@
 # model (pure physics) <- sim (trials, environment) <- nn, agents <- config, experiments <- cli
 add_subdirectory(model)
 add_subdirectory(sim)
-add_subdirectory(nn)
+if(NOT FWUAV_DEV_NO_NN)  # TEMP while nn is written
+  add_subdirectory(nn)
+endif()
 add_subdirectory(agents)
 add_subdirectory(config)
 add_subdirectory(experiments)

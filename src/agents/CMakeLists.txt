@@ -1,0 +1,6 @@
+# agents: the policy interface, the four heuristics and the multi-agent DDQN.
+add_library(fwuav_agents STATIC heuristics.cc)
+target_include_directories(fwuav_agents PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fwuav_agents PUBLIC fwuav_sim)
+
+fwuav_test(agents_heuristics_test heuristics_test.cc LIBS fwuav_agents)

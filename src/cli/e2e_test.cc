@@ -1,0 +1,167 @@
+// End-to-end tests of the real fwuav binary: outputs of a hand-checked scenario run, the
+// determinism of episodes.csv, and the exit status, message and absence of outputs on bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+struct RunResult {
+  int status;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class E2eTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fwuav_e2e_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunResult Run(const std::string& args) {
+    const std::string cmd = std::string(FWUAV_BINARY) + " " + args + " >" + (dir_ / "stdout").string() +
+                            " 2>" + (dir_ / "stderr").string() + " </dev/null";
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(dir_ / "stdout"), Slurp(dir_ / "stderr")};
+  }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+
+  fs::path dir_;
+};
+
+std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+constexpr const char* kTwoUavScenario = R"({"area_m": 3000, "users": [[550, 500], [2000, 550]],
+  "uavs": [{"center": [500, 500]}, {"center": [2000, 500], "phase_rad": 1.5707963267948966}]})";
+
+TEST_F(E2eTest, ScenarioStepsMatchHandValues) {
+  // Same layout as environment_test.cc: each user directly below one UAV at t = 1.
+  //   throughput per UAV 2 * 20e6 * log2(1 + 8071.380) = 5.191511e8 bits, energy 2 * 182.6142 J.
+  const fs::path scenario = Write("s.json", kTwoUavScenario);
+  const RunResult r = Run("simulate --scenario " + scenario.string() +
+                          " --strategy min-radius --steps 3 --out " + (dir_ / "run").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = ReadCsv(dir_ / "run" / "steps.csv");
+  ASSERT_EQ(rows.size(), 1u + 3 * 2);
+  EXPECT_EQ(rows[0][0], "episode");
+  EXPECT_EQ(rows[0][12], "energy_j");
+  // Row 1: episode 0, min-radius, t = 1, uav 0.
+  EXPECT_EQ(rows[1][1], "min-radius");
+  EXPECT_EQ(rows[1][2], "1");
+  EXPECT_EQ(rows[1][3], "0");
+  EXPECT_NEAR(std::stod(rows[1][4]), 550.0, 1e-9);             // x_m
+  EXPECT_NEAR(std::stod(rows[1][5]), 500.0, 1e-9);             // y_m
+  EXPECT_EQ(std::stod(rows[1][6]), 50.0);                      // radius_m
+  EXPECT_EQ(std::stod(rows[1][7]), 100.0);                     // height_m
+  EXPECT_NEAR(std::stod(rows[1][8]), 16.42807330152962, 1e-9);  // v*(50)
+  EXPECT_EQ(rows[1][9], "0");                                   // action: keep
+  EXPECT_EQ(rows[1][10], "1");                                  // users served
+  EXPECT_NEAR(std::stod(rows[1][11]) / 519151134.15280956, 1.0, 1e-10);
+  EXPECT_NEAR(std::stod(rows[1][12]), 365.22846531500073, 1e-9);
+  // Row 2: uav 1 at (2000, 550).
+  EXPECT_NEAR(std::stod(rows[2][5]), 550.0, 1e-9);
+  // Last timestep: no action is chosen after it.
+  EXPECT_EQ(rows[5][2], "3");
+  EXPECT_EQ(rows[5][9], "-1");
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "episodes.csv"));
+  EXPECT_THAT(Slurp(dir_ / "run" / "config.json"), HasSubstr("\"bandwidth_hz\""));
+}
+
+TEST_F(E2eTest, SameSeedGivesIdenticalEpisodesCsv) {
+  const std::string args = "simulate --strategy all --uavs 4 --episodes 3 --steps 15 --seed 7 ";
+  ASSERT_EQ(Run(args + "--out " + (dir_ / "a").string()).status, 0);
+  ASSERT_EQ(Run(args + "--threads 1 --out " + (dir_ / "b").string()).status, 0);
+  const RunResult c = Run("simulate --strategy all --uavs 4 --episodes 3 --steps 15 --seed 8 --out " +
+                          (dir_ / "c").string());
+  ASSERT_EQ(c.status, 0);
+  const std::string a = Slurp(dir_ / "a" / "episodes.csv");
+  EXPECT_EQ(a, Slurp(dir_ / "b" / "episodes.csv"));
+  EXPECT_NE(a, Slurp(dir_ / "c" / "episodes.csv"));
+  EXPECT_EQ(ReadCsv(dir_ / "a" / "episodes.csv").size(), 1u + 3 * 4);
+  EXPECT_THAT(c.out, HasSubstr("min-radius"));
+  EXPECT_THAT(c.out, HasSubstr("1.0000 ± 0.0000"));
+}
+
+TEST_F(E2eTest, BadInputsExitTwoNamingTheCulpritAndWriteNothing) {
+  const fs::path bad_json = Write("bad.json", "{\"area_m\": 100, \"users\": [[1, 2]");
+  const fs::path no_users = Write("empty.json", R"({"area_m": 100, "users": [], "uavs": [{"center": [1, 1]}]})");
+  const fs::path bad_toml = Write("bad.toml", "[channel]\nbandwith_hz = 3\n");
+  struct Case {
+    std::string args, culprit;
+  };
+  const std::vector<Case> cases = {
+      {"simulate --strategy all --bogus", "--bogus"},
+      {"simulate --strategy all --uavs 0", "--uavs"},
+      {"simulate --strategy all --set channel.pathloss_exponent=abc", "channel.pathloss_exponent"},
+      {"simulate --strategy all --set channel.nope=1", "channel.nope"},
+      {"simulate --strategy fly", "fly"},
+      {"simulate --strategy all --config " + bad_toml.string(), "bandwith_hz"},
+      {"simulate --strategy all --scenario " + bad_json.string(), "malformed JSON"},
+      {"simulate --strategy all --scenario " + no_users.string(), "no users"},
+      {"simulate --strategy all --set flight.radius_min_m=2000", "radius_min_m"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = dir_ / "out";
+    const RunResult r = Run(c.args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_THAT(r.err, HasSubstr(c.culprit)) << c.args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+}
+
+TEST_F(E2eTest, UnwritableOutputExitsOne) {
+  Write("file", "x");
+  const RunResult r = Run("simulate --strategy min-radius --uavs 2 --steps 2 --out " +
+                          (dir_ / "file" / "sub").string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("cannot create output folder"));
+}
+
+TEST_F(E2eTest, HelpAndVersion) {
+  const RunResult h = Run("simulate --help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_THAT(h.out, HasSubstr("--strategy"));
+  EXPECT_THAT(h.out, HasSubstr("--scenario"));
+  EXPECT_EQ(Run("--version").status, 0);
+  EXPECT_EQ(Run("").status, 2);
+}
+
+}  // namespace

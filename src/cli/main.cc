@@ -1,0 +1,234 @@
+// fwuav: the command-line program. Every subcommand and option is declared here, with its
+// default and help; `fwuav --help` and `fwuav SUBCOMMAND --help` are the user's manual.
+//
+// Exit status (SPEC §10): 0 success; 2 bad input (unknown option, bad value, unreadable or
+// malformed file), with one line on stderr naming the key and value, and no output written;
+// 1 any other failure. Outputs are written atomically, so a failed run never leaves a
+// half-written file under a final name.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "agents/heuristics.h"
+#include "config/config.h"
+#include "experiments/output.h"
+#include "experiments/simulate.h"
+#include "sim/scenario.h"
+
+namespace fwuav {
+namespace {
+
+// Bad input found after parsing (exit 2).
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Options every run-producing command shares.
+struct CommonOptions {
+  std::optional<std::string> config_path;
+  std::vector<std::string> overrides;
+  std::uint64_t seed = 1;
+  std::optional<int> steps;
+  std::string out;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+};
+
+void AddCommonOptions(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--config", o.config_path, "TOML configuration file (see `fwuav config --list`)")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--set", o.overrides,
+                 "Override one parameter, KEY=VALUE (repeatable), e.g. --set channel.bandwidth_hz=10e6")
+      ->allow_extra_args(false);
+  cmd.add_option("--seed", o.seed, "Seed of every random draw of the run")->capture_default_str();
+  cmd.add_option("--steps", o.steps, "Timesteps T per episode (flight.steps)")
+      ->check(CLI::Range(1, 1000000));
+  cmd.add_option("--out", o.out, "Output folder (created if missing)")->required();
+  cmd.add_option("--threads", o.threads, "Worker threads (results do not depend on it)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+}
+
+Config BuildConfig(const CommonOptions& o) {
+  std::vector<std::string> overrides = o.overrides;
+  if (o.steps) overrides.push_back("flight.steps=" + std::to_string(*o.steps));
+  return LoadConfig(o.config_path, overrides);
+}
+
+// Progress on stderr, only when it is a terminal.
+class Progress {
+ public:
+  explicit Progress(std::string label)
+      : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) == 1),
+        start_(std::chrono::steady_clock::now()) {}
+  void operator()(int done, int total) const {
+    if (!enabled_) return;
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = done > 0 ? s / done * (total - done) : 0.0;
+    std::fprintf(stderr, "\r%s: %d/%d episodes (%3.0f %%), %.0f s elapsed, ETA %.0f s   ",
+                 label_.c_str(), done, total, 100.0 * done / total, s, eta);
+    if (done == total) std::fputc('\n', stderr);
+  }
+
+ private:
+  std::string label_;
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+nlohmann::json RunConfigJson(const Config& config, const std::string& command,
+                             std::uint64_t seed, nlohmann::json run) {
+  nlohmann::json j = ConfigToJson(config);
+  j["seed"] = seed;
+  j["version"] = FWUAV_VERSION;
+  j["command"] = command;
+  j["run"] = std::move(run);
+  return j;
+}
+
+// ---- simulate ----------------------------------------------------------------------------
+
+struct SimulateOptions {
+  CommonOptions common;
+  std::string strategy;
+  int uavs = 10;
+  int episodes = 1;
+  std::optional<std::string> scenario;
+  bool log_steps = false;
+};
+
+int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
+  Config config = BuildConfig(o.common);
+  std::vector<std::string> strategies;
+  if (o.strategy == "all") {
+    strategies = HeuristicNames();
+  } else if (MakeHeuristic(o.strategy, config.flight)) {
+    strategies = {o.strategy};
+  } else if (o.strategy == "ddqn") {
+    throw UsageError("--strategy = 'ddqn': needs --checkpoint (not available in this build yet)");
+  } else {
+    throw UsageError("--strategy = '" + o.strategy +
+                     "': expected one of min-radius, hover, random-walk, energy-saving, all");
+  }
+  SimulateRequest request;
+  request.strategies = strategies;
+  request.uavs = o.uavs;
+  request.episodes = o.episodes;
+  request.seed = o.common.seed;
+  request.threads = o.common.threads;
+  request.log_steps = o.log_steps || o.scenario.has_value();
+  request.make_policy = HeuristicFactory(config.flight);
+  if (o.scenario) {
+    request.scenario = LoadScenario(*o.scenario, config.flight, config.trial);
+    if (cmd.count("--uavs") && o.uavs != request.scenario->uavs()) {
+      throw UsageError("--uavs = " + std::to_string(o.uavs) + ": the scenario has " +
+                       std::to_string(request.scenario->uavs()) + " UAVs");
+    }
+    request.uavs = request.scenario->uavs();
+  }
+  const Progress progress("simulate");
+  request.progress = std::cref(progress);
+
+  // All input is valid: from here on failures are exit 1.
+  const SimulateResult result = RunSimulate(config, request);
+  EnsureDirectory(o.common.out);
+  nlohmann::json run = {{"strategies", strategies},
+                        {"uavs", request.uavs},
+                        {"episodes", o.episodes},
+                        {"scenario", o.scenario ? *o.scenario : ""},
+                        {"threads", o.common.threads}};
+  WriteFileAtomic(o.common.out + "/episodes.csv", EpisodesCsv(result.episodes));
+  if (request.log_steps) WriteFileAtomic(o.common.out + "/steps.csv", StepsCsv(result.steps));
+  WriteFileAtomic(o.common.out + "/config.json",
+                  RunConfigJson(config, "simulate", o.common.seed, run).dump(2) + "\n");
+  std::cout << SummaryTable(result.episodes, strategies);
+  std::cout << "wrote " << o.common.out << "/episodes.csv"
+            << (request.log_steps ? ", steps.csv" : "") << ", config.json\n";
+  return 0;
+}
+
+// ---- config --------------------------------------------------------------------------------
+
+struct ConfigOptions {
+  std::optional<std::string> config_path;
+  std::vector<std::string> overrides;
+  bool list = false;
+};
+
+int RunConfigCommand(const ConfigOptions& o) {
+  if (o.list) {
+    std::cout << ConfigReference();
+    return 0;
+  }
+  std::cout << ConfigToToml(LoadConfig(o.config_path, o.overrides));
+  return 0;
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"fwuav: fixed-wing UAV cellular access points, simulated and flown by "
+               "multi-agent Dueling DQN for energy efficiency.",
+               "fwuav"};
+  app.set_version_flag("--version", FWUAV_VERSION);
+  app.require_subcommand(1);
+
+  SimulateOptions sim;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "Run flight strategies on random trials (or one scenario file) and compare "
+                  "them, normalised to the min-radius orbit on each trial");
+  simulate->add_option("--strategy", sim.strategy,
+                       "min-radius, hover, random-walk, energy-saving, or all (every heuristic)")
+      ->required();
+  simulate->add_option("--uavs", sim.uavs, "Fleet size U")->check(CLI::Range(1, 10000))->capture_default_str();
+  simulate->add_option("--episodes", sim.episodes, "Trials (episodes) to run")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  simulate->add_option("--scenario", sim.scenario, "Scenario JSON file: one given trial (SPEC §10)")
+      ->check(CLI::ExistingFile);
+  simulate->add_flag("--log-steps", sim.log_steps, "Also write steps.csv (always on with --scenario)");
+  AddCommonOptions(*simulate, sim.common);
+
+  ConfigOptions cfg;
+  CLI::App* config = app.add_subcommand(
+      "config", "Print the configuration a run would use, as an editable TOML file");
+  config->add_option("--config", cfg.config_path, "TOML configuration file")->check(CLI::ExistingFile);
+  config->add_option("--set", cfg.overrides, "Override one parameter, KEY=VALUE (repeatable)");
+  config->add_flag("--list", cfg.list, "List every parameter with its type, default and unit");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "fwuav: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  try {
+    if (*simulate) return RunSimulateCommand(sim, *simulate);
+    if (*config) return RunConfigCommand(cfg);
+  } catch (const std::invalid_argument& e) {  // ConfigError, ScenarioError, UsageError
+    std::cerr << "fwuav: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "fwuav: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}
+
+}  // namespace
+}  // namespace fwuav
+
+int main(int argc, char** argv) { return fwuav::Main(argc, argv); }

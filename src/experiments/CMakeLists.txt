@@ -1,0 +1,7 @@
+# experiments: episodes, simulate/train/evaluate runs, statistics and output files.
+add_library(fwuav_experiments STATIC episode.cc output.cc simulate.cc stats.cc)
+target_include_directories(fwuav_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fwuav_experiments PUBLIC fwuav_agents fwuav_config OpenMP::OpenMP_CXX)
+
+fwuav_test(experiments_stats_test stats_test.cc LIBS fwuav_experiments)
+fwuav_test(experiments_property_test property_test.cc LIBS fwuav_experiments)

@@ -1,0 +1,80 @@
+#include "experiments/output.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+namespace fwuav {
+
+void EnsureDirectory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw OutputError("cannot create output folder " + dir + ": " + ec.message());
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw OutputError("cannot write " + path + ": " + std::strerror(err));
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw OutputError("cannot write " + path + ": " + std::strerror(err));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw OutputError("cannot write " + path + ": " + std::strerror(err));
+  }
+}
+
+std::string FormatDouble(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", value);
+  return buf;
+}
+
+std::string EpisodesCsv(std::span<const EpisodeResult> rows) {
+  std::string out = std::string(kEpisodesHeader) + "\n";
+  for (const EpisodeResult& r : rows) {
+    out += std::to_string(r.episode) + "," + r.strategy + "," + std::to_string(r.uavs) + "," +
+           std::to_string(r.users) + "," + FormatDouble(r.throughput_bits) + "," +
+           FormatDouble(r.energy_j) + "," + FormatDouble(r.ee_bits_per_j) + "," +
+           FormatDouble(r.norm_ee) + "," + FormatDouble(r.norm_throughput) + "," +
+           FormatDouble(r.norm_energy) + "\n";
+  }
+  return out;
+}
+
+std::string StepsCsv(std::span<const StepRecord> rows) {
+  std::string out = std::string(kStepsHeader) + "\n";
+  for (const StepRecord& s : rows) {
+    out += std::to_string(s.episode) + "," + s.strategy + "," + std::to_string(s.t) + "," +
+           std::to_string(s.uav) + "," + FormatDouble(s.x_m) + "," + FormatDouble(s.y_m) + "," +
+           FormatDouble(s.radius_m) + "," + FormatDouble(s.height_m) + "," +
+           FormatDouble(s.speed_mps) + "," + std::to_string(s.action) + "," +
+           std::to_string(s.users_served) + "," + FormatDouble(s.throughput_bits) + "," +
+           FormatDouble(s.energy_j) + "\n";
+  }
+  return out;
+}
+
+}  // namespace fwuav

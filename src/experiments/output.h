@@ -1,0 +1,43 @@
+#ifndef FWUAV_EXPERIMENTS_OUTPUT_H_
+#define FWUAV_EXPERIMENTS_OUTPUT_H_
+
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "experiments/episode.h"
+
+namespace fwuav {
+
+// A failure to write an output file (disk full, unwritable folder): exit status 1.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `content` to `path` atomically: a temporary file beside it, flushed and fsync'ed,
+// then renamed over `path`. A failed write leaves no file under the final name and an existing
+// file intact. Throws OutputError.
+void WriteFileAtomic(const std::string& path, const std::string& content);
+
+// Creates `dir` (and parents) if needed. Throws OutputError.
+void EnsureDirectory(const std::string& dir);
+
+// A floating value for the CSV files: 17 significant digits (round-trips exactly).
+std::string FormatDouble(double value);
+
+// The CSV files of SPEC §10.
+std::string EpisodesCsv(std::span<const EpisodeResult> rows);
+std::string StepsCsv(std::span<const StepRecord> rows);
+
+inline constexpr const char* kEpisodesHeader =
+    "episode,strategy,uavs,users,throughput_bits,energy_j,ee_bits_per_j,norm_ee,"
+    "norm_throughput,norm_energy";
+inline constexpr const char* kStepsHeader =
+    "episode,strategy,t,uav,x_m,y_m,radius_m,height_m,speed_mps,action,users_served,"
+    "throughput_bits,energy_j";
+
+}  // namespace fwuav
+
+#endif  // FWUAV_EXPERIMENTS_OUTPUT_H_
