@@ -1,0 +1,55 @@
+// Benchmarks of the environment's hot loop (SPEC §3 channel step) and of whole heuristic
+// episodes, at the paper's densities (lambda_uav = 0.2 /km^2, lambda_user = 10 /km^2, so ~50
+// users per UAV and ~50 U^2 links per step).
+//   build/release/bench/fwuav_bench --benchmark_filter='BM_EnvStep|BM_Episode'
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "agents/heuristics.h"
+#include "experiments/episode.h"
+#include "experiments/simulate.h"
+#include "sim/environment.h"
+
+namespace fwuav {
+namespace {
+
+void BM_EnvStep(benchmark::State& state) {
+  const int uavs = static_cast<int>(state.range(0));
+  Config config;
+  config.flight.steps = 1 << 30;  // never done
+  const Trial trial = EpisodeTrial(config, uavs, 1, 0);
+  Environment env({config.flight, config.channel, config.fixed_wing, config.hover});
+  env.Reset(trial);
+  // Alternate radius up/down so that positions change every step.
+  std::vector<int> up(uavs, 1), down(uavs, 2);
+  bool flip = false;
+  for (auto _ : state) {
+    env.Step(flip ? down : up);
+    flip = !flip;
+    benchmark::DoNotOptimize(env.total_throughput_bits());
+  }
+  const double links = static_cast<double>(uavs) * trial.users();
+  state.counters["users"] = trial.users();
+  state.counters["links_per_s"] =
+      benchmark::Counter(links * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EnvStep)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(100);
+
+void BM_Episode(benchmark::State& state) {
+  const int uavs = static_cast<int>(state.range(0));
+  Config config;  // T = 250
+  const Trial trial = EpisodeTrial(config, uavs, 1, 0);
+  Environment env({config.flight, config.channel, config.fixed_wing, config.hover});
+  RandomWalkPolicy policy(config.flight);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(RunEpisode(env, policy, trial, 1, 0).ee_bits_per_j);
+  }
+  const double links = static_cast<double>(uavs) * trial.users() * config.flight.steps;
+  state.counters["links_per_s"] =
+      benchmark::Counter(links * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Episode)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace fwuav
