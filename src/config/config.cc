@@ -1,0 +1,429 @@
+#include "config/config.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "config/config_registry.h"
+
+#if !TOML_EXCEPTIONS
+#error "src/config expects toml++ to report parse errors by exception"
+#endif
+
+namespace fwuav {
+namespace {
+
+using config_internal::ConfigEntry;
+using config_internal::Entries;
+using config_internal::FindEntry;
+using config_internal::FormatDouble;
+using config_internal::FormatTomlValue;
+using config_internal::FormatValue;
+using config_internal::Sections;
+using config_internal::Value;
+using config_internal::ValueType;
+
+// Caps on the estimated replay memory and on the users a trial may expect (ValidateConfig).
+constexpr double kMaxReplayValues = 1e8;  // capacity x stack x features, per agent
+constexpr double kMaxUsersPerUav = 1e5;   // lambda_user / lambda_uav
+
+[[noreturn]] void Fail(const std::string& message) { throw ConfigError("config: " + message); }
+
+std::string Quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
+
+// "path:line:col: " of a TOML node or key.
+std::string Where(const toml::source_region& source) {
+  std::string where = source.path ? *source.path : std::string("<toml>");
+  if (source.begin) {
+    where += ":" + std::to_string(source.begin.line) + ":" + std::to_string(source.begin.column);
+  }
+  return where + ": ";
+}
+
+const ConfigEntry& EntryOrFail(std::string_view key, const std::string& where = "") {
+  const ConfigEntry* entry = FindEntry(key);
+  if (entry == nullptr) {
+    Fail(where + "unknown key " + Quoted(key) + config_internal::SuggestKey(key));
+  }
+  return *entry;
+}
+
+void FailUnknownSection(std::string_view name, const std::string& where = "") {
+  Fail(where + "unknown section " + Quoted(name) + config_internal::SuggestSection(name));
+}
+
+// ---------------------------------------------------------------------------------------
+// Values out of TOML and JSON documents. Each returns nullopt with `problem` set on a type
+// mismatch.
+
+std::optional<int> NarrowToInt(std::int64_t n) {
+  if (n < INT_MIN || n > INT_MAX) return std::nullopt;
+  return static_cast<int>(n);
+}
+
+std::optional<Value> FromToml(ValueType type, const toml::node& node, std::string& problem) {
+  switch (type) {
+    case ValueType::kDouble:
+      if (node.is_integer()) return Value(static_cast<double>(node.as_integer()->get()));
+      if (node.is_floating_point()) {
+        const double x = node.as_floating_point()->get();
+        if (std::isfinite(x)) return Value(x);
+        problem = "expected a finite number";
+        return std::nullopt;
+      }
+      problem = "expected a number";
+      return std::nullopt;
+    case ValueType::kInt:
+      if (node.is_integer()) {
+        if (std::optional<int> n = NarrowToInt(node.as_integer()->get())) {
+          return Value(std::in_place_type<int>, *n);
+        }
+        problem = "integer out of range";
+        return std::nullopt;
+      }
+      problem = "expected an integer";
+      return std::nullopt;
+    case ValueType::kBool:
+      if (node.is_boolean()) return Value(node.as_boolean()->get());
+      problem = "expected true or false";
+      return std::nullopt;
+    case ValueType::kString:
+      if (node.is_string()) return Value(node.as_string()->get());
+      problem = "expected a string";
+      return std::nullopt;
+    case ValueType::kIntList: {
+      problem = "expected an array of integers";
+      const toml::array* array = node.as_array();
+      if (array == nullptr) return std::nullopt;
+      std::vector<int> values;
+      for (const toml::node& element : *array) {
+        if (!element.is_integer()) return std::nullopt;
+        std::optional<int> n = NarrowToInt(element.as_integer()->get());
+        if (!n) return std::nullopt;
+        values.push_back(*n);
+      }
+      return Value(std::move(values));
+    }
+  }
+  return std::nullopt;
+}
+
+// A TOML value on one line, as written in the file.
+std::string TomlText(const toml::node& node) {
+  if (node.is_table()) return "a table";
+  std::ostringstream out;
+  node.visit([&out](const auto& n) { out << n; });
+  std::string text = out.str();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
+std::optional<Value> FromJson(ValueType type, const nlohmann::json& json, std::string& problem) {
+  switch (type) {
+    case ValueType::kDouble:
+      if (json.is_number_integer() || json.is_number_float()) {
+        const double x = json.get<double>();
+        if (std::isfinite(x)) return Value(x);
+        problem = "expected a finite number";
+        return std::nullopt;
+      }
+      problem = "expected a number";
+      return std::nullopt;
+    case ValueType::kInt:
+    case ValueType::kIntList: {
+      const auto to_int = [](const nlohmann::json& j) -> std::optional<int> {
+        if (j.is_number_unsigned()) {
+          const auto n = j.get<std::uint64_t>();
+          if (n > static_cast<std::uint64_t>(INT_MAX)) return std::nullopt;
+          return static_cast<int>(n);
+        }
+        if (j.is_number_integer()) return NarrowToInt(j.get<std::int64_t>());
+        return std::nullopt;
+      };
+      if (type == ValueType::kInt) {
+        if (std::optional<int> n = to_int(json)) return Value(std::in_place_type<int>, *n);
+        problem = "expected an integer";
+        return std::nullopt;
+      }
+      problem = "expected an array of integers";
+      if (!json.is_array()) return std::nullopt;
+      std::vector<int> values;
+      for (const nlohmann::json& element : json) {
+        std::optional<int> n = to_int(element);
+        if (!n) return std::nullopt;
+        values.push_back(*n);
+      }
+      return Value(std::move(values));
+    }
+    case ValueType::kBool:
+      if (json.is_boolean()) return Value(json.get<bool>());
+      problem = "expected true or false";
+      return std::nullopt;
+    case ValueType::kString:
+      if (json.is_string()) return Value(json.get<std::string>());
+      problem = "expected a string";
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::string JsonText(const nlohmann::json& json) {
+  return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+nlohmann::json ToJson(const Value& value) {
+  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
+}
+
+// ---------------------------------------------------------------------------------------
+// Sources.
+
+std::string ReadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    Fail("cannot read config file " + Quoted(path) + ": is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) Fail("cannot read config file " + Quoted(path) + ": " + std::strerror(errno));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) Fail("cannot read config file " + Quoted(path));
+  return text;
+}
+
+void ApplyToml(const toml::table& root, Config& config) {
+  for (const auto& [section_key, section_node] : root) {
+    const std::string section(section_key.str());
+    if (!config_internal::IsSection(section)) {
+      FailUnknownSection(section, Where(section_key.source()));
+    }
+    const toml::table* table = section_node.as_table();
+    if (table == nullptr) {
+      Fail(Where(section_node.source()) + Quoted(section) + " must be a table ([" + section +
+           "]), not " + TomlText(section_node));
+    }
+    for (const auto& [name_key, node] : *table) {
+      const std::string key = section + "." + std::string(name_key.str());
+      const ConfigEntry& entry = EntryOrFail(key, Where(name_key.source()));
+      std::string problem;
+      const std::optional<Value> value = FromToml(entry.type, node, problem);
+      if (!value) Fail(Where(node.source()) + key + " = " + TomlText(node) + ": " + problem);
+      entry.set(config, *value);
+    }
+  }
+}
+
+void ApplyTomlFile(const std::string& path, Config& config) {
+  const std::string text = ReadFile(path);
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& error) {
+    Fail(Where(error.source()) + std::string(error.description()));
+  }
+  ApplyToml(root, config);
+}
+
+void ApplyOverride(std::string_view assignment, Config& config) {
+  const std::size_t equals = assignment.find('=');
+  std::string_view key = equals == std::string_view::npos ? "" : assignment.substr(0, equals);
+  while (!key.empty() && key.back() == ' ') key.remove_suffix(1);
+  while (!key.empty() && key.front() == ' ') key.remove_prefix(1);
+  if (key.empty()) Fail("--set " + Quoted(assignment) + ": expected key=value");
+  SetConfigValue(config, key, assignment.substr(equals + 1));
+}
+
+// ---------------------------------------------------------------------------------------
+// Validation helpers: "key = value".
+
+std::string Show(const Config& config, std::string_view key) {
+  const std::string value = GetConfigValue(config, key);
+  const bool is_string = EntryOrFail(key).type == ValueType::kString;
+  return std::string(key) + " = " + (is_string ? Quoted(value) : value);
+}
+
+void Require(bool ok, const std::string& message) {
+  if (!ok) Fail(message);
+}
+
+}  // namespace
+
+void SetConfigValue(Config& config, std::string_view key, std::string_view value) {
+  const ConfigEntry& entry = EntryOrFail(key);
+  std::string problem;
+  const std::optional<Value> parsed = config_internal::ParseValue(entry.type, value, problem);
+  if (!parsed) Fail(entry.key + " = " + Quoted(value) + ": " + problem);
+  entry.set(config, *parsed);
+}
+
+std::string GetConfigValue(const Config& config, std::string_view key) {
+  return FormatValue(EntryOrFail(key).get(config));
+}
+
+std::vector<std::string> ConfigKeys() {
+  std::vector<std::string> keys;
+  for (const ConfigEntry& entry : Entries()) keys.push_back(entry.key);
+  return keys;
+}
+
+Config LoadConfig(const std::optional<std::string>& toml_path,
+                  const std::vector<std::string>& overrides) {
+  Config config;
+  if (toml_path) ApplyTomlFile(*toml_path, config);
+  for (const std::string& assignment : overrides) ApplyOverride(assignment, config);
+  ValidateConfig(config);
+  return config;
+}
+
+void ValidateConfig(const Config& config) {
+  // Single keys: finite numbers, then each key's own rule from the registry.
+  for (const ConfigEntry& entry : Entries()) {
+    const Value value = entry.get(config);
+    if (const double* x = std::get_if<double>(&value); x != nullptr && !std::isfinite(*x)) {
+      Fail(Show(config, entry.key) + ": must be a finite number");
+    }
+    if (!entry.rule.allows(value)) {
+      Fail(Show(config, entry.key) + ": must be " + entry.rule.text);
+    }
+  }
+
+  // Rules across keys.
+  const FlightParams& f = config.flight;
+  Require(f.radius_min_m < f.radius_max_m, Show(config, "flight.radius_min_m") + " must be < " +
+                                               Show(config, "flight.radius_max_m"));
+  Require(f.height_min_m < f.height_max_m, Show(config, "flight.height_min_m") + " must be < " +
+                                               Show(config, "flight.height_max_m"));
+  Require(f.initial_height_m >= f.height_min_m && f.initial_height_m <= f.height_max_m,
+          Show(config, "flight.initial_height_m") + " must be in [" +
+              Show(config, "flight.height_min_m") + ", " + Show(config, "flight.height_max_m") +
+              "]");
+
+  const TrialParams& t = config.trial;
+  Require(t.user_density_per_km2 <= kMaxUsersPerUav * t.uav_density_per_km2,
+          Show(config, "trial.user_density_per_km2") +
+              " must be <= " + FormatDouble(kMaxUsersPerUav) + " x " +
+              Show(config, "trial.uav_density_per_km2") + " (at most 1e5 expected users per UAV)");
+
+  const DdqnParams& d = config.ddqn;
+  Require(d.replay_capacity >= d.batch_size,
+          Show(config, "ddqn.replay_capacity") + " must be >= " + Show(config, "ddqn.batch_size"));
+  Require(
+      d.warmup_transitions >= d.batch_size,
+      Show(config, "ddqn.warmup_transitions") + " must be >= " + Show(config, "ddqn.batch_size"));
+  Require(d.warmup_transitions <= d.replay_capacity,
+          Show(config, "ddqn.warmup_transitions") +
+              " must be <= " + Show(config, "ddqn.replay_capacity"));
+  Require(d.epsilon_min <= d.epsilon_start,
+          Show(config, "ddqn.epsilon_min") + " must be <= " + Show(config, "ddqn.epsilon_start"));
+  // Replay memory per agent: capacity x stacked input (4 + 2 |U_i| features per state, §7).
+  const double replay_values =
+      static_cast<double>(d.replay_capacity) * d.state_stack * (4.0 + 2.0 * t.neighbours);
+  Require(replay_values <= kMaxReplayValues,
+          Show(config, "ddqn.replay_capacity") + " x " + Show(config, "ddqn.state_stack") +
+              " x (4 + 2 x " + Show(config, "trial.neighbours") + ") must be <= 1e8 stored " +
+              "state values per agent");
+}
+
+nlohmann::json ConfigToJson(const Config& config) {
+  nlohmann::json json = nlohmann::json::object();
+  for (const config_internal::SectionInfo& section : Sections()) {
+    json[section.name] = nlohmann::json::object();
+  }
+  for (const ConfigEntry& entry : Entries()) {
+    json[entry.section][entry.name] = ToJson(entry.get(config));
+  }
+  return json;
+}
+
+Config ConfigFromJson(const nlohmann::json& json, std::string_view source) {
+  const std::string where = source.empty() ? "" : std::string(source) + ": ";
+  if (!json.is_object()) Fail(where + "expected an object of sections, got " + JsonText(json));
+  Config config;
+  for (const auto& [section, members] : json.items()) {
+    if (!config_internal::IsSection(section)) FailUnknownSection(section, where);
+    if (!members.is_object()) {
+      Fail(where + Quoted(section) + " must be an object, not " + JsonText(members));
+    }
+    for (const auto& [name, value] : members.items()) {
+      const ConfigEntry& entry = EntryOrFail(section + "." + name, where);
+      std::string problem;
+      const std::optional<Value> parsed = FromJson(entry.type, value, problem);
+      if (!parsed) Fail(where + entry.key + " = " + JsonText(value) + ": " + problem);
+      entry.set(config, *parsed);
+    }
+  }
+  try {
+    ValidateConfig(config);
+  } catch (const ConfigError& error) {
+    if (where.empty()) throw;
+    const std::string message = error.what();
+    throw ConfigError("config: " + where + message.substr(std::strlen("config: ")));
+  }
+  return config;
+}
+
+std::string ConfigReference() {
+  struct Row {
+    std::string key, type, default_value, allowed, help;
+  };
+  std::vector<Row> rows = {{"KEY", "TYPE", "DEFAULT", "ALLOWED", "DESCRIPTION [UNIT]"}};
+  const Config defaults;
+  for (const ConfigEntry& entry : Entries()) {
+    rows.push_back({entry.key, std::string(config_internal::TypeName(entry.type)),
+                    FormatValue(entry.get(defaults)), entry.rule.text, entry.help});
+  }
+  std::size_t widths[4] = {0, 0, 0, 0};
+  for (const Row& row : rows) {
+    widths[0] = std::max(widths[0], row.key.size());
+    widths[1] = std::max(widths[1], row.type.size());
+    widths[2] = std::max(widths[2], row.default_value.size());
+    widths[3] = std::max(widths[3], row.allowed.size());
+  }
+  const auto pad = [](const std::string& s, std::size_t width) {
+    return s + std::string(width - s.size() + 2, ' ');
+  };
+  std::string out;
+  std::string section;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& row = rows[i];
+    if (i > 0 && Entries()[i - 1].section != section) {
+      section = Entries()[i - 1].section;
+      const auto& info = *std::find_if(Sections().begin(), Sections().end(),
+                                       [&](const auto& s) { return s.name == section; });
+      out += "\n[" + section + "]  " + info.help + "\n";
+    }
+    out += pad(row.key, widths[0]) + pad(row.type, widths[1]) + pad(row.default_value, widths[2]) +
+           pad(row.allowed, widths[3]) + row.help + "\n";
+  }
+  return out;
+}
+
+std::string ConfigToToml(const Config& config) {
+  std::string out =
+      "# fwuav configuration (TOML). Every key is optional: a key left out keeps its default.\n"
+      "# Load with --config FILE; override single keys with --set section.key=value.\n";
+  std::string section;
+  for (const ConfigEntry& entry : Entries()) {
+    if (entry.section != section) {
+      section = entry.section;
+      const auto& info = *std::find_if(Sections().begin(), Sections().end(),
+                                       [&](const auto& s) { return s.name == section; });
+      out += "\n# " + info.help + "\n[" + section + "]\n";
+    }
+    out += "# " + entry.help + (entry.rule.text.empty() ? "" : "; " + entry.rule.text) + "\n";
+    out += entry.name + " = " + FormatTomlValue(entry.get(config)) + "\n";
+  }
+  return out;
+}
+
+}  // namespace fwuav

@@ -1,0 +1,89 @@
+#ifndef FWUAV_CONFIG_CONFIG_H_
+#define FWUAV_CONFIG_CONFIG_H_
+
+// The run configuration: every tunable parameter of the simulator and the learner, gathered
+// by section, with one way in (defaults <- TOML file <- `--set key=value` overrides) and
+// three ways out (config.json of every run, an editable TOML file, a reference table).
+//
+// Keys are `section.member`, e.g. `channel.bandwidth_hz`, `flight.steps`,
+// `ddqn.trunk_layers`. The list of keys, their types, help lines and allowed ranges is
+// declared once, in config_registry.cc; everything here is driven by that table.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agents/ddqn_params.h"
+#include "model/channel_params.h"
+#include "model/energy_params.h"
+#include "sim/sim_params.h"
+
+namespace fwuav {
+
+// All parameters of a run. Members are the sections; their names are the section names.
+struct Config {
+  TrialParams trial;
+  FlightParams flight;
+  ChannelParams channel;
+  FixedWingParams fixed_wing;
+  HoverParams hover;
+  DdqnParams ddqn;
+};
+
+// A bad configuration: unknown key or section, a value of the wrong type or out of range,
+// an unreadable or malformed file. what() is one line that starts with "config: " and names
+// the offending key and value (and the file:line:col when it came from a TOML file), e.g.
+//   config: channel.pathloss_exponent = 'abc': expected a number
+//   config: unknown key 'channel.bandwith_hz' (did you mean 'channel.bandwidth_hz'?)
+class ConfigError : public std::invalid_argument {
+ public:
+  explicit ConfigError(const std::string& message) : std::invalid_argument(message) {}
+};
+
+// Builds the configuration of a run: the defaults, then the TOML file at `toml_path` (if
+// given; sections are tables, every key optional), then each `key=value` of `overrides` in
+// order (a later override wins), then ValidateConfig. Throws ConfigError, nothing else.
+Config LoadConfig(const std::optional<std::string>& toml_path,
+                  const std::vector<std::string>& overrides);
+
+// Checks every single-key range and every cross-key rule (r_min < r_max, batch_size <=
+// warmup_transitions <= replay_capacity, ...), including caps on sizes so that no config can
+// ask for unbounded memory. Throws ConfigError naming the keys and values at the first
+// violation.
+void ValidateConfig(const Config& config);
+
+// Sets one key from its textual form, as `--set key=value` does (no validation):
+// numbers accept `10e6`, `1e-3`; integers reject `2.5`; bools are `true`/`false`; integer
+// lists are `64,64,64` or `[64, 64]`; strings are taken as given. Non-finite numbers are
+// rejected. Throws ConfigError for an unknown key or a value that does not parse.
+void SetConfigValue(Config& config, std::string_view key, std::string_view value);
+
+// The value of one key in the textual form SetConfigValue accepts (numbers in the shortest
+// form that reads back exactly). Throws ConfigError for an unknown key.
+std::string GetConfigValue(const Config& config, std::string_view key);
+
+// Every key, `section.member`, in declaration order.
+std::vector<std::string> ConfigKeys();
+
+// Every parameter, nested by section: {"channel": {"bandwidth_hz": 2e7, ...}, ...}.
+// The caller adds run metadata (seed, version) beside the sections.
+nlohmann::json ConfigToJson(const Config& config);
+
+// The inverse of ConfigToJson, strict: every top-level member must be a known section and
+// every member of a section a known key of the right type (missing keys keep their
+// defaults); then ValidateConfig. Run metadata added beside the sections (seed, version) must
+// be removed first. `source`, if not empty, prefixes the error messages (e.g. the file name).
+Config ConfigFromJson(const nlohmann::json& json, std::string_view source = {});
+
+// A human-readable table of every key: type, default, allowed values, help with unit.
+std::string ConfigReference();
+
+// A complete, commented TOML file holding `config`; LoadConfig reads it back exactly.
+std::string ConfigToToml(const Config& config);
+
+}  // namespace fwuav
+
+#endif  // FWUAV_CONFIG_CONFIG_H_

@@ -1,0 +1,531 @@
+#include "config/config_registry.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <initializer_list>
+#include <limits>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+
+namespace fwuav::config_internal {
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Rules.
+
+std::string FormatBound(double x) {
+  if (x == std::floor(x) && std::fabs(x) < 1e15) {
+    return std::to_string(static_cast<long long>(x));
+  }
+  return FormatDouble(x);
+}
+
+double AsNumber(const Value& value) {
+  if (const int* i = std::get_if<int>(&value)) return *i;
+  if (const double* d = std::get_if<double>(&value)) return *d;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// Any value of the key's type (finiteness of numbers is checked for every key anyway).
+Rule Any() {
+  return {[](const Value&) { return true; }, ""};
+}
+
+// Any finite number (the finiteness itself is checked for every numeric key).
+Rule Finite() {
+  return {[](const Value&) { return true; }, "finite"};
+}
+
+// x > lo.
+Rule Above(double lo) {
+  return {[lo](const Value& v) { return AsNumber(v) > lo; }, "> " + FormatBound(lo)};
+}
+
+// x >= lo.
+Rule AtLeast(double lo) {
+  return {[lo](const Value& v) { return AsNumber(v) >= lo; }, ">= " + FormatBound(lo)};
+}
+
+// lo <= x <= hi, either end open if asked.
+Rule Between(double lo, double hi, bool lo_open = false, bool hi_open = false) {
+  std::string text = std::string("in ") + (lo_open ? "(" : "[") + FormatBound(lo) + ", " +
+                     FormatBound(hi) + (hi_open ? ")" : "]");
+  return {[=](const Value& v) {
+            const double x = AsNumber(v);
+            return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+          },
+          text};
+}
+
+Rule OneOf(std::initializer_list<const char*> choices) {
+  std::vector<std::string> allowed(choices.begin(), choices.end());
+  std::string text = "one of";
+  for (const std::string& c : allowed) text += (c == allowed.front() ? " " : ", ") + c;
+  return {[allowed](const Value& v) {
+            const std::string* s = std::get_if<std::string>(&v);
+            return s != nullptr && std::find(allowed.begin(), allowed.end(), *s) != allowed.end();
+          },
+          text};
+}
+
+// A non-empty list of at most `max_count` layer sizes, each in [1, max_width].
+Rule LayerSizes(int max_count, int max_width) {
+  return {[=](const Value& v) {
+            const auto* sizes = std::get_if<std::vector<int>>(&v);
+            if (sizes == nullptr || sizes->empty() ||
+                sizes->size() > static_cast<std::size_t>(max_count)) {
+              return false;
+            }
+            return std::all_of(sizes->begin(), sizes->end(),
+                               [=](int n) { return n >= 1 && n <= max_width; });
+          },
+          "1 to " + std::to_string(max_count) + " sizes, each in [1, " + std::to_string(max_width) +
+              "]"};
+}
+
+// Size caps, so that no configuration can ask for unbounded memory or time.
+constexpr int kMaxLayerWidth = 1024;
+constexpr int kMaxLayers = 8;
+constexpr int kMaxBatch = 16384;
+constexpr int kMaxReplayCapacity = 10'000'000;
+constexpr int kMaxSteps = 10'000'000;
+
+// ---------------------------------------------------------------------------------------
+// The registry builder: one Add() per parameter.
+
+template <typename T, std::size_t I = 0>
+constexpr ValueType TypeOf() {
+  static_assert(I < std::variant_size_v<Value>, "unsupported configuration value type");
+  if constexpr (std::is_same_v<std::variant_alternative_t<I, Value>, T>) {
+    return static_cast<ValueType>(I);
+  } else {
+    return TypeOf<T, I + 1>();
+  }
+}
+
+struct Registry {
+  std::vector<SectionInfo> sections;
+  std::vector<ConfigEntry> entries;
+};
+
+template <typename S>
+class SectionBuilder {
+ public:
+  SectionBuilder(Registry& registry, std::string name, S Config::*section, std::string help)
+      : registry_(registry), name_(std::move(name)), section_(section) {
+    registry_.sections.push_back({name_, std::move(help)});
+  }
+
+  template <typename T>
+  SectionBuilder& Add(std::string name, T S::*field, std::string help, Rule rule) {
+    S Config::*section = section_;
+    ConfigEntry entry;
+    entry.section = name_;
+    entry.key = name_ + "." + name;
+    entry.name = std::move(name);
+    entry.type = TypeOf<T>();
+    entry.help = std::move(help);
+    entry.rule = std::move(rule);
+    entry.get = [section, field](const Config& c) {
+      return Value(std::in_place_type<T>, (c.*section).*field);
+    };
+    entry.set = [section, field](Config& c, const Value& v) {
+      (c.*section).*field = std::get<T>(v);
+    };
+    registry_.entries.push_back(std::move(entry));
+    return *this;
+  }
+
+ private:
+  Registry& registry_;
+  std::string name_;
+  S Config::*section_;
+};
+
+// THE TABLE. Help lines: what the parameter is, its symbol in SPEC, the unit in brackets.
+Registry BuildRegistry() {
+  Registry r;
+
+  SectionBuilder<TrialParams>(r, "trial", &Config::trial,
+                              "How a Monte-Carlo trial is drawn (SPEC §1)")
+      .Add("uav_density_per_km2", &TrialParams::uav_density_per_km2,
+           "UAV density lambda_uav; area side L = sqrt(U / lambda_uav) [1/km^2]", Above(0))
+      .Add("user_density_per_km2", &TrialParams::user_density_per_km2,
+           "user density lambda_user of the Poisson point process [1/km^2]", Above(0))
+      .Add("kmeans_max_iterations", &TrialParams::kmeans_max_iterations,
+           "Lloyd iteration cap of the K-means center-points [-]", Between(1, 1'000'000))
+      .Add("neighbours", &TrialParams::neighbours,
+           "|U_i|: nearest center-points counted as neighbours of a UAV [-]", Between(0, 64))
+      .Add("max_redraws", &TrialParams::max_redraws,
+           "redraws allowed when a trial has fewer users than UAVs [-]", Between(0, 1'000'000));
+
+  SectionBuilder<FlightParams>(r, "flight", &Config::flight,
+                               "Kinematics and episode timing (SPEC §2)")
+      .Add("timestep_s", &FlightParams::timestep_s, "tau: duration of one timestep [s]", Above(0))
+      .Add("steps", &FlightParams::steps, "T: measured timesteps per episode [-]",
+           Between(1, kMaxSteps))
+      .Add("radius_min_m", &FlightParams::radius_min_m, "r_min: smallest orbit radius [m]",
+           Above(0))
+      .Add("radius_max_m", &FlightParams::radius_max_m, "r_max: largest orbit radius [m]", Above(0))
+      .Add("height_min_m", &FlightParams::height_min_m, "h_min: lowest flight height [m]", Above(0))
+      .Add("height_max_m", &FlightParams::height_max_m, "h_max: highest flight height [m]",
+           Above(0))
+      .Add("radius_step_m", &FlightParams::radius_step_m,
+           "r_inc: radius change of actions 1 and 2 [m]", Above(0))
+      .Add("height_step_m", &FlightParams::height_step_m,
+           "h_inc: height change of actions 3 and 4 [m]", Above(0))
+      .Add("initial_height_m", &FlightParams::initial_height_m,
+           "height of every UAV at t = 1, within [h_min, h_max] [m]", Above(0));
+
+  SectionBuilder<ChannelParams>(r, "channel", &Config::channel,
+                                "Radio channel, all links line-of-sight (SPEC §3)")
+      .Add("tx_power_w", &ChannelParams::tx_power_w, "p: UAV transmit power [W]", Above(0))
+      .Add("near_field_loss_db", &ChannelParams::near_field_loss_db,
+           "c: near-field path loss, linear 10^(c/10) [dB]", Finite())
+      .Add("pathloss_exponent", &ChannelParams::pathloss_exponent, "alpha: path-loss exponent [-]",
+           Above(0))
+      .Add("noise_power_w", &ChannelParams::noise_power_w, "sigma^2: noise power [W]", Above(0))
+      .Add("bandwidth_hz", &ChannelParams::bandwidth_hz, "B: per-user bandwidth [Hz]", Above(0))
+      .Add("beamwidth_deg", &ChannelParams::beamwidth_deg,
+           "eta: full half-power beamwidth of the UAV antenna [deg]",
+           Between(0, 180, /*lo_open=*/true, /*hi_open=*/true))
+      .Add("gain_slope_db", &ChannelParams::gain_slope_db,
+           "12 in mu_dB = -min(floor, 12 (theta/eta)^2) [dB]", AtLeast(0))
+      .Add("gain_floor_db", &ChannelParams::gain_floor_db,
+           "largest attenuation of the antenna pattern [dB]", AtLeast(0));
+
+  SectionBuilder<FixedWingParams>(r, "fixed_wing", &Config::fixed_wing,
+                                  "Fixed-wing propulsion energy, Zeng & Zhang 2017 (SPEC §4)")
+      .Add("c1", &FixedWingParams::c1, "aerodynamic parameter c1 [kg/m]", Above(0))
+      .Add("c2", &FixedWingParams::c2, "aerodynamic parameter c2 [kg m^3/s^4]", Above(0))
+      .Add("gravity_mps2", &FixedWingParams::gravity_mps2, "g: gravitational acceleration [m/s^2]",
+           Above(0));
+
+  SectionBuilder<HoverParams>(r, "hover", &Config::hover,
+                              "Hovering quadcopter baseline, momentum theory (SPEC §4)")
+      .Add("mass_kg", &HoverParams::mass_kg, "m: take-off mass [kg]", Above(0))
+      .Add("rotors", &HoverParams::rotors, "n_p: number of rotors [-]", Between(1, 64))
+      .Add("rotor_radius_m", &HoverParams::rotor_radius_m, "r_p: rotor radius [m]", Above(0))
+      .Add("air_density_kgpm3", &HoverParams::air_density_kgpm3, "rho: air density [kg/m^3]",
+           Above(0))
+      .Add("gravity_mps2", &HoverParams::gravity_mps2, "g: gravitational acceleration [m/s^2]",
+           Above(0));
+
+  const Rule layers = LayerSizes(kMaxLayers, kMaxLayerWidth);
+  SectionBuilder<DdqnParams>(r, "ddqn", &Config::ddqn, "Multi-agent Dueling Double DQN (SPEC §7)")
+      .Add("trunk_layers", &DdqnParams::trunk_layers,
+           "hidden sizes of the shared trunk, ReLU [units]", layers)
+      .Add("value_layers", &DdqnParams::value_layers,
+           "hidden sizes of the value stream, ReLU [units]", layers)
+      .Add("advantage_layers", &DdqnParams::advantage_layers,
+           "hidden sizes of the advantage stream, ReLU [units]", layers)
+      .Add("relu_stream_outputs", &DdqnParams::relu_stream_outputs,
+           "ReLU on the V and A outputs too (the paper's literal reading) [-]", Any())
+      .Add("state_stack", &DdqnParams::state_stack,
+           "state vectors stacked into one network input [-]", Between(1, 64))
+      .Add("communication", &DdqnParams::communication,
+           "neighbours' already-chosen actions are part of the state [-]", Any())
+      .Add("decision_order", &DdqnParams::decision_order,
+           "order the agents decide in each timestep: random permutation or fixed [-]",
+           OneOf({"random", "fixed"}))
+      .Add("shared_parameters", &DdqnParams::shared_parameters,
+           "one network shared by all agents [-]", Any())
+      .Add("learning_rate", &DdqnParams::learning_rate, "Adam step size [-]", Above(0))
+      .Add("adam_beta1", &DdqnParams::adam_beta1, "Adam first-moment decay [-]",
+           Between(0, 1, false, /*hi_open=*/true))
+      .Add("adam_beta2", &DdqnParams::adam_beta2, "Adam second-moment decay [-]",
+           Between(0, 1, false, /*hi_open=*/true))
+      .Add("adam_epsilon", &DdqnParams::adam_epsilon, "Adam denominator offset [-]", Above(0))
+      .Add("discount", &DdqnParams::discount, "gamma: discount factor [-]", Between(0, 1))
+      .Add("batch_size", &DdqnParams::batch_size, "transitions per gradient step [-]",
+           Between(1, kMaxBatch))
+      .Add("replay_capacity", &DdqnParams::replay_capacity,
+           "replay buffer size per agent, FIFO [transitions]", Between(1, kMaxReplayCapacity))
+      .Add("warmup_transitions", &DdqnParams::warmup_transitions,
+           "learning starts once the buffer holds this many [transitions]",
+           Between(1, kMaxReplayCapacity))
+      .Add("target_period", &DdqnParams::target_period,
+           "gradient steps between hard target-network copies [-]", Between(1, 1'000'000'000))
+      .Add("loss", &DdqnParams::loss, "TD loss [-]", OneOf({"mse", "huber"}))
+      .Add("huber_delta", &DdqnParams::huber_delta, "threshold of the Huber loss [-]", Above(0))
+      .Add("epsilon_start", &DdqnParams::epsilon_start, "exploration rate at the start [-]",
+           Between(0, 1))
+      .Add("epsilon_decay", &DdqnParams::epsilon_decay,
+           "factor applied to epsilon after every timestep [-]", Between(0, 1, /*lo_open=*/true))
+      .Add("epsilon_min", &DdqnParams::epsilon_min, "floor of the exploration rate [-]",
+           Between(0, 1));
+
+  return r;
+}
+
+const Registry& TheRegistry() {
+  static const Registry registry = BuildRegistry();
+  return registry;
+}
+
+// ---------------------------------------------------------------------------------------
+// Suggestions.
+
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The candidate closest to `word` if it is close enough to be an obvious typo.
+std::string Closest(std::string_view word, const std::vector<std::string>& candidates,
+                    const std::function<std::size_t(const std::string&)>& distance) {
+  const std::size_t threshold = std::max<std::size_t>(2, word.size() / 4);
+  std::size_t best = threshold + 1;
+  std::string best_candidate;
+  for (const std::string& c : candidates) {
+    const std::size_t d = distance(c);
+    if (d < best) {
+      best = d;
+      best_candidate = c;
+    }
+  }
+  return best_candidate.empty() ? "" : " (did you mean '" + best_candidate + "'?)";
+}
+
+std::string_view Trim(std::string_view s) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------
+// Parsing.
+
+std::optional<int> ParseInt(std::string_view text) {
+  text = Trim(text);
+  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<double> ParseDouble(std::string_view text) {
+  text = Trim(text);
+  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<std::vector<int>> ParseIntList(std::string_view text) {
+  text = Trim(text);
+  if (!text.empty() && text.front() == '[') {
+    if (text.back() != ']') return std::nullopt;
+    text = Trim(text.substr(1, text.size() - 2));
+  }
+  std::vector<int> values;
+  if (text.empty()) return values;
+  while (true) {
+    const std::size_t comma = text.find(',');
+    const std::optional<int> value = ParseInt(text.substr(0, comma));
+    if (!value) return std::nullopt;
+    values.push_back(*value);
+    if (comma == std::string_view::npos) return values;
+    text.remove_prefix(comma + 1);
+  }
+}
+
+std::string TomlQuote(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned char>(c));
+          out += buffer;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string FormatList(const std::vector<int>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    out += (i == 0 ? "" : ", ") + std::to_string(values[i]);
+  }
+  return out + "]";
+}
+
+}  // namespace
+
+std::string_view TypeName(ValueType type) {
+  switch (type) {
+    case ValueType::kDouble:
+      return "number";
+    case ValueType::kInt:
+      return "integer";
+    case ValueType::kBool:
+      return "bool";
+    case ValueType::kString:
+      return "string";
+    case ValueType::kIntList:
+      return "int list";
+  }
+  return "?";
+}
+
+const std::vector<ConfigEntry>& Entries() { return TheRegistry().entries; }
+
+const std::vector<SectionInfo>& Sections() { return TheRegistry().sections; }
+
+const ConfigEntry* FindEntry(std::string_view key) {
+  for (const ConfigEntry& entry : Entries()) {
+    if (entry.key == key) return &entry;
+  }
+  return nullptr;
+}
+
+bool IsSection(std::string_view name) {
+  return std::any_of(Sections().begin(), Sections().end(),
+                     [name](const SectionInfo& s) { return s.name == name; });
+}
+
+std::string SuggestKey(std::string_view key) {
+  const std::size_t dot = key.rfind('.');
+  const std::string_view leaf = dot == std::string_view::npos ? key : key.substr(dot + 1);
+  std::vector<std::string> keys;
+  for (const ConfigEntry& entry : Entries()) keys.push_back(entry.key);
+  return Closest(key, keys, [&](const std::string& candidate) {
+    const ConfigEntry* entry = FindEntry(candidate);
+    // The right name in the wrong (or no) section counts as one edit.
+    if (entry->name == leaf) return std::size_t{1};
+    return EditDistance(key, candidate);
+  });
+}
+
+std::string SuggestSection(std::string_view name) {
+  std::vector<std::string> names;
+  for (const SectionInfo& s : Sections()) names.push_back(s.name);
+  return Closest(name, names, [&](const std::string& c) { return EditDistance(name, c); });
+}
+
+std::optional<Value> ParseValue(ValueType type, std::string_view text, std::string& problem) {
+  switch (type) {
+    case ValueType::kDouble: {
+      const std::optional<double> x = ParseDouble(text);
+      if (!x) {
+        problem = "expected a number";
+        return std::nullopt;
+      }
+      if (!std::isfinite(*x)) {
+        problem = "expected a finite number";
+        return std::nullopt;
+      }
+      return Value(*x);
+    }
+    case ValueType::kInt: {
+      const std::optional<int> n = ParseInt(text);
+      if (!n) {
+        problem = "expected an integer";
+        return std::nullopt;
+      }
+      return Value(std::in_place_type<int>, *n);
+    }
+    case ValueType::kBool: {
+      text = Trim(text);
+      if (text == "true") return Value(true);
+      if (text == "false") return Value(false);
+      problem = "expected true or false";
+      return std::nullopt;
+    }
+    case ValueType::kString:
+      return Value(std::string(Trim(text)));
+    case ValueType::kIntList: {
+      std::optional<std::vector<int>> list = ParseIntList(text);
+      if (!list) {
+        problem = "expected a list of integers like 64,64 or [64, 64]";
+        return std::nullopt;
+      }
+      return Value(std::move(*list));
+    }
+  }
+  problem = "unsupported type";
+  return std::nullopt;
+}
+
+std::string FormatDouble(double x) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  std::string s(buffer, result.ptr);
+  // "2e+07" -> "2e7", "5e-05" -> "5e-5".
+  const std::size_t e = s.find('e');
+  if (e != std::string::npos) {
+    std::string exponent = s.substr(e + 1);
+    std::string sign;
+    if (!exponent.empty() && (exponent[0] == '+' || exponent[0] == '-')) {
+      if (exponent[0] == '-') sign = "-";
+      exponent.erase(0, 1);
+    }
+    exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+    s = s.substr(0, e) + "e" + sign + exponent;
+  }
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";  // 'n': nan, inf
+  return s;
+}
+
+std::string FormatValue(const Value& value) {
+  return std::visit(
+      [](const auto& v) -> std::string {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, double>) {
+          return FormatDouble(v);
+        } else if constexpr (std::is_same_v<T, int>) {
+          return std::to_string(v);
+        } else if constexpr (std::is_same_v<T, bool>) {
+          return v ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          return v;
+        } else {
+          return FormatList(v);
+        }
+      },
+      value);
+}
+
+std::string FormatTomlValue(const Value& value) {
+  if (const std::string* s = std::get_if<std::string>(&value)) return TomlQuote(*s);
+  return FormatValue(value);
+}
+
+}  // namespace fwuav::config_internal

@@ -1,0 +1,84 @@
+#ifndef FWUAV_CONFIG_CONFIG_REGISTRY_H_
+#define FWUAV_CONFIG_CONFIG_REGISTRY_H_
+
+// The table of configuration keys (internal to src/config). Each entry knows its section and
+// name, its value type, how to read and write it in a Config, a one-line help with the unit,
+// and the range its value must lie in. Adding a parameter = adding one line to the table in
+// config_registry.cc; adding a section = one more SectionBuilder block there (and the member
+// in Config).
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "config/config.h"
+
+namespace fwuav::config_internal {
+
+// The kinds of value a key can hold. The order matches the alternatives of Value.
+enum class ValueType { kDouble, kInt, kBool, kString, kIntList };
+
+using Value = std::variant<double, int, bool, std::string, std::vector<int>>;
+
+// "number", "integer", "bool", "string", "int list".
+std::string_view TypeName(ValueType type);
+
+// The allowed values of one key, checked by ValidateConfig.
+struct Rule {
+  std::function<bool(const Value&)> allows;
+  std::string text;  // what the rule demands, e.g. "> 0", "in [0, 1]", "one of mse, huber"
+};
+
+struct ConfigEntry {
+  std::string section;  // e.g. "channel"
+  std::string name;     // e.g. "bandwidth_hz"
+  std::string key;      // section + "." + name
+  ValueType type;
+  std::string help;  // one line, with the unit in brackets
+  Rule rule;
+  std::function<Value(const Config&)> get;
+  std::function<void(Config&, const Value&)> set;  // the Value holds the alternative `type`
+};
+
+struct SectionInfo {
+  std::string name;
+  std::string help;
+};
+
+// All keys, in declaration order (grouped by section).
+const std::vector<ConfigEntry>& Entries();
+
+// All sections, in declaration order.
+const std::vector<SectionInfo>& Sections();
+
+// The entry of `key` ("section.name"), or nullptr.
+const ConfigEntry* FindEntry(std::string_view key);
+
+bool IsSection(std::string_view name);
+
+// " (did you mean 'x'?)" naming the closest known key / section when one is close enough,
+// else "".
+std::string SuggestKey(std::string_view key);
+std::string SuggestSection(std::string_view name);
+
+// Parses the textual form of a value of `type` (the syntax of `--set`). On failure returns
+// nullopt and sets `problem` to what was expected, e.g. "expected a number".
+std::optional<Value> ParseValue(ValueType type, std::string_view text, std::string& problem);
+
+// The textual form ParseValue accepts: shortest exact numbers ("2e7", "0.2", "1.0"),
+// "true"/"false", raw strings, lists as "[64, 64]".
+std::string FormatValue(const Value& value);
+
+// The value as a TOML literal (strings quoted and escaped).
+std::string FormatTomlValue(const Value& value);
+
+// The shortest decimal that reads back as `x` exactly, always with a '.' or an exponent so
+// that TOML reads it as a float ("1.0", "2e7", "5e-5", "0.2").
+std::string FormatDouble(double x);
+
+}  // namespace fwuav::config_internal
+
+#endif  // FWUAV_CONFIG_CONFIG_REGISTRY_H_

@@ -1,0 +1,128 @@
+#include "config/config_registry.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fwuav::config_internal {
+namespace {
+
+TEST(ConfigRegistryTest, KeysAreUniqueAndWellFormed) {
+  std::set<std::string> keys;
+  for (const ConfigEntry& entry : Entries()) {
+    EXPECT_TRUE(keys.insert(entry.key).second) << "duplicate key " << entry.key;
+    EXPECT_EQ(entry.key, entry.section + "." + entry.name);
+    EXPECT_TRUE(IsSection(entry.section)) << entry.key;
+    EXPECT_FALSE(entry.help.empty()) << entry.key;
+    EXPECT_NE(entry.help.find('['), std::string::npos) << entry.key << ": help names no unit";
+  }
+  EXPECT_EQ(Sections().size(), 6u);
+  EXPECT_EQ(Entries().size(), 52u);
+}
+
+TEST(ConfigRegistryTest, EveryDefaultSatisfiesItsRule) {
+  const Config defaults;
+  for (const ConfigEntry& entry : Entries()) {
+    EXPECT_TRUE(entry.rule.allows(entry.get(defaults))) << entry.key;
+  }
+}
+
+TEST(ConfigRegistryTest, GetAndSetReachTheMember) {
+  Config config;
+  const ConfigEntry* entry = FindEntry("channel.bandwidth_hz");
+  ASSERT_NE(entry, nullptr);
+  EXPECT_EQ(entry->type, ValueType::kDouble);
+  entry->set(config, Value(5e6));
+  EXPECT_EQ(config.channel.bandwidth_hz, 5e6);
+  EXPECT_EQ(std::get<double>(entry->get(config)), 5e6);
+  EXPECT_EQ(FindEntry("ddqn.trunk_layers")->type, ValueType::kIntList);
+  EXPECT_EQ(FindEntry("flight.steps")->type, ValueType::kInt);
+  EXPECT_EQ(FindEntry("ddqn.loss")->type, ValueType::kString);
+  EXPECT_EQ(FindEntry("ddqn.communication")->type, ValueType::kBool);
+  EXPECT_EQ(FindEntry("channel.nope"), nullptr);
+}
+
+TEST(ConfigRegistryTest, ParsesNumbers) {
+  std::string problem;
+  EXPECT_EQ(std::get<double>(*ParseValue(ValueType::kDouble, "10e6", problem)), 10e6);
+  EXPECT_EQ(std::get<double>(*ParseValue(ValueType::kDouble, "1e-3", problem)), 1e-3);
+  EXPECT_EQ(std::get<double>(*ParseValue(ValueType::kDouble, " -38.4 ", problem)), -38.4);
+  EXPECT_EQ(std::get<double>(*ParseValue(ValueType::kDouble, "+2", problem)), 2.0);
+  EXPECT_EQ(std::get<double>(*ParseValue(ValueType::kDouble, ".5", problem)), 0.5);
+  for (const char* bad : {"abc", "", "1.5x", "0x10", "1,5", "+-1"}) {
+    EXPECT_FALSE(ParseValue(ValueType::kDouble, bad, problem)) << bad;
+    EXPECT_EQ(problem, "expected a number") << bad;
+  }
+  for (const char* bad : {"nan", "inf", "-inf", "infinity"}) {
+    EXPECT_FALSE(ParseValue(ValueType::kDouble, bad, problem)) << bad;
+    EXPECT_EQ(problem, "expected a finite number") << bad;
+  }
+  EXPECT_FALSE(ParseValue(ValueType::kDouble, "1e400", problem));  // overflows a double
+}
+
+TEST(ConfigRegistryTest, ParsesIntegers) {
+  std::string problem;
+  EXPECT_EQ(std::get<int>(*ParseValue(ValueType::kInt, "250", problem)), 250);
+  EXPECT_EQ(std::get<int>(*ParseValue(ValueType::kInt, "-3", problem)), -3);
+  EXPECT_EQ(std::get<int>(*ParseValue(ValueType::kInt, "+7", problem)), 7);
+  for (const char* bad : {"2.5", "1e3", "abc", "", "99999999999", "3 4"}) {
+    EXPECT_FALSE(ParseValue(ValueType::kInt, bad, problem)) << bad;
+    EXPECT_EQ(problem, "expected an integer") << bad;
+  }
+}
+
+TEST(ConfigRegistryTest, ParsesBoolsStringsAndLists) {
+  std::string problem;
+  EXPECT_TRUE(std::get<bool>(*ParseValue(ValueType::kBool, "true", problem)));
+  EXPECT_FALSE(std::get<bool>(*ParseValue(ValueType::kBool, "false", problem)));
+  EXPECT_FALSE(ParseValue(ValueType::kBool, "1", problem));
+  EXPECT_FALSE(ParseValue(ValueType::kBool, "True", problem));
+  EXPECT_EQ(std::get<std::string>(*ParseValue(ValueType::kString, "huber", problem)), "huber");
+
+  const std::vector<int> three = {64, 32, 16};
+  EXPECT_EQ(std::get<std::vector<int>>(*ParseValue(ValueType::kIntList, "64,32,16", problem)),
+            three);
+  EXPECT_EQ(std::get<std::vector<int>>(*ParseValue(ValueType::kIntList, "[64, 32, 16]", problem)),
+            three);
+  EXPECT_EQ(std::get<std::vector<int>>(*ParseValue(ValueType::kIntList, "8", problem)),
+            std::vector<int>{8});
+  EXPECT_TRUE(std::get<std::vector<int>>(*ParseValue(ValueType::kIntList, "[]", problem)).empty());
+  for (const char* bad : {"64,,64", "[64", "64,x", "64;64", "[64,]", "2.5"}) {
+    EXPECT_FALSE(ParseValue(ValueType::kIntList, bad, problem)) << bad;
+  }
+}
+
+TEST(ConfigRegistryTest, FormatsDoublesShortAndExact) {
+  EXPECT_EQ(FormatDouble(20e6), "2e7");
+  EXPECT_EQ(FormatDouble(5e-5), "5e-5");
+  EXPECT_EQ(FormatDouble(8e-13), "8e-13");
+  EXPECT_EQ(FormatDouble(0.2), "0.2");
+  EXPECT_EQ(FormatDouble(1.0), "1.0");
+  EXPECT_EQ(FormatDouble(2250.0), "2250.0");
+  EXPECT_EQ(FormatDouble(-38.4), "-38.4");
+  for (const double x : {0.1 + 0.2, 1.0 / 3.0, 9.26e-4, 0.99995, 1e300, -1e-300, 123456789.0}) {
+    EXPECT_EQ(std::strtod(FormatDouble(x).c_str(), nullptr), x) << FormatDouble(x);
+  }
+}
+
+TEST(ConfigRegistryTest, FormatsTomlValues) {
+  EXPECT_EQ(FormatTomlValue(Value(std::string("a\"b\\c"))), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(FormatTomlValue(Value(std::vector<int>{64, 64})), "[64, 64]");
+  EXPECT_EQ(FormatTomlValue(Value(true)), "true");
+  EXPECT_EQ(FormatTomlValue(Value(std::in_place_type<int>, 7)), "7");
+}
+
+TEST(ConfigRegistryTest, SuggestsObviousKeysOnly) {
+  EXPECT_EQ(SuggestKey("channel.bandwith_hz"), " (did you mean 'channel.bandwidth_hz'?)");
+  EXPECT_EQ(SuggestKey("flight.bandwidth_hz"), " (did you mean 'channel.bandwidth_hz'?)");
+  EXPECT_EQ(SuggestKey("steps"), " (did you mean 'flight.steps'?)");
+  EXPECT_EQ(SuggestKey("channel.zzzzzzzz"), "");
+  EXPECT_EQ(SuggestSection("chanel"), " (did you mean 'channel'?)");
+  EXPECT_EQ(SuggestSection("mobility"), "");
+}
+
+}  // namespace
+}  // namespace fwuav::config_internal

@@ -1,0 +1,470 @@
+#include "config/config.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fwuav {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+// Writes `text` to a fresh file in the test's temporary directory and returns its path.
+std::string WriteFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "fwuav_config_test_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The message of the ConfigError that `load` throws ("" if it throws none).
+template <typename F>
+std::string ErrorOf(F load) {
+  try {
+    load();
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+std::string SetError(const std::vector<std::string>& overrides) {
+  return ErrorOf([&] { LoadConfig(std::nullopt, overrides); });
+}
+
+std::string TomlError(const std::string& name, const std::string& toml) {
+  const std::string path = WriteFile(name, toml);
+  return ErrorOf([&] { LoadConfig(path, {}); });
+}
+
+// A value different from the default for every key, all together still valid.
+const std::vector<std::string>& EveryKeyChanged() {
+  static const std::vector<std::string> overrides = {
+      "trial.uav_density_per_km2=0.5",
+      "trial.user_density_per_km2=12.5",
+      "trial.kmeans_max_iterations=77",
+      "trial.neighbours=4",
+      "trial.max_redraws=9",
+      "flight.timestep_s=1.5",
+      "flight.steps=120",
+      "flight.radius_min_m=40",
+      "flight.radius_max_m=900.25",
+      "flight.height_min_m=30",
+      "flight.height_max_m=250",
+      "flight.radius_step_m=12.5",
+      "flight.height_step_m=2.5",
+      "flight.initial_height_m=120",
+      "channel.tx_power_w=0.5",
+      "channel.near_field_loss_db=-40.1",
+      "channel.pathloss_exponent=2.5",
+      "channel.noise_power_w=1.1e-13",
+      "channel.bandwidth_hz=10e6",
+      "channel.beamwidth_deg=45",
+      "channel.gain_slope_db=11",
+      "channel.gain_floor_db=25",
+      "fixed_wing.c1=0.001",
+      "fixed_wing.c2=2000",
+      "fixed_wing.gravity_mps2=9.81",
+      "hover.mass_kg=5",
+      "hover.rotors=6",
+      "hover.rotor_radius_m=0.3",
+      "hover.air_density_kgpm3=1.2",
+      "hover.gravity_mps2=9.81",
+      "ddqn.trunk_layers=128,32",
+      "ddqn.value_layers=[16]",
+      "ddqn.advantage_layers=[32, 8, 4]",
+      "ddqn.relu_stream_outputs=true",
+      "ddqn.state_stack=2",
+      "ddqn.communication=false",
+      "ddqn.decision_order=fixed",
+      "ddqn.shared_parameters=true",
+      "ddqn.learning_rate=1e-3",
+      "ddqn.adam_beta1=0.8",
+      "ddqn.adam_beta2=0.99",
+      "ddqn.adam_epsilon=1e-8",
+      "ddqn.discount=0.9",
+      "ddqn.batch_size=64",
+      "ddqn.replay_capacity=2000",
+      "ddqn.warmup_transitions=200",
+      "ddqn.target_period=50",
+      "ddqn.loss=huber",
+      "ddqn.huber_delta=2",
+      "ddqn.epsilon_start=0.9",
+      "ddqn.epsilon_decay=0.999",
+      "ddqn.epsilon_min=0.01",
+  };
+  return overrides;
+}
+
+void ExpectSameConfig(const Config& a, const Config& b) {
+  for (const std::string& key : ConfigKeys()) {
+    EXPECT_EQ(GetConfigValue(a, key), GetConfigValue(b, key)) << key;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Defaults and precedence.
+
+TEST(ConfigTest, DefaultsAreTheSpecValues) {
+  const Config c = LoadConfig(std::nullopt, {});
+  EXPECT_EQ(c.trial.uav_density_per_km2, 0.2);
+  EXPECT_EQ(c.trial.user_density_per_km2, 10.0);
+  EXPECT_EQ(c.trial.neighbours, 6);
+  EXPECT_EQ(c.flight.timestep_s, 2.0);
+  EXPECT_EQ(c.flight.steps, 250);
+  EXPECT_EQ(c.flight.radius_min_m, 50.0);
+  EXPECT_EQ(c.flight.radius_max_m, 1000.0);
+  EXPECT_EQ(c.flight.height_min_m, 20.0);
+  EXPECT_EQ(c.flight.height_max_m, 300.0);
+  EXPECT_EQ(c.flight.radius_step_m, 10.0);
+  EXPECT_EQ(c.flight.height_step_m, 5.0);
+  EXPECT_EQ(c.flight.initial_height_m, 100.0);
+  EXPECT_EQ(c.channel.tx_power_w, 1.0);
+  EXPECT_EQ(c.channel.near_field_loss_db, -38.4);
+  EXPECT_EQ(c.channel.pathloss_exponent, 2.1);
+  EXPECT_EQ(c.channel.noise_power_w, 8e-13);
+  EXPECT_EQ(c.channel.bandwidth_hz, 20e6);
+  EXPECT_EQ(c.channel.beamwidth_deg, 30.0);
+  EXPECT_EQ(c.fixed_wing.c1, 9.26e-4);
+  EXPECT_EQ(c.fixed_wing.c2, 2250.0);
+  EXPECT_EQ(c.fixed_wing.gravity_mps2, 9.8);
+  EXPECT_EQ(c.hover.mass_kg, 10.0);
+  EXPECT_EQ(c.hover.rotors, 4);
+  EXPECT_EQ(c.hover.rotor_radius_m, 0.25);
+  EXPECT_EQ(c.hover.air_density_kgpm3, 1.225);
+  EXPECT_EQ(c.ddqn.trunk_layers, (std::vector<int>{64, 64, 64, 64}));
+  EXPECT_EQ(c.ddqn.value_layers, (std::vector<int>{64, 64}));
+  EXPECT_EQ(c.ddqn.advantage_layers, (std::vector<int>{64, 64}));
+  EXPECT_FALSE(c.ddqn.relu_stream_outputs);
+  EXPECT_EQ(c.ddqn.state_stack, 4);
+  EXPECT_EQ(c.ddqn.decision_order, "random");
+  EXPECT_FALSE(c.ddqn.shared_parameters);
+  EXPECT_EQ(c.ddqn.learning_rate, 5e-5);
+  EXPECT_EQ(c.ddqn.discount, 0.1);
+  EXPECT_EQ(c.ddqn.batch_size, 1000);
+  EXPECT_EQ(c.ddqn.replay_capacity, 5000);
+  EXPECT_EQ(c.ddqn.target_period, 1000);
+  EXPECT_EQ(c.ddqn.loss, "mse");
+  EXPECT_EQ(c.ddqn.epsilon_start, 1.0);
+  EXPECT_EQ(c.ddqn.epsilon_decay, 0.99995);
+  EXPECT_EQ(c.ddqn.epsilon_min, 0.001);
+}
+
+TEST(ConfigTest, TomlFileOverridesDefaults) {
+  const std::string path = WriteFile("file.toml", R"(
+[channel]
+bandwidth_hz = 10e6
+pathloss_exponent = 3   # an integer is fine for a number
+[flight]
+steps = 100
+[ddqn]
+trunk_layers = [32, 16]
+loss = "huber"
+communication = false
+)");
+  const Config c = LoadConfig(path, {});
+  EXPECT_EQ(c.channel.bandwidth_hz, 10e6);
+  EXPECT_EQ(c.channel.pathloss_exponent, 3.0);
+  EXPECT_EQ(c.flight.steps, 100);
+  EXPECT_EQ(c.ddqn.trunk_layers, (std::vector<int>{32, 16}));
+  EXPECT_EQ(c.ddqn.loss, "huber");
+  EXPECT_FALSE(c.ddqn.communication);
+  EXPECT_EQ(c.channel.noise_power_w, 8e-13);  // untouched keys keep their defaults
+  EXPECT_EQ(c.flight.radius_min_m, 50.0);
+}
+
+TEST(ConfigTest, SetOverridesWinOverTheFileAndApplyInOrder) {
+  const std::string path =
+      WriteFile("precedence.toml", "[flight]\nsteps = 100\ntimestep_s = 1.0\n");
+  const Config c = LoadConfig(path, {"flight.steps=50", "channel.bandwidth_hz=1e-3",
+                                     "flight.steps = 60", "ddqn.value_layers=[8,8]"});
+  EXPECT_EQ(c.flight.steps, 60);
+  EXPECT_EQ(c.flight.timestep_s, 1.0);  // from the file
+  EXPECT_EQ(c.channel.bandwidth_hz, 1e-3);
+  EXPECT_EQ(c.ddqn.value_layers, (std::vector<int>{8, 8}));
+}
+
+TEST(ConfigTest, CrossKeyRulesApplyToTheFinalConfigOnly) {
+  // r_min = 2000 > r_max = 1000 alone would be invalid; the later override fixes it.
+  const Config c =
+      LoadConfig(std::nullopt, {"flight.radius_min_m=2000", "flight.radius_max_m=3000"});
+  EXPECT_EQ(c.flight.radius_min_m, 2000.0);
+  EXPECT_EQ(c.flight.radius_max_m, 3000.0);
+}
+
+TEST(ConfigTest, SetAndGetSingleKeys) {
+  Config c;
+  SetConfigValue(c, "hover.rotors", "8");
+  SetConfigValue(c, "ddqn.trunk_layers", "16,16");
+  EXPECT_EQ(c.hover.rotors, 8);
+  EXPECT_EQ(GetConfigValue(c, "ddqn.trunk_layers"), "[16, 16]");
+  EXPECT_EQ(GetConfigValue(c, "channel.bandwidth_hz"), "2e7");
+  EXPECT_EQ(GetConfigValue(c, "ddqn.loss"), "mse");
+  EXPECT_EQ(ErrorOf([&] { GetConfigValue(c, "hover.rotor"); }),
+            "config: unknown key 'hover.rotor' (did you mean 'hover.rotors'?)");
+}
+
+// ---------------------------------------------------------------------------------------
+// Errors: every message is one line naming the key and the value.
+
+TEST(ConfigErrorTest, UnknownKeysAndSections) {
+  EXPECT_EQ(SetError({"channel.bandwith_hz=1"}),
+            "config: unknown key 'channel.bandwith_hz' (did you mean 'channel.bandwidth_hz'?)");
+  EXPECT_EQ(SetError({"chanel.bandwidth_hz=1"}),
+            "config: unknown key 'chanel.bandwidth_hz' (did you mean 'channel.bandwidth_hz'?)");
+  EXPECT_EQ(SetError({"mobility.speed_mps=1"}), "config: unknown key 'mobility.speed_mps'");
+  EXPECT_EQ(SetError({"flight.steps"}), "config: --set 'flight.steps': expected key=value");
+  EXPECT_EQ(SetError({"=5"}), "config: --set '=5': expected key=value");
+
+  EXPECT_THAT(TomlError("unknown_key.toml", "[channel]\nbandwith_hz = 1e6\n"),
+              AllOf(StartsWith("config: "), HasSubstr("unknown_key.toml:2:1: "),
+                    HasSubstr("unknown key 'channel.bandwith_hz'"),
+                    HasSubstr("did you mean 'channel.bandwidth_hz'")));
+  EXPECT_THAT(TomlError("unknown_section.toml", "[chanel]\nbandwidth_hz = 1e6\n"),
+              AllOf(HasSubstr("unknown_section.toml:1:"), HasSubstr("unknown section 'chanel'"),
+                    HasSubstr("did you mean 'channel'")));
+  EXPECT_THAT(TomlError("top_level.toml", "steps = 5\n"), HasSubstr("unknown section 'steps'"));
+  EXPECT_THAT(TomlError("not_table.toml", "flight = 5\n"),
+              AllOf(HasSubstr("'flight' must be a table"), HasSubstr("5")));
+  EXPECT_THAT(TomlError("subtable.toml", "[flight.extra]\nx = 1\n"),
+              HasSubstr("unknown key 'flight.extra'"));
+}
+
+TEST(ConfigErrorTest, ValuesThatDoNotParse) {
+  EXPECT_EQ(SetError({"channel.pathloss_exponent=abc"}),
+            "config: channel.pathloss_exponent = 'abc': expected a number");
+  EXPECT_EQ(SetError({"flight.steps=2.5"}), "config: flight.steps = '2.5': expected an integer");
+  EXPECT_EQ(SetError({"channel.bandwidth_hz=nan"}),
+            "config: channel.bandwidth_hz = 'nan': expected a finite number");
+  EXPECT_EQ(SetError({"channel.tx_power_w=inf"}),
+            "config: channel.tx_power_w = 'inf': expected a finite number");
+  EXPECT_EQ(SetError({"ddqn.communication=yes"}),
+            "config: ddqn.communication = 'yes': expected true or false");
+  EXPECT_THAT(SetError({"ddqn.trunk_layers=64,x"}),
+              StartsWith("config: ddqn.trunk_layers = '64,x': expected a list of integers"));
+  EXPECT_EQ(SetError({"flight.steps="}), "config: flight.steps = '': expected an integer");
+}
+
+TEST(ConfigErrorTest, TomlValuesOfTheWrongType) {
+  EXPECT_THAT(TomlError("int_as_float.toml", "[flight]\nsteps = 2.5\n"),
+              AllOf(HasSubstr("int_as_float.toml:2:"),
+                    HasSubstr("flight.steps = 2.5: expected an integer")));
+  EXPECT_THAT(TomlError("string_as_number.toml", "[channel]\nbandwidth_hz = \"abc\"\n"),
+              HasSubstr("channel.bandwidth_hz = 'abc': expected a number"));
+  EXPECT_THAT(TomlError("nan.toml", "[channel]\nbandwidth_hz = nan\n"),
+              HasSubstr("channel.bandwidth_hz = nan: expected a finite number"));
+  EXPECT_THAT(TomlError("bool.toml", "[ddqn]\ncommunication = 1\n"),
+              HasSubstr("ddqn.communication = 1: expected true or false"));
+  EXPECT_THAT(TomlError("list.toml", "[ddqn]\ntrunk_layers = [64, \"a\"]\n"),
+              AllOf(HasSubstr("ddqn.trunk_layers = [ 64, 'a' ]"),
+                    HasSubstr("expected an array of integers")));
+  EXPECT_THAT(TomlError("string.toml", "[ddqn]\nloss = 3\n"),
+              HasSubstr("ddqn.loss = 3: expected a string"));
+  EXPECT_THAT(TomlError("big.toml", "[flight]\nsteps = 99999999999\n"),
+              HasSubstr("flight.steps = 99999999999: integer out of range"));
+}
+
+TEST(ConfigErrorTest, MalformedAndUnreadableFiles) {
+  const std::string parse = TomlError("malformed.toml", "[flight]\nsteps = = 3\n");
+  EXPECT_THAT(parse, AllOf(StartsWith("config: "), HasSubstr("malformed.toml:2:")));
+  EXPECT_EQ(parse.find('\n'), std::string::npos);
+
+  const std::string missing = ::testing::TempDir() + "fwuav_config_test_does_not_exist.toml";
+  EXPECT_THAT(ErrorOf([&] { LoadConfig(missing, {}); }),
+              AllOf(HasSubstr("cannot read config file"), HasSubstr(missing)));
+  EXPECT_THAT(ErrorOf([&] { LoadConfig(::testing::TempDir(), {}); }), HasSubstr("is a directory"));
+}
+
+struct RuleCase {
+  std::vector<std::string> overrides;
+  std::vector<std::string> expected;  // substrings of the message
+};
+
+void PrintTo(const RuleCase& rule_case, std::ostream* os) {
+  for (const std::string& o : rule_case.overrides) *os << "--set " << o << " ";
+}
+
+class ConfigRuleTest : public ::testing::TestWithParam<RuleCase> {};
+
+TEST_P(ConfigRuleTest, ViolationNamesTheKeysAndValues) {
+  const std::string message = SetError(GetParam().overrides);
+  ASSERT_THAT(message, StartsWith("config: "));
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+  for (const std::string& part : GetParam().expected) EXPECT_THAT(message, HasSubstr(part));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rules, ConfigRuleTest,
+    ::testing::Values(
+        RuleCase{{"flight.radius_min_m=1000"},
+                 {"flight.radius_min_m = 1000.0 must be < flight.radius_max_m = 1000.0"}},
+        RuleCase{{"flight.radius_min_m=0"}, {"flight.radius_min_m = 0.0: must be > 0"}},
+        RuleCase{{"flight.height_min_m=300"},
+                 {"flight.height_min_m = 300.0 must be < flight.height_max_m = 300.0"}},
+        RuleCase{{"flight.initial_height_m=400"},
+                 {"flight.initial_height_m = 400.0 must be in [flight.height_min_m = 20.0, "
+                  "flight.height_max_m = 300.0]"}},
+        RuleCase{{"flight.initial_height_m=10"}, {"flight.initial_height_m = 10.0"}},
+        RuleCase{{"flight.steps=0"}, {"flight.steps = 0: must be in [1, 10000000]"}},
+        RuleCase{{"flight.timestep_s=-2"}, {"flight.timestep_s = -2.0: must be > 0"}},
+        RuleCase{{"flight.radius_step_m=0"}, {"flight.radius_step_m = 0.0"}},
+        RuleCase{{"trial.user_density_per_km2=0"}, {"trial.user_density_per_km2 = 0.0"}},
+        RuleCase{{"trial.neighbours=-1"}, {"trial.neighbours = -1: must be in [0, 64]"}},
+        RuleCase{{"trial.user_density_per_km2=1e9"},
+                 {"trial.user_density_per_km2 = 1e9", "trial.uav_density_per_km2 = 0.2"}},
+        RuleCase{{"channel.bandwidth_hz=0"}, {"channel.bandwidth_hz = 0.0: must be > 0"}},
+        RuleCase{{"channel.noise_power_w=-1e-13"}, {"channel.noise_power_w = -1e-13"}},
+        RuleCase{{"channel.pathloss_exponent=0"}, {"channel.pathloss_exponent = 0.0"}},
+        RuleCase{{"channel.beamwidth_deg=180"},
+                 {"channel.beamwidth_deg = 180.0: must be in (0, 180)"}},
+        RuleCase{{"fixed_wing.c2=0"}, {"fixed_wing.c2 = 0.0: must be > 0"}},
+        RuleCase{{"hover.rotors=0"}, {"hover.rotors = 0: must be in [1, 64]"}},
+        RuleCase{{"hover.rotor_radius_m=-0.25"}, {"hover.rotor_radius_m = -0.25"}},
+        RuleCase{{"ddqn.learning_rate=0"}, {"ddqn.learning_rate = 0.0: must be > 0"}},
+        RuleCase{{"ddqn.discount=1.5"}, {"ddqn.discount = 1.5: must be in [0, 1]"}},
+        RuleCase{{"ddqn.batch_size=0"}, {"ddqn.batch_size = 0: must be in [1, 16384]"}},
+        RuleCase{{"ddqn.batch_size=6000"},
+                 {"ddqn.replay_capacity = 5000 must be >= ddqn.batch_size = 6000"}},
+        RuleCase{{"ddqn.warmup_transitions=6000"},
+                 {"ddqn.warmup_transitions = 6000 must be <= ddqn.replay_capacity = 5000"}},
+        RuleCase{{"ddqn.warmup_transitions=500"},
+                 {"ddqn.warmup_transitions = 500 must be >= ddqn.batch_size = 1000"}},
+        RuleCase{{"ddqn.replay_capacity=100000000"}, {"ddqn.replay_capacity = 100000000"}},
+        RuleCase{{"ddqn.replay_capacity=5000000", "ddqn.state_stack=64"},
+                 {"ddqn.replay_capacity = 5000000", "ddqn.state_stack = 64", "1e8"}},
+        RuleCase{{"ddqn.target_period=0"}, {"ddqn.target_period = 0"}},
+        RuleCase{{"ddqn.epsilon_start=0.0005"},
+                 {"ddqn.epsilon_min = 0.001 must be <= ddqn.epsilon_start = 5e-4"}},
+        RuleCase{{"ddqn.epsilon_min=1.5"}, {"ddqn.epsilon_min = 1.5: must be in [0, 1]"}},
+        RuleCase{{"ddqn.epsilon_decay=0"}, {"ddqn.epsilon_decay = 0.0: must be in (0, 1]"}},
+        RuleCase{{"ddqn.epsilon_decay=1.01"}, {"ddqn.epsilon_decay = 1.01"}},
+        RuleCase{{"ddqn.state_stack=0"}, {"ddqn.state_stack = 0"}},
+        RuleCase{{"ddqn.trunk_layers=[]"},
+                 {"ddqn.trunk_layers = []: must be 1 to 8 sizes, each in [1, 1024]"}},
+        RuleCase{{"ddqn.value_layers=64,0"}, {"ddqn.value_layers = [64, 0]"}},
+        RuleCase{{"ddqn.advantage_layers=5000"}, {"ddqn.advantage_layers = [5000]"}},
+        RuleCase{{"ddqn.loss=l1"}, {"ddqn.loss = 'l1': must be one of mse, huber"}},
+        RuleCase{{"ddqn.decision_order=sorted"},
+                 {"ddqn.decision_order = 'sorted': must be one of random, fixed"}},
+        RuleCase{{"ddqn.adam_beta2=1"}, {"ddqn.adam_beta2 = 1.0: must be in [0, 1)"}}));
+
+TEST(ConfigErrorTest, ValidateConfigRejectsNonFiniteValuesSetInCode) {
+  Config c;
+  c.channel.near_field_loss_db = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(ErrorOf([&] { ValidateConfig(c); }),
+            "config: channel.near_field_loss_db = nan: must be a finite number");
+}
+
+// ---------------------------------------------------------------------------------------
+// JSON and TOML forms.
+
+TEST(ConfigJsonTest, EveryKeyIsChangedByTheTestFixture) {
+  std::set<std::string> changed;
+  for (const std::string& o : EveryKeyChanged()) changed.insert(o.substr(0, o.find('=')));
+  const std::vector<std::string> keys = ConfigKeys();
+  EXPECT_EQ(changed, std::set<std::string>(keys.begin(), keys.end()));
+  const Config c = LoadConfig(std::nullopt, EveryKeyChanged());
+  const Config defaults;
+  for (const std::string& key : keys) {
+    EXPECT_NE(GetConfigValue(c, key), GetConfigValue(defaults, key)) << key;
+  }
+}
+
+TEST(ConfigJsonTest, IsNestedBySection) {
+  const nlohmann::json j = ConfigToJson(Config{});
+  EXPECT_EQ(j.size(), 6u);
+  EXPECT_EQ(j["channel"]["bandwidth_hz"], 20e6);
+  EXPECT_EQ(j["flight"]["steps"], 250);
+  EXPECT_EQ(j["ddqn"]["trunk_layers"], nlohmann::json({64, 64, 64, 64}));
+  EXPECT_EQ(j["ddqn"]["loss"], "mse");
+  EXPECT_EQ(j["ddqn"]["communication"], true);
+  std::size_t count = 0;
+  for (const auto& [section, members] : j.items()) count += members.size();
+  EXPECT_EQ(count, ConfigKeys().size());
+}
+
+TEST(ConfigJsonTest, RoundTripsEveryKey) {
+  const Config c = LoadConfig(std::nullopt, EveryKeyChanged());
+  const Config back = ConfigFromJson(nlohmann::json::parse(ConfigToJson(c).dump()));
+  ExpectSameConfig(c, back);
+  EXPECT_EQ(back.channel.noise_power_w, 1.1e-13);
+  EXPECT_EQ(back.ddqn.advantage_layers, (std::vector<int>{32, 8, 4}));
+  EXPECT_EQ(back.ddqn.decision_order, "fixed");
+  EXPECT_TRUE(back.ddqn.shared_parameters);
+  ExpectSameConfig(Config{}, ConfigFromJson(ConfigToJson(Config{})));
+}
+
+TEST(ConfigJsonTest, IsStrict) {
+  using nlohmann::json;
+  EXPECT_EQ(ErrorOf([] {
+              ConfigFromJson(json{{"channel", {{"bandwith_hz", 1.0}}}});
+            }),
+            "config: unknown key 'channel.bandwith_hz' (did you mean 'channel.bandwidth_hz'?)");
+  EXPECT_EQ(ErrorOf([] {
+              ConfigFromJson(json{{"seed", 3}}, "run/config.json");
+            }),
+            "config: run/config.json: unknown section 'seed'");
+  EXPECT_EQ(ErrorOf([] {
+              ConfigFromJson(json{{"flight", {{"steps", 2.5}}}});
+            }),
+            "config: flight.steps = 2.5: expected an integer");
+  EXPECT_EQ(ErrorOf([] {
+              ConfigFromJson(json{{"channel", {{"bandwidth_hz", "abc"}}}});
+            }),
+            "config: channel.bandwidth_hz = \"abc\": expected a number");
+  EXPECT_EQ(ErrorOf([] {
+              ConfigFromJson(json{{"ddqn", {{"trunk_layers", {64, -1}}}}});
+            }),
+            "config: ddqn.trunk_layers = [64, -1]: must be 1 to 8 sizes, each in [1, 1024]");
+  EXPECT_EQ(ErrorOf([] {
+              ConfigFromJson(json{{"flight", 3}});
+            }),
+            "config: 'flight' must be an object, not 3");
+  EXPECT_EQ(ErrorOf([] { ConfigFromJson(json::array()); }),
+            "config: expected an object of sections, got []");
+  EXPECT_EQ(ErrorOf([] {
+              ConfigFromJson(json{{"flight", {{"radius_min_m", 2000}}}}, "x.json");
+            }),
+            "config: x.json: flight.radius_min_m = 2000.0 must be < flight.radius_max_m = 1000.0");
+}
+
+TEST(ConfigTomlTest, RoundTripsEveryKey) {
+  const Config c = LoadConfig(std::nullopt, EveryKeyChanged());
+  const std::string path = WriteFile("roundtrip.toml", ConfigToToml(c));
+  ExpectSameConfig(c, LoadConfig(path, {}));
+
+  const std::string defaults_path = WriteFile("defaults.toml", ConfigToToml(Config{}));
+  ExpectSameConfig(Config{}, LoadConfig(defaults_path, {}));
+}
+
+TEST(ConfigTomlTest, IsCommentedAndEditable) {
+  const std::string toml = ConfigToToml(Config{});
+  EXPECT_THAT(toml, HasSubstr("[channel]\n"));
+  EXPECT_THAT(toml, HasSubstr("# B: per-user bandwidth [Hz]; > 0\nbandwidth_hz = 2e7\n"));
+  EXPECT_THAT(toml, HasSubstr("trunk_layers = [64, 64, 64, 64]\n"));
+  EXPECT_THAT(toml, HasSubstr("loss = \"mse\"\n"));
+  EXPECT_THAT(toml, HasSubstr("steps = 250\n"));
+}
+
+TEST(ConfigReferenceTest, ListsEveryKeyWithTypeDefaultAndHelp) {
+  const std::string reference = ConfigReference();
+  for (const std::string& key : ConfigKeys()) EXPECT_THAT(reference, HasSubstr(key));
+  EXPECT_THAT(reference, HasSubstr("[channel]"));
+  EXPECT_THAT(reference,
+              testing::ContainsRegex(
+                  "channel.bandwidth_hz +number +2e7 +> 0 +B: per-user bandwidth \\[Hz\\]"));
+  EXPECT_THAT(reference, testing::ContainsRegex("flight.steps +integer +250 "));
+  EXPECT_THAT(reference, testing::ContainsRegex("ddqn.loss +string +mse +one of mse, huber"));
+}
+
+}  // namespace
+}  // namespace fwuav
