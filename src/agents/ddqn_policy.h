@@ -1,0 +1,98 @@
+#ifndef FWUAV_AGENTS_DDQN_POLICY_H_
+#define FWUAV_AGENTS_DDQN_POLICY_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agents/ddqn_params.h"
+#include "agents/policy.h"
+#include "agents/state_encoder.h"
+#include "nn/dqn_learner.h"
+#include "nn/safetensors.h"
+#include "sim/rng.h"
+
+namespace fwuav {
+
+// Exploration schedule of SPEC §7 as a pure function: epsilon after one more timestep,
+//   eps' = max(eps_min, eps * decay).
+double NextEpsilon(double epsilon, const DdqnParams& params);
+
+// The agents of a fleet of U UAVs, persisting across episodes (SPEC §7): one learner (network,
+// optimiser, replay buffer) per UAV, or one for all with shared parameters, and the exploration
+// rate, which carries across episodes.
+class DdqnFleet {
+ public:
+  // Agent i's network is initialised from DeriveSeed(seed, kAgents, i).
+  DdqnFleet(const DdqnParams& params, int uavs, std::uint64_t seed);
+
+  int uavs() const { return uavs_; }
+  const DdqnParams& params() const { return params_; }
+  DqnLearner& learner(int uav) { return *learners_[params_.shared_parameters ? 0 : uav]; }
+  std::vector<DqnLearner*> learners();
+  double epsilon() const { return epsilon_; }
+  void set_epsilon(double e) { epsilon_ = e; }
+  std::int64_t timesteps() const { return timesteps_; }
+  void CountTimestep() { ++timesteps_; }
+  // Threads for the agents' training steps of one timestep (results do not depend on it).
+  int threads = 1;
+
+  // All learner state as tensors `agent<i>.*` plus metadata `fleet.*` (see the README's
+  // checkpoint section). Load throws FormatError on any mismatch (fleet size, shapes).
+  void Save(TensorMap& out) const;
+  void Load(const TensorMap& in);
+
+ private:
+  DdqnParams params_;
+  int uavs_;
+  std::vector<std::unique_ptr<DqnLearner>> learners_;
+  double epsilon_;
+  std::int64_t timesteps_ = 0;
+};
+
+// The multi-agent Dueling DQN policy (SPEC §7) over a fleet. Each timestep the agents decide one
+// after another in a random permutation (or index order with decision_order = "fixed"); each
+// agent's state holds the actions its neighbours already chose at this timestep; then all actions
+// apply at once. In training mode it explores epsilon-greedily, stores each transition
+// (s_t, a_t, rho_{t+1}, s_{t+1}) when it builds s_{t+1}, and takes one gradient step per agent
+// per timestep; in greedy mode it takes argmax actions and learns nothing.
+//
+// Reward: rho_i^{t+1} = (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 [decided scaling].
+// The state at the last measurement (t = T), used only as the final next state, has every
+// neighbour action "not chosen".
+class DdqnPolicy : public Policy {
+ public:
+  enum class Mode { kTrain, kGreedy };
+  DdqnPolicy(DdqnFleet& fleet, Mode mode);
+
+  std::string name() const override { return "ddqn"; }
+  EpisodeStart Start(const Trial& trial, std::uint64_t episode_seed) override;
+  void Act(const Environment& env, std::span<int> actions) override;
+  void Finish(const Environment& env) override;
+
+  // Rewards computed at the last Act/Finish (for tests).
+  const std::vector<double>& last_rewards() const { return reward_; }
+
+ private:
+  // Reads EE_i^t and EEloc_i^t, and the rewards of the transitions ending at t.
+  void MeasureTimestep(const Environment& env);
+  void StoreAndLearn(int uav);
+  int ChooseAction(int uav, std::span<const float> stacked);
+
+  DdqnFleet& fleet_;
+  Mode mode_;
+  int uavs_ = 0;
+  std::vector<Rng> exploration_;
+  Rng order_rng_;
+  std::vector<int> order_, chosen_, previous_action_;
+  std::vector<double> ee_, previous_ee_, local_ee_, previous_local_ee_, first_local_ee_;
+  std::vector<double> ee_change_, reward_;
+  std::vector<StateStack> stacks_;
+  std::vector<std::vector<float>> previous_stacked_;
+  std::vector<float> features_;
+};
+
+}  // namespace fwuav
+
+#endif  // FWUAV_AGENTS_DDQN_POLICY_H_

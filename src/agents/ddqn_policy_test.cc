@@ -1,0 +1,95 @@
+#include "agents/ddqn_policy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/scenario.h"
+
+namespace fwuav {
+namespace {
+
+Trial TwoUavs() {
+  return ParseScenario(R"({"area_m": 3000, "users": [[550, 500], [2000, 550], [900, 900]],
+      "uavs": [{"center": [500, 500]}, {"center": [2000, 500], "phase_rad": 1.5707963267948966}]})",
+                       "t", FlightParams{}, TrialParams{});
+}
+
+DdqnParams SmallParams() {
+  DdqnParams p;
+  p.batch_size = 8;
+  p.warmup_transitions = 8;
+  p.replay_capacity = 64;
+  return p;
+}
+
+TEST(DdqnPolicyTest, EpsilonScheduleIsMultiplicativeWithAFloor) {
+  DdqnParams p;  // decay 0.99995, floor 0.001
+  EXPECT_DOUBLE_EQ(NextEpsilon(1.0, p), 0.99995);
+  double e = 1.0;
+  for (int k = 0; k < 1000; ++k) e = NextEpsilon(e, p);
+  EXPECT_NEAR(e, std::pow(0.99995, 1000), 1e-12);  // 0.951229
+  EXPECT_DOUBLE_EQ(NextEpsilon(0.001, p), 0.001);
+  EXPECT_DOUBLE_EQ(NextEpsilon(0.00100004, p), 0.001);  // 0.00100004 * 0.99995 = 0.00099999
+}
+
+TEST(DdqnPolicyTest, RewardIsTheRelativeChangeOfNeighbourhoodEe) {
+  WorldParams w;
+  w.flight.steps = 3;
+  Environment env(w);
+  DdqnFleet fleet(SmallParams(), 2, 5);
+  DdqnPolicy policy(fleet, DdqnPolicy::Mode::kTrain);
+  const Trial trial = TwoUavs();
+  env.Reset(trial, policy.Start(trial, 1));
+  std::vector<int> a(2);
+  // t = 1: EEloc^1 of both agents = (R_0 + R_1) / (E_0 + E_1) (each is the other's neighbour).
+  const double loc1 = (env.throughput_bits()[0] + env.throughput_bits()[1]) /
+                      (env.energy_j()[0] + env.energy_j()[1]);
+  policy.Act(env, a);
+  EXPECT_EQ(policy.last_rewards()[0], 0.0);
+  env.Step(a);
+  const double loc2 = (env.throughput_bits()[0] + env.throughput_bits()[1]) /
+                      (env.energy_j()[0] + env.energy_j()[1]);
+  policy.Act(env, a);
+  // rho^2 = (EEloc^2 - EEloc^1) / EEloc^1.
+  EXPECT_NEAR(policy.last_rewards()[0], (loc2 - loc1) / loc1, 1e-12);
+  EXPECT_NEAR(policy.last_rewards()[1], (loc2 - loc1) / loc1, 1e-12);
+  EXPECT_EQ(fleet.learner(0).replay().size(), 1);  // the transition t=1 -> t=2
+  env.Step(a);
+  policy.Finish(env);
+  EXPECT_EQ(fleet.learner(1).replay().size(), 2);  // T - 1 transitions per episode
+  EXPECT_EQ(fleet.timesteps(), 2);
+  EXPECT_DOUBLE_EQ(fleet.epsilon(), 0.99995 * 0.99995);
+}
+
+TEST(DdqnPolicyTest, SaveLoadRoundTripAndFleetSizeMismatch) {
+  DdqnFleet a(SmallParams(), 2, 5);
+  a.set_epsilon(0.123456789);
+  TensorMap m;
+  a.Save(m);
+  DdqnFleet b(SmallParams(), 2, 99);
+  b.Load(m);
+  EXPECT_EQ(b.epsilon(), 0.123456789);
+  float s[64] = {0.1f, 0.2f};
+  EXPECT_EQ(a.learner(1).GreedyAction(s), b.learner(1).GreedyAction(s));
+  DdqnFleet c(SmallParams(), 3, 5);
+  EXPECT_THROW(c.Load(m), FormatError);
+}
+
+TEST(DdqnPolicyTest, GreedyModeIsDeterministicPerEpisodeSeed) {
+  Environment env(WorldParams{});
+  DdqnFleet fleet(SmallParams(), 2, 5);
+  DdqnPolicy p(fleet, DdqnPolicy::Mode::kGreedy);
+  const Trial trial = TwoUavs();
+  std::vector<int> a(2), b(2);
+  env.Reset(trial, p.Start(trial, 3));
+  p.Act(env, a);
+  env.Reset(trial, p.Start(trial, 3));
+  p.Act(env, b);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(fleet.learner(0).replay().size(), 0);
+  EXPECT_EQ(fleet.epsilon(), 1.0);
+}
+
+}  // namespace
+}  // namespace fwuav
