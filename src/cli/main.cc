@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,8 @@
 #include "config/config.h"
 #include "experiments/output.h"
 #include "experiments/simulate.h"
+#include "experiments/train.h"
+#include "nn/safetensors.h"
 #include "sim/scenario.h"
 
 namespace fwuav {
@@ -103,21 +106,54 @@ struct SimulateOptions {
   int uavs = 10;
   int episodes = 1;
   std::optional<std::string> scenario;
+  std::optional<std::string> checkpoint;
   bool log_steps = false;
 };
 
+// The run configuration of a command that flies a trained fleet: the checkpoint's own
+// configuration (its network must match the weights), under the user's --config/--set/--steps.
+Config EvaluationConfig(const CommonOptions& o, const Checkpoint& checkpoint) {
+  if (o.config_path) {
+    Config c = BuildConfig(o);
+    c.ddqn = checkpoint.config.ddqn;
+    return c;
+  }
+  Config c = checkpoint.config;
+  std::vector<std::string> overrides = o.overrides;
+  if (o.steps) overrides.push_back("flight.steps=" + std::to_string(*o.steps));
+  for (const std::string& kv : overrides) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw ConfigError("config: --set '" + kv + "': expected KEY=VALUE");
+    SetConfigValue(c, kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  ValidateConfig(c);
+  return c;
+}
+
+Checkpoint LoadCheckpointOrUsage(const std::string& path) {
+  try {
+    return LoadCheckpoint(path);
+  } catch (const FormatError& e) {
+    throw UsageError(std::string("--checkpoint = '") + path + "': " + e.what());
+  }
+}
+
 int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
-  Config config = BuildConfig(o.common);
+  std::optional<Checkpoint> checkpoint;
+  if (o.checkpoint) checkpoint = LoadCheckpointOrUsage(*o.checkpoint);
+  Config config = checkpoint ? EvaluationConfig(o.common, *checkpoint) : BuildConfig(o.common);
   std::vector<std::string> strategies;
   if (o.strategy == "all") {
     strategies = HeuristicNames();
+    if (checkpoint) strategies.insert(strategies.begin(), "ddqn");
   } else if (MakeHeuristic(o.strategy, config.flight)) {
     strategies = {o.strategy};
   } else if (o.strategy == "ddqn") {
-    throw UsageError("--strategy = 'ddqn': needs --checkpoint (not available in this build yet)");
+    if (!checkpoint) throw UsageError("--strategy = 'ddqn': needs --checkpoint FILE_OR_TRAIN_FOLDER");
+    strategies = {"ddqn"};
   } else {
     throw UsageError("--strategy = '" + o.strategy +
-                     "': expected one of min-radius, hover, random-walk, energy-saving, all");
+                     "': expected one of ddqn, min-radius, hover, random-walk, energy-saving, all");
   }
   SimulateRequest request;
   request.strategies = strategies;
@@ -126,7 +162,9 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   request.seed = o.common.seed;
   request.threads = o.common.threads;
   request.log_steps = o.log_steps || o.scenario.has_value();
-  request.make_policy = HeuristicFactory(config.flight);
+  request.make_policy = checkpoint ? CheckpointPolicyFactory(*checkpoint, config.flight)
+                                   : HeuristicFactory(config.flight);
+  if (checkpoint && !cmd.count("--uavs")) request.uavs = checkpoint->uavs;
   if (o.scenario) {
     request.scenario = LoadScenario(*o.scenario, config.flight, config.trial);
     if (cmd.count("--uavs") && o.uavs != request.scenario->uavs()) {
@@ -134,6 +172,10 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
                        std::to_string(request.scenario->uavs()) + " UAVs");
     }
     request.uavs = request.scenario->uavs();
+  }
+  if (checkpoint && request.uavs != checkpoint->uavs) {
+    throw UsageError("--uavs = " + std::to_string(request.uavs) + ": the checkpoint's fleet has " +
+                     std::to_string(checkpoint->uavs) + " UAVs");
   }
   const Progress progress("simulate");
   request.progress = std::cref(progress);
@@ -145,6 +187,7 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
                         {"uavs", request.uavs},
                         {"episodes", o.episodes},
                         {"scenario", o.scenario ? *o.scenario : ""},
+                        {"checkpoint", o.checkpoint ? *o.checkpoint : ""},
                         {"threads", o.common.threads}};
   WriteFileAtomic(o.common.out + "/episodes.csv", EpisodesCsv(result.episodes));
   if (request.log_steps) WriteFileAtomic(o.common.out + "/steps.csv", StepsCsv(result.steps));
@@ -153,6 +196,48 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   std::cout << SummaryTable(result.episodes, strategies);
   std::cout << "wrote " << o.common.out << "/episodes.csv"
             << (request.log_steps ? ", steps.csv" : "") << ", config.json\n";
+  return 0;
+}
+
+// ---- train --------------------------------------------------------------------------------
+
+struct TrainOptions {
+  CommonOptions common;
+  int uavs = 10;
+  int episodes = 500;
+  int checkpoint_every = 10;
+  bool resume = false;
+};
+
+int RunTrainCommand(const TrainOptions& o) {
+  const Config config = BuildConfig(o.common);
+  TrainRequest request;
+  request.uavs = o.uavs;
+  request.episodes = o.episodes;
+  request.seed = o.common.seed;
+  request.out = o.common.out;
+  request.checkpoint_every = o.checkpoint_every;
+  request.resume = o.resume;
+  request.threads = o.common.threads;
+  // A progress line on stderr every episode when it is a terminal, every 10 % otherwise.
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  const auto start = std::chrono::steady_clock::now();
+  request.progress = [&](int done, int total, double epsilon, double recent) {
+    if (!tty && done % std::max(1, total / 10) != 0 && done != total) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "%strain: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) %.4f  "
+                 "%.0f s elapsed, ETA %.0f s%s", tty ? "\r" : "", done, total, epsilon, recent, s,
+                 s / std::max(1, done) * (total - done), tty && done != total ? "   " : "\n");
+  };
+  if (!o.resume || !std::filesystem::exists(o.common.out + "/config.json")) {
+    EnsureDirectory(o.common.out);
+    nlohmann::json run = {{"uavs", o.uavs}, {"episodes", o.episodes},
+                          {"checkpoint_every", o.checkpoint_every}, {"threads", o.common.threads}};
+    WriteFileAtomic(o.common.out + "/config.json",
+                    RunConfigJson(config, "train", o.common.seed, run).dump(2) + "\n");
+  }
+  const std::string ckpt = RunTrain(config, request);
+  std::cout << "wrote " << o.common.out << "/training.csv, " << ckpt << "\n";
   return 0;
 }
 
@@ -196,6 +281,37 @@ int Main(int argc, char** argv) {
   simulate->add_flag("--log-steps", sim.log_steps, "Also write steps.csv (always on with --scenario)");
   AddCommonOptions(*simulate, sim.common);
 
+  simulate->add_option("--checkpoint", sim.checkpoint,
+                       "Checkpoint file or train folder, for --strategy ddqn (or all, which adds ddqn)");
+
+  TrainOptions tr;
+  CLI::App* train = app.add_subcommand(
+      "train", "Train the multi-agent Dueling DQN: each episode a fresh trial; ddqn (with "
+               "exploration) and every heuristic on it, normalised to min-radius, into training.csv");
+  train->add_option("--uavs", tr.uavs, "Fleet size U")->check(CLI::Range(1, 10000))->capture_default_str();
+  train->add_option("--episodes", tr.episodes, "Training episodes (total, also when resuming)")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  train->add_option("--checkpoint-every", tr.checkpoint_every, "Episodes between checkpoints")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  train->add_flag("--resume", tr.resume, "Continue the interrupted run in --out");
+  AddCommonOptions(*train, tr.common);
+
+  SimulateOptions ev;
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate", "Evaluate a trained fleet greedily (epsilon = 0, no learning) beside every "
+                  "heuristic on fresh trials");
+  evaluate->add_option("--checkpoint", ev.checkpoint, "Checkpoint file or train folder (its latest)")
+      ->required();
+  evaluate->add_option("--uavs", ev.uavs, "Fleet size U (must be the checkpoint's)")
+      ->check(CLI::Range(1, 10000));
+  evaluate->add_option("--episodes", ev.episodes, "Fresh trials to evaluate on")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  evaluate->add_flag("--log-steps", ev.log_steps, "Also write steps.csv");
+  AddCommonOptions(*evaluate, ev.common);
+
   ConfigOptions cfg;
   CLI::App* config = app.add_subcommand(
       "config", "Print the configuration a run would use, as an editable TOML file");
@@ -217,6 +333,11 @@ int Main(int argc, char** argv) {
   }
   try {
     if (*simulate) return RunSimulateCommand(sim, *simulate);
+    if (*train) return RunTrainCommand(tr);
+    if (*evaluate) {
+      ev.strategy = "all";
+      return RunSimulateCommand(ev, *evaluate);
+    }
     if (*config) return RunConfigCommand(cfg);
   } catch (const std::invalid_argument& e) {  // ConfigError, ScenarioError, UsageError
     std::cerr << "fwuav: " << e.what() << "\n";

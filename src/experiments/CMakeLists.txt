@@ -1,5 +1,5 @@
 # experiments: episodes, simulate/train/evaluate runs, statistics and output files.
-add_library(fwuav_experiments STATIC episode.cc output.cc simulate.cc stats.cc)
+add_library(fwuav_experiments STATIC episode.cc output.cc simulate.cc stats.cc train.cc)
 target_include_directories(fwuav_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fwuav_experiments PUBLIC fwuav_agents fwuav_config OpenMP::OpenMP_CXX)
 

@@ -1,0 +1,24 @@
+# nn layer: the numerical core of the dueling double-DQN (SPEC §7): network, Adam, replay buffer,
+# learner, safetensors checkpoints. Float32 on Eigen, with AVX-512 kernels for the 64-wide products.
+add_library(fwuav_nn STATIC
+  adam.cc
+  dqn_learner.cc
+  dueling_network.cc
+  gemm.cc
+  replay_buffer.cc
+  safetensors.cc)
+# std::sqrt without errno, so that Adam's loop vectorises (no other math-semantics change).
+set_source_files_properties(adam.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+target_include_directories(fwuav_nn PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fwuav_nn PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+if(FWUAV_WITH_OPENBLAS)
+  target_compile_definitions(fwuav_nn PUBLIC EIGEN_USE_BLAS FWUAV_WITH_OPENBLAS)
+  target_link_libraries(fwuav_nn PUBLIC BLAS::BLAS)
+endif()
+
+fwuav_test(nn_gemm_test gemm_test.cc LIBS fwuav_nn)
+fwuav_test(nn_dueling_network_test dueling_network_test.cc LIBS fwuav_nn)
+fwuav_test(nn_adam_test adam_test.cc LIBS fwuav_nn)
+fwuav_test(nn_replay_buffer_test replay_buffer_test.cc LIBS fwuav_nn)
+fwuav_test(nn_safetensors_test safetensors_test.cc LIBS fwuav_nn)
+fwuav_test(nn_dqn_learner_test dqn_learner_test.cc LIBS fwuav_nn)
