@@ -8,7 +8,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <cstdio>
 #include <iostream>
@@ -241,6 +244,32 @@ int RunTrainCommand(const TrainOptions& o) {
   return 0;
 }
 
+// ---- plot / report --------------------------------------------------------------------------
+
+// The figure script: beside the sources this binary was built from, or FWUAV_PLOT_SCRIPT.
+std::string PlotScript() {
+  if (const char* env = std::getenv("FWUAV_PLOT_SCRIPT")) return env;
+  return std::string(FWUAV_SOURCE_DIR) + "/scripts/fwuav_plot.py";
+}
+
+int RunPlotCommand(const std::string& dir, const std::optional<std::string>& out, bool report) {
+  const std::string script = PlotScript();
+  if (!std::filesystem::exists(script)) {
+    throw std::runtime_error("the figure script " + script + " is missing (set FWUAV_PLOT_SCRIPT)");
+  }
+  // Debian's python3 has Debian's matplotlib; a python3 earlier in PATH (pyenv, venv) may not.
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::vector<std::string> args = {python, script, dir};
+  if (out) args.insert(args.end(), {"--out", *out});
+  if (report) args.push_back("--report");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(nullptr);
+  ::execvp(argv[0], argv.data());
+  throw std::runtime_error("cannot run " + python + ": " + std::strerror(errno));
+}
+
 // ---- config --------------------------------------------------------------------------------
 
 struct ConfigOptions {
@@ -312,6 +341,19 @@ int Main(int argc, char** argv) {
   evaluate->add_flag("--log-steps", ev.log_steps, "Also write steps.csv");
   AddCommonOptions(*evaluate, ev.common);
 
+  std::string plot_dir;
+  std::optional<std::string> plot_out;
+  bool plot_report = false;
+  CLI::App* plot = app.add_subcommand(
+      "plot", "The paper's figures (Figs. 2-6, PNG and PDF) from a sweep, train or evaluation folder");
+  plot->add_option("DIR", plot_dir, "Sweep, train or evaluation folder")->required();
+  plot->add_option("--out", plot_out, "Figure folder (default DIR/figures)");
+  plot->add_flag("--report", plot_report, "Also write DIR/report.md (figures, tables, claims check)");
+  CLI::App* report = app.add_subcommand(
+      "report", "Figures plus DIR/report.md: configuration, sweep table, check of the paper's claims");
+  report->add_option("DIR", plot_dir, "Sweep, train or evaluation folder")->required();
+  report->add_option("--out", plot_out, "Figure folder (default DIR/figures)");
+
   ConfigOptions cfg;
   CLI::App* config = app.add_subcommand(
       "config", "Print the configuration a run would use, as an editable TOML file");
@@ -334,6 +376,8 @@ int Main(int argc, char** argv) {
   try {
     if (*simulate) return RunSimulateCommand(sim, *simulate);
     if (*train) return RunTrainCommand(tr);
+    if (*plot) return RunPlotCommand(plot_dir, plot_out, plot_report);
+    if (*report) return RunPlotCommand(plot_dir, plot_out, true);
     if (*evaluate) {
       ev.strategy = "all";
       return RunSimulateCommand(ev, *evaluate);
