@@ -232,13 +232,9 @@ int RunTrainCommand(const TrainOptions& o) {
                  "%.0f s elapsed, ETA %.0f s%s", tty ? "\r" : "", done, total, epsilon, recent, s,
                  s / std::max(1, done) * (total - done), tty && done != total ? "   " : "\n");
   };
-  if (!o.resume || !std::filesystem::exists(o.common.out + "/config.json")) {
-    EnsureDirectory(o.common.out);
-    nlohmann::json run = {{"uavs", o.uavs}, {"episodes", o.episodes},
-                          {"checkpoint_every", o.checkpoint_every}, {"threads", o.common.threads}};
-    WriteFileAtomic(o.common.out + "/config.json",
-                    RunConfigJson(config, "train", o.common.seed, run).dump(2) + "\n");
-  }
+  nlohmann::json run = {{"uavs", o.uavs}, {"episodes", o.episodes},
+                        {"checkpoint_every", o.checkpoint_every}, {"threads", o.common.threads}};
+  request.config_json = RunConfigJson(config, "train", o.common.seed, run).dump(2) + "\n";
   const std::string ckpt = RunTrain(config, request);
   std::cout << "wrote " << o.common.out << "/training.csv, " << ckpt << "\n";
   return 0;

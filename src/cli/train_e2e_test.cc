@@ -163,3 +163,30 @@ TEST_F(TrainE2eTest, BadCheckpointsExitTwoWithAClearMessage) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(TrainE2eTest, ConcurrentRunIntoTheSameFolderRefuses) {
+  // Hold the folder's lock from a long run, then start a second one.
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cmd = "exec " + std::string(FWUAV_BINARY) + " " + Train("busy", 1000) + " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 200 && !fs::exists(dir_ / "busy" / "training.csv"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const std::string before = Slurp(dir_ / "busy" / "config.json");
+  std::string err;
+  EXPECT_EQ(Run(Train("busy", 1000, "--resume"), &err), 2);
+  EXPECT_THAT(err, HasSubstr("another fwuav run is using this folder"));
+  EXPECT_EQ(Run(Train("busy", 1000), &err), 2);
+  EXPECT_EQ(Slurp(dir_ / "busy" / "config.json"), before);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
 #include "experiments/output.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -44,6 +45,22 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
     ::unlink(tmp.c_str());
     throw OutputError("cannot write " + path + ": " + std::strerror(err));
   }
+}
+
+DirectoryLock::DirectoryLock(const std::string& dir) {
+  EnsureDirectory(dir);
+  const std::string path = dir + "/.fwuav.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw OutputError("cannot create " + path + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw std::invalid_argument("--out = '" + dir + "': another fwuav run is using this folder");
+  }
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
 }
 
 std::string FormatDouble(double value) {

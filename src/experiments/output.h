@@ -24,6 +24,22 @@ void WriteFileAtomic(const std::string& path, const std::string& content);
 // Creates `dir` (and parents) if needed. Throws OutputError.
 void EnsureDirectory(const std::string& dir);
 
+// An exclusive advisory lock (flock) on DIR/.fwuav.lock, held while the object lives: a second
+// run pointed at the same output folder refuses to start instead of interleaving its files.
+// The kernel drops the lock when the process dies, so a SIGKILLed run never leaves it stale.
+class DirectoryLock {
+ public:
+  // Creates `dir` if needed. Throws std::invalid_argument (exit 2) if another process holds the
+  // lock, OutputError if the lock file cannot be created.
+  explicit DirectoryLock(const std::string& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // A floating value for the CSV files: 17 significant digits (round-trips exactly).
 std::string FormatDouble(double value);
 

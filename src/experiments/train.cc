@@ -109,6 +109,7 @@ Checkpoint LoadCheckpoint(const std::string& file_or_folder) {
 std::string RunTrain(const Config& config, const TrainRequest& request) {
   const std::string ckpt_path = (fs::path(request.out) / kCheckpointFile).string();
   const std::string csv_path = (fs::path(request.out) / "training.csv").string();
+  const DirectoryLock lock(request.out);
   DdqnFleet fleet(config.ddqn, request.uavs, request.seed);
   fleet.threads = request.threads;
   int start = 0;
@@ -130,7 +131,9 @@ std::string RunTrain(const Config& config, const TrainRequest& request) {
     fleet = std::move(*c.fleet);
     start = c.episodes_done;
   }
-  EnsureDirectory(request.out);
+  if (start == 0 && !request.config_json.empty()) {
+    WriteFileAtomic((fs::path(request.out) / "config.json").string(), request.config_json);
+  }
   WriteFileAtomic(csv_path, start > 0 ? TruncatedTrainingCsv(csv_path, start)
                                       : std::string(kTrainingHeader) + "\n");
   std::ofstream csv(csv_path, std::ios::app);

@@ -31,6 +31,7 @@ struct TrainRequest {
   int checkpoint_every = 10;  // episodes between checkpoints (and one at the end)
   bool resume = false;        // continue from out/checkpoint.safetensors
   int threads = 1;            // agents' training steps of one timestep in parallel
+  std::string config_json;    // written to out/config.json when a run starts (not on resume)
   std::function<void(int done, int total, double epsilon, double recent_norm_ee)> progress;
 };
 
