@@ -5,3 +5,4 @@ target_link_libraries(fwuav_experiments PUBLIC fwuav_agents fwuav_config OpenMP:
 
 fwuav_test(experiments_stats_test stats_test.cc LIBS fwuav_experiments)
 fwuav_test(experiments_property_test property_test.cc LIBS fwuav_experiments)
+fwuav_test(experiments_numerical_guards_test numerical_guards_test.cc LIBS fwuav_experiments)
