@@ -19,7 +19,7 @@ void BM_EnvStep(benchmark::State& state) {
   Config config;
   config.flight.steps = 1 << 30;  // never done
   const Trial trial = EpisodeTrial(config, uavs, 1, 0);
-  Environment env({config.flight, config.channel, config.fixed_wing, config.hover});
+  Environment env(WorldOf(config));
   env.Reset(trial);
   // Alternate radius up/down so that positions change every step.
   std::vector<int> up(uavs, 1), down(uavs, 2);
@@ -40,7 +40,7 @@ void BM_Episode(benchmark::State& state) {
   const int uavs = static_cast<int>(state.range(0));
   Config config;  // T = 250
   const Trial trial = EpisodeTrial(config, uavs, 1, 0);
-  Environment env({config.flight, config.channel, config.fixed_wing, config.hover});
+  Environment env(WorldOf(config));
   RandomWalkPolicy policy(config.flight);
   for (auto _ : state) {
     benchmark::DoNotOptimize(RunEpisode(env, policy, trial, 1, 0).ee_bits_per_j);

@@ -1,8 +1,9 @@
 # agents: the policy interface, the four heuristics and the multi-agent DDQN.
-add_library(fwuav_agents STATIC ddqn_policy.cc heuristics.cc state_encoder.cc)
+add_library(fwuav_agents STATIC ddqn_policy.cc heuristics.cc oracle.cc state_encoder.cc)
 target_include_directories(fwuav_agents PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fwuav_agents PUBLIC fwuav_sim fwuav_nn)
 
 fwuav_test(agents_heuristics_test heuristics_test.cc LIBS fwuav_agents)
 fwuav_test(agents_state_encoder_test state_encoder_test.cc LIBS fwuav_agents)
 fwuav_test(agents_ddqn_policy_test ddqn_policy_test.cc LIBS fwuav_agents)
+fwuav_test(agents_oracle_test oracle_test.cc LIBS fwuav_agents)

@@ -111,6 +111,7 @@ struct SimulateOptions {
   std::optional<std::string> scenario;
   std::optional<std::string> checkpoint;
   bool log_steps = false;
+  int oracle_trials = 0;
 };
 
 // The run configuration of a command that flies a trained fleet: the checkpoint's own
@@ -149,14 +150,15 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   if (o.strategy == "all") {
     strategies = HeuristicNames();
     if (checkpoint) strategies.insert(strategies.begin(), "ddqn");
-  } else if (MakeHeuristic(o.strategy, config.flight)) {
+    if (o.oracle_trials > 0) strategies.push_back("oracle");
+  } else if (MakeHeuristic(o.strategy, config.flight) || o.strategy == "oracle") {
     strategies = {o.strategy};
   } else if (o.strategy == "ddqn") {
     if (!checkpoint) throw UsageError("--strategy = 'ddqn': needs --checkpoint FILE_OR_TRAIN_FOLDER");
     strategies = {"ddqn"};
   } else {
     throw UsageError("--strategy = '" + o.strategy +
-                     "': expected one of ddqn, min-radius, hover, random-walk, energy-saving, all");
+                     "': expected one of ddqn, min-radius, hover, random-walk, energy-saving, oracle, all");
   }
   SimulateRequest request;
   request.strategies = strategies;
@@ -165,8 +167,9 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   request.seed = o.common.seed;
   request.threads = o.common.threads;
   request.log_steps = o.log_steps || o.scenario.has_value();
-  request.make_policy = checkpoint ? CheckpointPolicyFactory(*checkpoint, config.flight)
-                                   : HeuristicFactory(config.flight);
+  request.make_policy = checkpoint ? CheckpointPolicyFactory(*checkpoint, config)
+                                   : BaselineFactory(config);
+  if (o.strategy != "oracle") request.oracle_trials = o.oracle_trials;
   if (checkpoint && !cmd.count("--uavs")) request.uavs = checkpoint->uavs;
   if (o.scenario) {
     request.scenario = LoadScenario(*o.scenario, config.flight, config.trial);
@@ -295,7 +298,7 @@ int Main(int argc, char** argv) {
       "simulate", "Run flight strategies on random trials (or one scenario file) and compare "
                   "them, normalised to the min-radius orbit on each trial");
   simulate->add_option("--strategy", sim.strategy,
-                       "min-radius, hover, random-walk, energy-saving, or all (every heuristic)")
+                       "min-radius, hover, random-walk, energy-saving, oracle, ddqn (with --checkpoint), or all (every heuristic, plus ddqn with --checkpoint, plus oracle with --oracle-trials)")
       ->required();
   simulate->add_option("--uavs", sim.uavs, "Fleet size U")->check(CLI::Range(1, 10000))->capture_default_str();
   simulate->add_option("--episodes", sim.episodes, "Trials (episodes) to run")
@@ -306,6 +309,10 @@ int Main(int argc, char** argv) {
   simulate->add_flag("--log-steps", sim.log_steps, "Also write steps.csv (always on with --scenario)");
   AddCommonOptions(*simulate, sim.common);
 
+  simulate->add_option("--oracle-trials", sim.oracle_trials,
+                       "With --strategy all: also run the oracle (upper reference for static orbits; "
+                       "slow) on the first K episodes")
+      ->check(CLI::Range(0, 100000000));
   simulate->add_option("--checkpoint", sim.checkpoint,
                        "Checkpoint file or train folder, for --strategy ddqn (or all, which adds ddqn)");
 
@@ -335,6 +342,9 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
   evaluate->add_flag("--log-steps", ev.log_steps, "Also write steps.csv");
+  evaluate->add_option("--oracle-trials", ev.oracle_trials,
+                       "Also run the oracle (slow) on the first K episodes")
+      ->check(CLI::Range(0, 100000000));
   AddCommonOptions(*evaluate, ev.common);
 
   std::string plot_dir;

@@ -298,6 +298,9 @@ void ValidateConfig(const Config& config) {
   }
 
   // Rules across keys.
+  Require(config.mobility.speed_min_mps <= config.mobility.speed_max_mps,
+          Show(config, "mobility.speed_min_mps") + " must be <= " +
+              Show(config, "mobility.speed_max_mps"));
   const FlightParams& f = config.flight;
   Require(f.radius_min_m < f.radius_max_m, Show(config, "flight.radius_min_m") + " must be < " +
                                                Show(config, "flight.radius_max_m"));

@@ -31,6 +31,7 @@ struct Config {
   FixedWingParams fixed_wing;
   HoverParams hover;
   DdqnParams ddqn;
+  MobilityParams mobility;
 };
 
 // A bad configuration: unknown key or section, a value of the wrong type or out of range,

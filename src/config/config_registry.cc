@@ -215,6 +215,15 @@ Registry BuildRegistry() {
       .Add("gravity_mps2", &HoverParams::gravity_mps2, "g: gravitational acceleration [m/s^2]",
            Above(0));
 
+  SectionBuilder<MobilityParams>(r, "mobility", &Config::mobility,
+                                 "Ground-user mobility (beyond the paper: static users)")
+      .Add("model", &MobilityParams::model, "static or random-waypoint [-]",
+           OneOf({"static", "random-waypoint"}))
+      .Add("speed_min_mps", &MobilityParams::speed_min_mps, "slowest user speed [m/s]", AtLeast(0))
+      .Add("speed_max_mps", &MobilityParams::speed_max_mps, "fastest user speed [m/s]",
+           Between(0, 1000))
+      .Add("pause_s", &MobilityParams::pause_s, "pause at each waypoint [s]", AtLeast(0));
+
   const Rule layers = LayerSizes(kMaxLayers, kMaxLayerWidth);
   SectionBuilder<DdqnParams>(r, "ddqn", &Config::ddqn, "Multi-agent Dueling Double DQN (SPEC §7)")
       .Add("trunk_layers", &DdqnParams::trunk_layers,

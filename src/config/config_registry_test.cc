@@ -19,8 +19,8 @@ TEST(ConfigRegistryTest, KeysAreUniqueAndWellFormed) {
     EXPECT_FALSE(entry.help.empty()) << entry.key;
     EXPECT_NE(entry.help.find('['), std::string::npos) << entry.key << ": help names no unit";
   }
-  EXPECT_EQ(Sections().size(), 6u);
-  EXPECT_EQ(Entries().size(), 52u);
+  EXPECT_EQ(Sections().size(), 7u);
+  EXPECT_EQ(Entries().size(), 56u);
 }
 
 TEST(ConfigRegistryTest, EveryDefaultSatisfiesItsRule) {
@@ -121,7 +121,7 @@ TEST(ConfigRegistryTest, SuggestsObviousKeysOnly) {
   EXPECT_EQ(SuggestKey("steps"), " (did you mean 'flight.steps'?)");
   EXPECT_EQ(SuggestKey("channel.zzzzzzzz"), "");
   EXPECT_EQ(SuggestSection("chanel"), " (did you mean 'channel'?)");
-  EXPECT_EQ(SuggestSection("mobility"), "");
+  EXPECT_EQ(SuggestSection("weather"), "");
 }
 
 }  // namespace

@@ -101,6 +101,10 @@ const std::vector<std::string>& EveryKeyChanged() {
       "ddqn.epsilon_start=0.9",
       "ddqn.epsilon_decay=0.999",
       "ddqn.epsilon_min=0.01",
+      "mobility.model=random-waypoint",
+      "mobility.speed_min_mps=10",
+      "mobility.speed_max_mps=20",
+      "mobility.pause_s=4",
   };
   return overrides;
 }
@@ -221,7 +225,7 @@ TEST(ConfigErrorTest, UnknownKeysAndSections) {
             "config: unknown key 'channel.bandwith_hz' (did you mean 'channel.bandwidth_hz'?)");
   EXPECT_EQ(SetError({"chanel.bandwidth_hz=1"}),
             "config: unknown key 'chanel.bandwidth_hz' (did you mean 'channel.bandwidth_hz'?)");
-  EXPECT_EQ(SetError({"mobility.speed_mps=1"}), "config: unknown key 'mobility.speed_mps'");
+  EXPECT_EQ(SetError({"weather.wind_mps=1"}), "config: unknown key 'weather.wind_mps'");
   EXPECT_EQ(SetError({"flight.steps"}), "config: --set 'flight.steps': expected key=value");
   EXPECT_EQ(SetError({"=5"}), "config: --set '=5': expected key=value");
 
@@ -381,7 +385,7 @@ TEST(ConfigJsonTest, EveryKeyIsChangedByTheTestFixture) {
 
 TEST(ConfigJsonTest, IsNestedBySection) {
   const nlohmann::json j = ConfigToJson(Config{});
-  EXPECT_EQ(j.size(), 6u);
+  EXPECT_EQ(j.size(), 7u);
   EXPECT_EQ(j["channel"]["bandwidth_hz"], 20e6);
   EXPECT_EQ(j["flight"]["steps"], 250);
   EXPECT_EQ(j["ddqn"]["trunk_layers"], nlohmann::json({64, 64, 64, 64}));

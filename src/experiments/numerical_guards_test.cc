@@ -25,7 +25,7 @@ void ExpectFinite(const EpisodeResult& r, const std::string& what) {
 }
 
 void RunAll(const Config& config, const Trial& trial, const std::string& what) {
-  Environment env({config.flight, config.channel, config.fixed_wing, config.hover});
+  Environment env(WorldOf(config));
   std::vector<StepRecord> steps;
   EpisodeResult baseline;
   for (const std::string& name : HeuristicNames()) {

@@ -58,7 +58,7 @@ TEST(PropertyTest, EveryStrategyKeepsTheInvariantsOverManyTrials) {
   Config config;
   config.flight.steps = 40;  // long enough for the random walk to reach bounds at small r
   const int trials = 120;
-  Environment env({config.flight, config.channel, config.fixed_wing, config.hover});
+  Environment env(WorldOf(config));
   for (int e = 0; e < trials; ++e) {
     const int uavs = 1 + e % 12;
     const Trial trial = EpisodeTrial(config, uavs, 2024, e);

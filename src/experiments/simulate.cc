@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "agents/heuristics.h"
+#include "agents/oracle.h"
 #include "experiments/stats.h"
 
 namespace fwuav {
@@ -18,20 +19,28 @@ PolicyFactory HeuristicFactory(const FlightParams& flight) {
   return [flight](const std::string& name) { return MakeHeuristic(name, flight); };
 }
 
+PolicyFactory BaselineFactory(const Config& config) {
+  const WorldParams world = WorldOf(config);
+  return [world](const std::string& name) -> std::unique_ptr<Policy> {
+    if (name == "oracle") return std::make_unique<OraclePolicy>(world);
+    return MakeHeuristic(name, world.flight);
+  };
+}
+
 std::uint64_t EpisodeSeed(std::uint64_t seed, int episode) {
   return DeriveSeed(seed, RngStream::kTrial, static_cast<std::uint64_t>(episode));
 }
 
 Trial EpisodeTrial(const Config& config, int uavs, std::uint64_t seed, int episode) {
   Rng rng(EpisodeSeed(seed, episode));
-  return DrawTrial(uavs, config.trial, config.flight, rng);
+  Trial trial = DrawTrial(uavs, config.trial, config.flight, rng);
+  trial.mobility_seed = DeriveSeed(seed, RngStream::kMobility, static_cast<std::uint64_t>(episode));
+  return trial;
 }
 
-namespace {
-
-WorldParams World(const Config& c) { return {c.flight, c.channel, c.fixed_wing, c.hover}; }
-
-}  // namespace
+WorldParams WorldOf(const Config& c) {
+  return {c.flight, c.channel, c.fixed_wing, c.hover, c.mobility};
+}
 
 SimulateResult RunSimulate(const Config& config, const SimulateRequest& request) {
   const int episodes = request.episodes;
@@ -44,7 +53,7 @@ SimulateResult RunSimulate(const Config& config, const SimulateRequest& request)
 #pragma omp parallel num_threads(std::max(1, request.threads))
   {
     // Each worker owns its environment and policies.
-    Environment env(World(config));
+    Environment env(WorldOf(config));
     std::map<std::string, std::unique_ptr<Policy>> policies;
     auto policy = [&](const std::string& name) -> Policy& {
       auto& p = policies[name];
@@ -60,6 +69,7 @@ SimulateResult RunSimulate(const Config& config, const SimulateRequest& request)
         const std::uint64_t episode_seed = EpisodeSeed(request.seed, e);
         const EpisodeResult baseline = RunEpisode(env, policy("min-radius"), trial, episode_seed, e);
         for (const std::string& name : names) {
+          if (name == "oracle" && request.oracle_trials >= 0 && e >= request.oracle_trials) continue;
           EpisodeResult r = name == "min-radius" && !request.log_steps
                                 ? baseline
                                 : RunEpisode(env, policy(name), trial, episode_seed, e,

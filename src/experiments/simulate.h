@@ -21,6 +21,9 @@ using PolicyFactory = std::function<std::unique_ptr<Policy>(const std::string& n
 // The heuristics of SPEC §6 by name (MakeHeuristic).
 PolicyFactory HeuristicFactory(const FlightParams& flight);
 
+// The heuristics and the oracle (agents/oracle.h) by name.
+PolicyFactory BaselineFactory(const Config& config);
+
 struct SimulateRequest {
   std::vector<std::string> strategies;  // in output order; min-radius also runs for the norms
   int uavs = 10;
@@ -28,6 +31,7 @@ struct SimulateRequest {
   std::uint64_t seed = 1;
   std::optional<Trial> scenario;        // run this trial in every episode instead of drawing
   bool log_steps = false;
+  int oracle_trials = -1;               // run "oracle" only on episodes < this (-1: all)
   int threads = 1;                      // episodes run in parallel; results do not depend on it
   PolicyFactory make_policy;
   std::function<void(int done, int total)> progress;  // called from one thread, may be empty
@@ -42,6 +46,9 @@ struct SimulateResult {
 // DeriveSeed(seed, kTrial, episode), so every strategy and every command sees the same trials.
 Trial EpisodeTrial(const Config& config, int uavs, std::uint64_t seed, int episode);
 std::uint64_t EpisodeSeed(std::uint64_t seed, int episode);
+
+// The environment's parameters from a run configuration.
+WorldParams WorldOf(const Config& config);
 
 // Runs every requested strategy on the same `episodes` trials, normalised to min-radius on each
 // (SPEC §5).

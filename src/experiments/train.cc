@@ -16,8 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-WorldParams World(const Config& c) { return {c.flight, c.channel, c.fixed_wing, c.hover}; }
-
 std::string TrainingRow(const EpisodeResult& r, double epsilon) {
   return std::to_string(r.episode) + "," + FormatDouble(epsilon) + "," + r.strategy + "," +
          FormatDouble(r.ee_bits_per_j) + "," + FormatDouble(r.throughput_bits) + "," +
@@ -139,7 +137,7 @@ std::string RunTrain(const Config& config, const TrainRequest& request) {
   std::ofstream csv(csv_path, std::ios::app);
   if (!csv) throw OutputError("cannot append to " + csv_path);
 
-  Environment env(World(config));
+  Environment env(WorldOf(config));
   DdqnPolicy ddqn(fleet, DdqnPolicy::Mode::kTrain);
   std::vector<std::unique_ptr<Policy>> heuristics;
   for (const std::string& name : HeuristicNames()) heuristics.push_back(MakeHeuristic(name, config.flight));
@@ -178,6 +176,15 @@ std::string RunTrain(const Config& config, const TrainRequest& request) {
 }
 
 PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const FlightParams& flight) {
+  return CheckpointPolicyFactory(checkpoint, [flight] {
+    Config c;
+    c.flight = flight;
+    return c;
+  }());
+}
+
+PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const Config& config) {
+  const PolicyFactory baselines = BaselineFactory(config);
   // Serialise once; each worker thread gets its own fleet copy (GreedyAction uses workspaces).
   auto tensors = std::make_shared<TensorMap>();
   checkpoint.fleet->Save(*tensors);
@@ -189,7 +196,7 @@ PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const Flight
     std::unique_ptr<DdqnFleet> fleet;
   };
   return [=](const std::string& name) -> std::unique_ptr<Policy> {
-    if (name != "ddqn") return MakeHeuristic(name, flight);
+    if (name != "ddqn") return baselines(name);
     auto fleet = std::make_unique<DdqnFleet>(params, uavs, seed);
     fleet->Load(*tensors);
     return std::make_unique<Owned>(std::move(fleet));

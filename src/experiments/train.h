@@ -62,6 +62,8 @@ std::string RunTrain(const Config& config, const TrainRequest& request);
 // A factory of greedy ddqn policies (one fleet copy per call) from a checkpoint, plus the
 // heuristics, for RunSimulate.
 PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const FlightParams& flight);
+// The same with the oracle among the baselines.
+PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const Config& config);
 
 }  // namespace fwuav
 

@@ -40,6 +40,20 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
                  LinkWorkspace& workspace, std::span<double> throughput_bits,
                  std::span<std::int32_t> users_served);
 
+// Received power S_j of every user j from one UAV at (x, y, h) (eq. 2), vectorised like
+// ChannelStep: out[j] = S(||user_j - uav||, h).
+void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x_m,
+                     std::span<const double> user_y_m, double uav_x_m, double uav_y_m,
+                     double uav_height_m, std::span<double> out_w);
+
+// Bits delivered in one timestep to all users when one UAV, received at powers s_w[j], joins the
+// others, whose powers at user j sum to total_others_w[j] with strongest best_others_w[j]:
+// each user takes the stronger server, SINR and tau B log2(1 + SINR) as in ChannelStep.
+// (Used by the oracle to evaluate one UAV's candidate orbits against fixed others.)
+double StepBitsWithCandidate(const ChannelParams& params, double timestep_s,
+                             std::span<const double> s_w, std::span<const double> total_others_w,
+                             std::span<const double> best_others_w);
+
 }  // namespace fwuav
 
 #endif  // FWUAV_MODEL_CHANNEL_H_

@@ -21,6 +21,44 @@
 
 namespace fwuav {
 
+namespace {
+
+// The per-link constants of the formula above.
+struct LinkConstants {
+  explicit LinkConstants(const ChannelParams& params)
+      : pc(params.tx_power_w * LinearFromDb(params.near_field_loss_db)),
+        rad_to_scaled((180.0 / std::numbers::pi) / params.beamwidth_deg),
+        slope_db(params.gain_slope_db),
+        floor_db(params.gain_floor_db),
+        db_to_ln(std::numbers::ln10 / 10.0),
+        half_alpha(params.pathloss_exponent / 2.0) {}
+  // S for squared horizontal distance d2 and height h (inv_h = 1/h, h2 = h^2).
+  double ReceivedW(double d2, double inv_h, double h2) const {
+    const double x = std::atan(std::sqrt(d2) * inv_h) * rad_to_scaled;
+    const double gain_db = -std::min(floor_db, slope_db * x * x);
+    return pc * std::exp(gain_db * db_to_ln - half_alpha * std::log(d2 + h2));
+  }
+  double pc, rad_to_scaled, slope_db, floor_db, db_to_ln, half_alpha;
+};
+
+}  // namespace
+
+void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x_m,
+                     std::span<const double> user_y_m, double uav_x_m, double uav_y_m,
+                     double uav_height_m, std::span<double> out_w) {
+  const LinkConstants k(params);
+  const double inv_h = 1.0 / uav_height_m, h2 = uav_height_m * uav_height_m;
+  const double* __restrict ux = user_x_m.data();
+  const double* __restrict uy = user_y_m.data();
+  double* __restrict out = out_w.data();
+  const std::size_t n = user_x_m.size();
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    const double dx = ux[j] - uav_x_m, dy = uy[j] - uav_y_m;
+    out[j] = k.ReceivedW(dx * dx + dy * dy, inv_h, h2);
+  }
+}
+
 void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const double> user_x_m,
                  std::span<const double> user_y_m, std::span<const double> uav_x_m,
                  std::span<const double> uav_y_m, std::span<const double> uav_height_m,
@@ -36,12 +74,7 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
   const double* __restrict ux = user_x_m.data();
   const double* __restrict uy = user_y_m.data();
 
-  const double pc = params.tx_power_w * LinearFromDb(params.near_field_loss_db);
-  const double rad_to_scaled = (180.0 / std::numbers::pi) / params.beamwidth_deg;
-  const double slope_db = params.gain_slope_db;
-  const double floor_db = params.gain_floor_db;
-  const double db_to_ln = std::numbers::ln10 / 10.0;
-  const double half_alpha = params.pathloss_exponent / 2.0;
+  const LinkConstants k(params);
 
 #pragma omp simd
   for (std::size_t j = 0; j < n; ++j) {
@@ -60,10 +93,7 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
     for (std::size_t j = 0; j < n; ++j) {
       const double dx = ux[j] - px;
       const double dy = uy[j] - py;
-      const double d2 = dx * dx + dy * dy;
-      const double x = std::atan(std::sqrt(d2) * inv_h) * rad_to_scaled;
-      const double gain_db = -std::min(floor_db, slope_db * x * x);
-      const double s = pc * std::exp(gain_db * db_to_ln - half_alpha * std::log(d2 + h2));
+      const double s = k.ReceivedW(dx * dx + dy * dy, inv_h, h2);
       total[j] += s;
       const bool stronger = s > best[j];
       best[j] = stronger ? s : best[j];
@@ -83,6 +113,25 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
     throughput_bits[serving[j]] += bits[j];
     ++users_served[serving[j]];
   }
+}
+
+double StepBitsWithCandidate(const ChannelParams& params, double timestep_s,
+                             std::span<const double> s_w, std::span<const double> total_others_w,
+                             std::span<const double> best_others_w) {
+  const double noise = params.noise_power_w;
+  const double* __restrict s = s_w.data();
+  const double* __restrict tot = total_others_w.data();
+  const double* __restrict best = best_others_w.data();
+  const std::size_t n = s_w.size();
+  double bits = 0.0;
+#pragma omp simd reduction(+ : bits)
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool own = s[j] > best[j];
+    const double serving = own ? s[j] : best[j];
+    const double interference = tot[j] + s[j] - serving;
+    bits += std::log2(1.0 + serving / (interference + noise));
+  }
+  return bits * timestep_s * params.bandwidth_hz;
 }
 
 }  // namespace fwuav

@@ -33,12 +33,14 @@ void Environment::Reset(const Trial& trial, const EpisodeStart& start) {
               trial.neighbours.size() == u,
           "per-UAV arrays differ in size");
   Require(start.radius_m.empty() || start.radius_m.size() == u, "start radii differ in size");
+  Require(start.height_m.empty() || start.height_m.size() == u, "start heights differ in size");
   for (std::size_t i = 0; i < u; ++i) {
     Require(std::isfinite(trial.center_x_m[i]) && std::isfinite(trial.center_y_m[i]) &&
                 std::isfinite(trial.phase_rad[i]),
             "non-finite center or phase of UAV " + std::to_string(i));
-    Require(trial.height_m[i] >= f.height_min_m && trial.height_m[i] <= f.height_max_m,
-            "height of UAV " + std::to_string(i) + " = " + std::to_string(trial.height_m[i]) +
+    const double h = start.height_m.empty() ? trial.height_m[i] : start.height_m[i];
+    Require(h >= f.height_min_m && h <= f.height_max_m,
+            "height of UAV " + std::to_string(i) + " = " + std::to_string(h) +
                 " outside [height_min_m, height_max_m]");
     const double r = start.radius_m.empty() ? trial.radius_m[i] : start.radius_m[i];
     Require(r >= f.radius_min_m && r <= f.radius_max_m,
@@ -57,7 +59,7 @@ void Environment::Reset(const Trial& trial, const EpisodeStart& start) {
   x_m_.resize(u);
   y_m_.resize(u);
   radius_m_ = start.radius_m.empty() ? trial.radius_m : start.radius_m;
-  height_m_ = trial.height_m;
+  height_m_ = start.height_m.empty() ? trial.height_m : start.height_m;
   speed_mps_.resize(u);
   phase_rad_ = trial.phase_rad;
   throughput_bits_.resize(u);
@@ -66,6 +68,10 @@ void Environment::Reset(const Trial& trial, const EpisodeStart& start) {
   links_.Resize(n);
   total_throughput_bits_ = 0.0;
   total_energy_j_ = 0.0;
+  mobile_ = params_.mobility.model == "random-waypoint";
+  if (mobile_) {
+    mobility_.Reset(params_.mobility, trial.area_m, user_x_m_, user_y_m_, trial.mobility_seed);
+  }
   if (airframe_ == Airframe::kQuadcopter) {
     std::fill(radius_m_.begin(), radius_m_.end(), 0.0);
     std::fill(speed_mps_.begin(), speed_mps_.end(), 0.0);
@@ -97,6 +103,7 @@ void Environment::Step(std::span<const int> actions) {
           2.0 * std::numbers::pi);
     }
   }
+  if (mobile_) mobility_.Advance(params_.flight.timestep_s, user_x_m_, user_y_m_);
   ++t_;
   Measure();
 }

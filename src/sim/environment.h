@@ -8,6 +8,7 @@
 #include "model/channel.h"
 #include "model/channel_params.h"
 #include "model/energy_params.h"
+#include "sim/mobility.h"
 #include "sim/sim_params.h"
 #include "sim/trial.h"
 
@@ -22,6 +23,7 @@ enum class Airframe {
 struct EpisodeStart {
   Airframe airframe = Airframe::kFixedWing;
   std::vector<double> radius_m;  // initial radius per UAV; empty: the trial's
+  std::vector<double> height_m;  // initial height per UAV; empty: the trial's
 };
 
 // Parameters of the physical world the environment simulates.
@@ -30,6 +32,7 @@ struct WorldParams {
   ChannelParams channel;
   FixedWingParams fixed_wing;
   HoverParams hover;
+  MobilityParams mobility;  // "static" (default): users never move
 };
 
 // The multi-agent environment (SPEC §2-§5). It knows nothing of policies: a caller resets it to a
@@ -45,6 +48,8 @@ struct WorldParams {
 //    reported by x_m(), y_m() etc. at that t.
 //  - Each user is served by exactly one UAV per timestep: sum of users_served() == users().
 //  - A quadcopter episode ignores actions: the UAVs stay above their center-points.
+//  - With mobility.model = "random-waypoint", users move before each measurement after the first
+//    (seeded by trial.mobility_seed) and re-associate; static users never move.
 //  - Step() allocates nothing.
 class Environment {
  public:
@@ -103,6 +108,8 @@ class Environment {
   std::vector<double> throughput_bits_, energy_j_;
   std::vector<std::int32_t> users_served_;
   LinkWorkspace links_;
+  bool mobile_ = false;
+  RandomWaypoint mobility_;
   double total_throughput_bits_ = 0.0;
   double total_energy_j_ = 0.0;
 };

@@ -1,6 +1,8 @@
 #ifndef FWUAV_SIM_SIM_PARAMS_H_
 #define FWUAV_SIM_SIM_PARAMS_H_
 
+#include <string>
+
 namespace fwuav {
 
 // How a Monte-Carlo trial is drawn (SPEC §1).
@@ -23,6 +25,17 @@ struct FlightParams {
   double radius_step_m = 10.0;       // r_inc [m]
   double height_step_m = 5.0;        // h_inc [m]
   double initial_height_m = 100.0;   // h at t = 1 [m]
+};
+
+// Ground-user mobility (beyond the paper, which has static users). "static" (default) keeps users
+// where the PPP put them; "random-waypoint" moves each user toward a waypoint drawn uniformly in
+// the area at a speed drawn uniformly in [speed_min, speed_max], pauses there, then draws the
+// next. Users re-associate every timestep; center-points stay those of the initial positions.
+struct MobilityParams {
+  std::string model = "static";  // "static" or "random-waypoint"
+  double speed_min_mps = 1.0;    // slowest user speed [m/s] (pedestrian ~1-2, vehicle ~10-20)
+  double speed_max_mps = 2.0;    // fastest user speed [m/s]
+  double pause_s = 0.0;          // pause at each waypoint [s]
 };
 
 }  // namespace fwuav

@@ -21,6 +21,7 @@ struct Trial {
   std::vector<double> radius_m;          // initial orbit radius per UAV
   std::vector<double> height_m;          // initial height per UAV
   std::vector<std::vector<int>> neighbours;  // U_i: nearest center-points, closest first
+  std::uint64_t mobility_seed = 0;       // seeds user movement when users are mobile
 
   int uavs() const { return static_cast<int>(center_x_m.size()); }
   int users() const { return static_cast<int>(user_x_m.size()); }

@@ -1,0 +1,54 @@
+#ifndef FWUAV_AGENTS_ORACLE_H_
+#define FWUAV_AGENTS_ORACLE_H_
+
+#include <string>
+#include <vector>
+
+#include "agents/policy.h"
+#include "sim/environment.h"
+
+namespace fwuav {
+
+// Settings of the oracle's search.
+struct OracleParams {
+  int rounds = 3;                      // passes of coordinate ascent over the UAVs
+  double coarse_radius_step_m = 50.0;  // coarse grid before the fine (r_inc) refinement
+  double coarse_height_step_m = 20.0;  // coarse grid before the fine (h_inc) refinement
+  int exhaustive_max_uavs = 1;         // fleets this small get a full search of the grid
+};
+
+// A centralised upper reference for static orbits (beyond the paper): knowing the whole trial,
+// it picks one radius and height per UAV on the action grid (r_min + k r_inc, h_0 + k h_inc,
+// inside the bounds) maximising the episode's EE_tot, then flies them from t = 1 without
+// changing them. Search: coordinate ascent over UAVs from two starts (the min-radius orbit at
+// the initial height; the energy-saving radius at h_min), each UAV's update a coarse grid then
+// an r_inc/h_inc refinement around the best coarse point, for `rounds` passes or until nothing
+// improves; for U <= exhaustive_max_uavs every grid point is tried, which is exact. A candidate
+// is scored over the whole episode against the other UAVs' fixed orbits with the channel model
+// of SPEC §3 (same kernel as the Environment). Coordinate ascent finds a local optimum of the
+// joint problem: the result is a lower bound on the best static orbits, not a certificate.
+// Cost per trial ~ rounds * U * (coarse + fine candidates) * T * N link evaluations.
+class OraclePolicy : public Policy {
+ public:
+  explicit OraclePolicy(const WorldParams& world, const OracleParams& params = {});
+  std::string name() const override { return "oracle"; }
+  EpisodeStart Start(const Trial& trial, std::uint64_t episode_seed) override;
+  void Act(const Environment& env, std::span<int> actions) override;
+
+  // EE_tot [bits/J] of flying static orbits (radius_m[i], height_m[i]) on `trial`, as the
+  // search scores it.
+  double StaticEe(const Trial& trial, const std::vector<double>& radius_m,
+                  const std::vector<double>& height_m);
+
+  // The grid of candidate radii and heights for a trial.
+  std::vector<double> RadiusGrid(const Trial& trial) const;
+  std::vector<double> HeightGrid(const Trial& trial, int uav) const;
+
+ private:
+  WorldParams world_;
+  OracleParams params_;
+};
+
+}  // namespace fwuav
+
+#endif  // FWUAV_AGENTS_ORACLE_H_

@@ -1,0 +1,275 @@
+#include "experiments/sweep.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "experiments/output.h"
+
+namespace fwuav {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("fwuav_sweep_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+Config TinyConfig() {
+  return LoadConfig(std::nullopt, {"flight.steps=20", "ddqn.batch_size=16",
+                                   "ddqn.warmup_transitions=16", "ddqn.replay_capacity=100"});
+}
+
+SweepParams TinyParams() {
+  SweepParams p;
+  p.uavs = {2, 3};
+  p.train_episodes = 3;
+  p.eval_episodes = 4;
+  p.seed = 7;
+  p.log_steps_uavs = 3;
+  p.log_steps_episodes = 1;
+  return p;
+}
+
+std::string Sweep(const Config& config, const SweepParams& params, const fs::path& out,
+                  int threads = 1) {
+  SweepRunOptions options;
+  options.out = out.string();
+  options.threads = threads;
+  options.checkpoint_every = 2;
+  options.version = "test";
+  SerialCommunicator comm;
+  return RunSweep(config, params, options, comm);
+}
+
+std::vector<std::vector<std::string>> CsvRows(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string s; std::getline(fields, s, ',');) f.push_back(s);
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+TEST(ParseUavsSpecTest, RangesAndLists) {
+  EXPECT_EQ(ParseUavsSpec("2:20:2"), (std::vector<int>{2, 4, 6, 8, 10, 12, 14, 16, 18, 20}));
+  EXPECT_EQ(ParseUavsSpec("2:5"), (std::vector<int>{2, 3, 4, 5}));
+  EXPECT_EQ(ParseUavsSpec("2:7:2"), (std::vector<int>{2, 4, 6}));
+  EXPECT_EQ(ParseUavsSpec("2,4,6"), (std::vector<int>{2, 4, 6}));
+  EXPECT_EQ(ParseUavsSpec("6, 2"), (std::vector<int>{2, 6}));
+  EXPECT_EQ(ParseUavsSpec("10"), (std::vector<int>{10}));
+}
+
+TEST(ParseUavsSpecTest, BadSpecsNameTheValue) {
+  for (const char* bad : {"0:4", "a", "4:2", "2:4:0", "2,2", "1:2:3:4", "", "2,,4", "-3", "2:b"}) {
+    try {
+      ParseUavsSpec(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr("--uavs = '" + std::string(bad) + "'")) << e.what();
+    }
+  }
+  try {
+    ParseUavsSpec("4:2");
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("STOP 2 is below START 4"));
+  }
+}
+
+TEST(SweepSeedsTest, DistinctAndStable) {
+  EXPECT_EQ(SweepTrainSeed(7, 0), 7u);  // one seed: the same job as `fwuav train --seed 7`
+  EXPECT_NE(SweepTrainSeed(7, 1), 7u);
+  EXPECT_NE(SweepTrainSeed(7, 1), SweepTrainSeed(7, 2));
+  EXPECT_NE(SweepEvalSeed(7), 7u);
+  EXPECT_NE(SweepEvalSeed(SweepTrainSeed(7, 1)), SweepTrainSeed(7, 1));
+}
+
+TEST(SweepJobsTest, LargestFirstAndLongestProcessingTimeAssignment) {
+  SweepParams p;
+  p.uavs = {2, 4, 6, 8};
+  p.seeds = 2;
+  const std::vector<SweepJob> jobs = SweepJobs(p, "D");
+  ASSERT_EQ(jobs.size(), 8u);
+  EXPECT_EQ(jobs[0].uavs, 8);
+  EXPECT_EQ(jobs[0].seed_index, 0);
+  EXPECT_EQ(jobs[1].uavs, 8);
+  EXPECT_EQ(jobs[1].seed_index, 1);
+  EXPECT_EQ(jobs.back().uavs, 2);
+  EXPECT_EQ(jobs[0].dir, (fs::path("D") / "u08" / "seed0").string());
+  // Costs 64 64 36 36 16 16 4 4 over two ranks: 0 1 0 1 0 1 0 1 (equal loads).
+  EXPECT_EQ(AssignSweepJobs(jobs, p, 2), (std::vector<int>{0, 1, 0, 1, 0, 1, 0, 1}));
+  EXPECT_EQ(AssignSweepJobs(jobs, p, 1), std::vector<int>(8, 0));
+  // Three ranks: 64->0, 64->1, 36->2, 36->2 (36 < 64), 16->0, 16->1, 4->2 (72), 4->2 (76 < 80).
+  EXPECT_EQ(AssignSweepJobs(jobs, p, 3), (std::vector<int>{0, 1, 2, 2, 0, 1, 2, 2}));
+  p.seeds = 1;
+  EXPECT_EQ(SweepJobs(p, "D")[0].dir, (fs::path("D") / "u08").string());
+}
+
+TEST(SweepTest, TinySweepResumesByteForByteAndRefusesOtherParameters) {
+  const Config config = TinyConfig();
+  const SweepParams params = TinyParams();
+  const fs::path out = FreshDir("tiny");
+  const std::string csv = Sweep(config, params, out);
+  ASSERT_EQ(ReadText(out / "sweep.csv"), csv);
+  for (const char* f : {"config.json", "u02/episodes.csv", "u02/training.csv",
+                        "u02/checkpoint.safetensors", "u03/episodes.csv", "u03/steps.csv"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(out / "u02/steps.csv"));
+
+  const auto rows = CsvRows(csv);
+  ASSERT_EQ(rows.size(), 1u + 2 * 5);
+  EXPECT_EQ(rows[0].size(), 9u);
+  const std::vector<std::string> order = {"ddqn", "min-radius", "hover", "random-walk",
+                                          "energy-saving"};
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 9u);
+    EXPECT_EQ(rows[i][0], i <= 5 ? "2" : "3");
+    EXPECT_EQ(rows[i][1], order[(i - 1) % 5]);
+    EXPECT_EQ(rows[i][2], "4");
+    for (int c = 3; c < 9; ++c) EXPECT_TRUE(std::isfinite(std::stod(rows[i][c]))) << rows[i][c];
+    if (rows[i][1] == "min-radius") {
+      for (int c : {3, 5, 7}) EXPECT_EQ(std::stod(rows[i][c]), 1.0);
+      for (int c : {4, 6, 8}) EXPECT_EQ(std::stod(rows[i][c]), 0.0);
+    }
+  }
+
+  // Interrupt: one job lost its evaluation, another everything but its training log.
+  fs::remove(out / "u03/episodes.csv");
+  fs::remove(out / "u02/episodes.csv");
+  fs::remove(out / "u02/checkpoint.safetensors");
+  fs::remove(out / "sweep.csv");
+  EXPECT_EQ(Sweep(config, params, out), csv);
+  EXPECT_EQ(ReadText(out / "sweep.csv"), csv);
+  // A job interrupted in its training: resumes from its checkpoint (of episode 2 of 3).
+  fs::remove_all(out / "u03");
+  SweepParams shorter = params;
+  shorter.train_episodes = 2;
+  SweepRunOptions options;
+  options.out = out.string();
+  options.checkpoint_every = 2;
+  RunSweepJob(config, shorter, SweepJobs(params, out.string())[0], options);
+  fs::remove(out / "u03/episodes.csv");
+  EXPECT_EQ(Sweep(config, params, out), csv);
+  // Rerun after completion: sweep.csv rewritten, the same.
+  EXPECT_EQ(Sweep(config, params, out), csv);
+
+  // Other parameters in the same folder: refused, naming the key.
+  SweepParams other = params;
+  other.eval_episodes = 5;
+  try {
+    Sweep(config, other, out);
+    ADD_FAILURE() << "a different sweep was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("sweep.eval_episodes = 5"));
+  }
+  Config other_config = config;
+  other_config.channel.bandwidth_hz = 1e6;
+  EXPECT_THROW(Sweep(other_config, params, out), std::invalid_argument);
+
+  // The thread count does not enter the results.
+  const fs::path threaded = FreshDir("threads");
+  EXPECT_EQ(Sweep(config, params, threaded, 2), csv);
+  EXPECT_EQ(ReadText(threaded / "u03/steps.csv"), ReadText(out / "u03/steps.csv"));
+}
+
+TEST(SweepTest, SeveralSeedsPoolTheirEpisodes) {
+  SweepParams params = TinyParams();
+  params.uavs = {2};
+  params.seeds = 2;
+  params.train_episodes = 2;
+  params.eval_episodes = 3;
+  const fs::path out = FreshDir("seeds");
+  const auto rows = CsvRows(Sweep(TinyConfig(), params, out));
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[1][2], "6");
+  EXPECT_TRUE(fs::exists(out / "u02/seed0/episodes.csv"));
+  EXPECT_TRUE(fs::exists(out / "u02/seed1/episodes.csv"));
+  EXPECT_NE(ReadText(out / "u02/seed0/episodes.csv"), ReadText(out / "u02/seed1/episodes.csv"));
+}
+
+TEST(LoadSweepConfigTest, TakesTheSweepTableOutAndKeepsLineNumbers) {
+  const std::string text =
+      "[sweep]\n"
+      "uavs = [4, 2]\n"
+      "train_episodes = 9\n"
+      "seeds = 2\n"
+      "\n"
+      "[ddqn]\n"
+      "batch_size = 32\n"
+      "warmup_transitions = 64\n";
+  const SweepConfigFile f = LoadSweepConfig(text, "my.toml", {"flight.steps=33"});
+  EXPECT_EQ(*f.sweep.uavs, (std::vector<int>{2, 4}));
+  EXPECT_EQ(*f.sweep.train_episodes, 9);
+  EXPECT_EQ(*f.sweep.seeds, 2);
+  EXPECT_FALSE(f.sweep.eval_episodes.has_value());
+  EXPECT_EQ(f.config.ddqn.batch_size, 32);
+  EXPECT_EQ(f.config.flight.steps, 33);
+
+  EXPECT_EQ(*LoadSweepConfig("sweep.uavs = \"2:6:2\"\n", "x", {}).sweep.uavs,
+            (std::vector<int>{2, 4, 6}));
+  EXPECT_EQ(*LoadSweepConfig("sweep = { uavs = [3] }\n[flight]\nsteps = 5\n", "x", {}).sweep.uavs,
+            (std::vector<int>{3}));
+
+  try {
+    LoadSweepConfig("[sweep]\nuavs = [2]\n[ddqn]\nbatch_size = 'x'\n", "my.toml", {});
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("my.toml:4"));
+    EXPECT_THAT(e.what(), HasSubstr("ddqn.batch_size"));
+  }
+  try {
+    LoadSweepConfig("[sweep]\nuavz = [2]\n", "my.toml", {});
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("my.toml:2"));
+    EXPECT_THAT(e.what(), HasSubstr("sweep.uavz"));
+  }
+  try {
+    LoadSweepConfig("[sweep]\nuavs = \"4:2\"\n", "my.toml", {});
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("sweep.uavs = '4:2'"));
+  }
+  EXPECT_THROW(LoadSweepConfig("[sweep]\ntrain_episodes = 0\n", "x", {}), ConfigError);
+  EXPECT_THROW(LoadSweepConfig("[sweep\n", "x", {}), ConfigError);
+  EXPECT_THROW(LoadSweepConfig("[flights]\n", "x", {}), ConfigError);
+}
+
+TEST(SweepPresetTest, PaperIsSpecSectionEightAndQuickIsSmaller) {
+  ASSERT_TRUE(SweepPresetText("paper"));
+  ASSERT_TRUE(SweepPresetText("quick"));
+  EXPECT_FALSE(SweepPresetText("fast"));
+  const SweepConfigFile paper = LoadSweepConfig(*SweepPresetText("paper"), "paper", {});
+  EXPECT_EQ(*paper.sweep.uavs, (std::vector<int>{2, 4, 6, 8, 10, 12, 14, 16, 18, 20}));
+  EXPECT_EQ(*paper.sweep.train_episodes, 500);
+  EXPECT_EQ(*paper.sweep.eval_episodes, 400);
+  EXPECT_EQ(ConfigToJson(paper.config), ConfigToJson(LoadConfig(std::nullopt, {})));
+  EXPECT_EQ(paper.config.flight.steps, 250);
+
+  const SweepConfigFile quick = LoadSweepConfig(*SweepPresetText("quick"), "quick", {});
+  EXPECT_LT(*quick.sweep.train_episodes, 500);
+  EXPECT_LT(quick.config.flight.steps, 250);
+  EXPECT_TRUE(std::find(quick.sweep.uavs->begin(), quick.sweep.uavs->end(), 10) !=
+              quick.sweep.uavs->end());  // Fig. 3 is at U = 10
+}
+
+}  // namespace
+}  // namespace fwuav
