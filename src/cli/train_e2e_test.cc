@@ -190,3 +190,30 @@ TEST_F(TrainE2eTest, ConcurrentRunIntoTheSameFolderRefuses) {
 }
 
 }  // namespace
+
+namespace {
+
+// A disk that fills up mid-run: a 3 MiB tmpfs holds one checkpoint (1.9 MB) but not a second
+// one beside it (written to a temporary file before the rename). The run must fail with exit
+// status 1 and a clear message, leaving the previous checkpoint intact and loadable.
+TEST_F(TrainE2eTest, FullDiskFailsCleanlyAndKeepsThePreviousCheckpoint) {
+  const fs::path mnt = dir_ / "tiny";
+  fs::create_directories(mnt);
+  const std::string mount = "mount -t tmpfs -o size=3m tmpfs " + mnt.string() + " 2>/dev/null";
+  if (std::system(mount.c_str()) != 0) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  std::string err;
+  const int status = Run("train" + Join(kTiny) + " --episodes 6 --checkpoint-every 2 --out " +
+                             (mnt / "run").string(), &err);
+  const std::string ckpt = (mnt / "run" / "checkpoint.safetensors").string();
+  EXPECT_EQ(status, 1) << err;
+  EXPECT_THAT(err, HasSubstr("No space left on device"));
+  // One error line, after the progress lines.
+  EXPECT_THAT(err.substr(err.rfind("\ntrain:") + 1), HasSubstr("\nfwuav: error: checkpoint ")) << err;
+  EXPECT_FALSE(fs::exists(ckpt + ".tmp"));
+  // The first checkpoint (2 episodes) is intact: evaluate can use it.
+  const int eval = Run("evaluate --checkpoint " + ckpt + " --episodes 1 --out " + (dir_ / "e").string(), &err);
+  EXPECT_EQ(eval, 0) << err;
+  std::system(("umount " + mnt.string()).c_str());
+}
+
+}  // namespace
