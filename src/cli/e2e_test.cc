@@ -165,3 +165,22 @@ TEST_F(E2eTest, HelpAndVersion) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(E2eTest, StaticMobilityReproducesTheDefaultBitForBitAndMobileUsersDiffer) {
+  const std::string args = "simulate --strategy all --uavs 3 --episodes 2 --steps 30 --seed 4 ";
+  ASSERT_EQ(Run(args + "--out " + (dir_ / "a").string()).status, 0);
+  ASSERT_EQ(Run(args + "--set mobility.speed_max_mps=40 --set mobility.pause_s=3 --out " +
+                (dir_ / "b").string()).status, 0);
+  ASSERT_EQ(Run(args + "--set mobility.model=random-waypoint --set mobility.speed_min_mps=10 "
+                       "--set mobility.speed_max_mps=20 --out " + (dir_ / "c").string()).status, 0);
+  const std::string a = Slurp(dir_ / "a" / "episodes.csv");
+  EXPECT_EQ(a, Slurp(dir_ / "b" / "episodes.csv"));
+  EXPECT_NE(a, Slurp(dir_ / "c" / "episodes.csv"));
+  const RunResult bad = Run(args + "--set mobility.model=teleport --out " + (dir_ / "d").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.err, HasSubstr("mobility.model"));
+}
+
+}  // namespace
