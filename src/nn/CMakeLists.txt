@@ -9,6 +9,9 @@ add_library(fwuav_nn STATIC
   safetensors.cc)
 # std::sqrt without errno, so that Adam's loop vectorises (no other math-semantics change).
 set_source_files_properties(adam.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+# GCC 12 flags the deliberately uninitialised `__Y = __Y` inside its own AVX-512 intrinsics
+# (_mm512_setzero_ps, _mm512_set1_ps) as -Wmaybe-uninitialized: a known false positive.
+set_source_files_properties(gemm.cc PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 target_include_directories(fwuav_nn PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fwuav_nn PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 if(FWUAV_WITH_OPENBLAS)

@@ -12,19 +12,25 @@
 #include <vector>
 
 // Counts malloc calls of this process while `g_count_mallocs` is set (operator new, Eigen and
-// std::vector all end in malloc), forwarding to glibc's implementation.
-extern "C" void* __libc_malloc(std::size_t size);
+// std::vector all end in malloc), forwarding to glibc's implementation. Not under AddressSanitizer,
+// which owns malloc itself.
 namespace {
 std::atomic<bool> g_count_mallocs{false};
 std::atomic<long> g_mallocs{0};
 }  // namespace
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCountingMallocs = false;
+#else
+constexpr bool kCountingMallocs = true;
+extern "C" void* __libc_malloc(std::size_t size);
 extern "C" void* malloc(std::size_t size) {
   if (g_count_mallocs.load(std::memory_order_relaxed)) {
     g_mallocs.fetch_add(1);
-    if (std::getenv("FWUAV_TRAP_MALLOC") != nullptr) __builtin_trap();
+    if (std::getenv("FWUAV_TRAP_MALLOC") != nullptr) __builtin_trap();  // for a debugger
   }
   return __libc_malloc(size);
 }
+#endif
 
 namespace fwuav {
 namespace {
@@ -283,6 +289,7 @@ TEST(DqnLearner, LearnAllIsIndependentOfThreadCount) {
 }
 
 TEST(DqnLearner, LearnDoesNotAllocateAfterWarmup) {
+  if (!kCountingMallocs) GTEST_SKIP() << "malloc is AddressSanitizer's";
   LearnerConfig c;  // paper sizes: batch 1000, capacity 5000
   DqnLearner learner(c, 1);
   FillBuffer(learner, 1000, 2);

@@ -6,9 +6,6 @@
 #include <type_traits>
 
 #if defined(__AVX512F__)
-// GCC 12 warns about the deliberately uninitialised `__Y = __Y` inside its own intrinsics
-// (_mm512_setzero_ps and friends): a false positive.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
 #define FWUAV_NN_HAVE_AVX512 1
 #else

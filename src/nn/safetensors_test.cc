@@ -25,12 +25,6 @@ TensorMap Sample() {
   return m;
 }
 
-std::vector<std::byte> Bytes(const std::string& s) {
-  std::vector<std::byte> out(s.size());
-  std::memcpy(out.data(), s.data(), s.size());
-  return out;
-}
-
 // A file with the given header text and `data_bytes` zero bytes of data.
 std::vector<std::byte> FileWithHeader(const std::string& header, std::size_t data_bytes) {
   std::vector<std::byte> out(8 + header.size() + data_bytes);
