@@ -18,3 +18,6 @@ if(TARGET cli_learning_test)
   # Trains for real (~1 min): not repeated under the sanitizers.
   set_tests_properties(cli_learning_test PROPERTIES LABELS slow TIMEOUT 300)
 endif()
+
+# --- sweep (helper) ---
+target_sources(fwuav PRIVATE sweep_command.cc)

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "agents/heuristics.h"
+#include "cli/sweep_command.h"
 #include "config/config.h"
 #include "experiments/output.h"
 #include "experiments/simulate.h"
@@ -347,6 +348,9 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(0, 100000000));
   AddCommonOptions(*evaluate, ev.common);
 
+  SweepCommandOptions sw;
+  CLI::App* sweep = AddSweepCommand(app, sw);
+
   std::string plot_dir;
   std::optional<std::string> plot_out;
   bool plot_report = false;
@@ -382,6 +386,7 @@ int Main(int argc, char** argv) {
   try {
     if (*simulate) return RunSimulateCommand(sim, *simulate);
     if (*train) return RunTrainCommand(tr);
+    if (*sweep) return RunSweepCommand(sw);
     if (*plot) return RunPlotCommand(plot_dir, plot_out, plot_report);
     if (*report) return RunPlotCommand(plot_dir, plot_out, true);
     if (*evaluate) {

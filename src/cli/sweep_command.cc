@@ -1,0 +1,188 @@
+#include "cli/sweep_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "config/config.h"
+#include "experiments/distributed.h"
+#include "experiments/sweep.h"
+
+#ifndef FWUAV_VERSION
+#define FWUAV_VERSION "unknown"
+#endif
+
+namespace fwuav {
+namespace {
+
+std::string ReadConfigFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("config: cannot read '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The sweep.csv rows as the table printed at the end.
+std::string SweepTable(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  std::string out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%5s  %-14s %8s  %-17s  %-17s  %-17s\n", "U", "strategy",
+                "episodes", "norm EE", "norm throughput", "norm energy");
+  out += buf;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string s; std::getline(fields, s, ',');) f.push_back(s);
+    if (f.size() != 9) continue;
+    std::snprintf(buf, sizeof buf, "%5s  %-14s %8s  %7.4f ± %-7.4f  %7.4f ± %-7.4f  %7.4f ± %-7.4f\n",
+                  f[0].c_str(), f[1].c_str(), f[2].c_str(), std::stod(f[3]), std::stod(f[4]),
+                  std::stod(f[5]), std::stod(f[6]), std::stod(f[7]), std::stod(f[8]));
+    out += buf;
+  }
+  out += "(mean ± 95 % CI over the evaluation episodes of every seed; normalised to min-radius)\n";
+  return out;
+}
+
+}  // namespace
+
+CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "The fleet sweep of SPEC §8 (paper Figs. 4-6): for each fleet size (and seed) train the "
+      "ddqn, then evaluate it greedily beside every heuristic on fresh trials; DIR/sweep.csv "
+      "holds mean and 95 % CI per fleet size and strategy. Resumes an interrupted sweep in DIR. "
+      "Under `mpirun -np P` the jobs are spread over the ranks (build with FWUAV_WITH_MPI).");
+  CLI::Option* preset =
+      cmd->add_option("--preset", o.preset,
+                      "paper (SPEC §8 exactly: U = 2..20 step 2, 500 + 400 episodes, T = 250) or "
+                      "quick (scaled down to minutes; the default when none of --preset, --config, "
+                      "--uavs is given). The files are configs/paper.toml and configs/quick.toml")
+          ->check(CLI::IsMember({"paper", "quick"}));
+  cmd->add_option("--config", o.config_path,
+                  "TOML configuration file; may hold a [sweep] table like configs/quick.toml "
+                  "(instead of --preset)")
+      ->check(CLI::ExistingFile)
+      ->excludes(preset);
+  cmd->add_option("--set", o.overrides,
+                  "Override one parameter, KEY=VALUE (repeatable), e.g. --set ddqn.batch_size=256")
+      ->allow_extra_args(false);
+  cmd->add_option("--uavs", o.uavs,
+                  "Fleet sizes: START:STOP[:STEP] (STOP included) or a list, e.g. 2:20:2 or 2,4,6 "
+                  "[preset's, else 2:20:2]");
+  cmd->add_option("--train-episodes", o.train_episodes,
+                  "Training episodes per fleet size and seed [preset's, else 500]")
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--eval-episodes", o.eval_episodes,
+                  "Fresh evaluation trials per fleet size and seed [preset's, else 400]")
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--seed", o.seed,
+                  "Sweep seed S; seed k of a fleet size trains with S for k = 0, "
+                  "DeriveSeed(S, sweep, k) otherwise [preset's, else 1]");
+  cmd->add_option("--seeds", o.seeds,
+                  "Training seeds per fleet size K; the CIs then cover training randomness "
+                  "(folders uNN/seedK) [preset's, else 1]")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--steps", o.steps, "Timesteps T per episode (flight.steps)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--log-steps-uavs", o.log_steps_uavs,
+                  "Also write steps.csv (Fig. 2) for this fleet size's evaluation; 0: none [6]")
+      ->check(CLI::Range(0, 10000));
+  cmd->add_option("--log-steps-episodes", o.log_steps_episodes,
+                  "Evaluation episodes logged in steps.csv [1]")
+      ->check(CLI::Range(0, 100000000));
+  cmd->add_option("--threads", o.threads,
+                  "Worker threads per job (results do not depend on it); 0: the node's cores "
+                  "divided by its MPI ranks")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  cmd->add_option("--checkpoint-every", o.checkpoint_every,
+                  "Training episodes between checkpoints (how much an interruption loses)")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--out", o.out, "Output folder of the sweep (created if missing)")->required();
+  return cmd;
+}
+
+int RunSweepCommand(const SweepCommandOptions& o) {
+  // 1. Configuration: defaults <- preset or --config file <- --set <- --steps.
+  std::optional<std::string> preset = o.preset;
+  if (!preset && !o.config_path && !o.uavs) preset = "quick";
+  std::string text, source;
+  if (preset) {
+    const std::optional<std::string_view> t = SweepPresetText(*preset);
+    if (!t) throw std::invalid_argument("--preset = '" + *preset + "': expected paper or quick");
+    text = std::string(*t);
+    source = "configs/" + *preset + ".toml";
+  } else if (o.config_path) {
+    text = ReadConfigFile(*o.config_path);
+    source = *o.config_path;
+  }
+  std::vector<std::string> overrides = o.overrides;
+  if (o.steps) overrides.push_back("flight.steps=" + std::to_string(*o.steps));
+  const SweepConfigFile file = LoadSweepConfig(text, source, overrides);
+
+  // 2. Sweep parameters: SPEC §8 <- the file's [sweep] table <- the options.
+  SweepParams params;
+  const SweepFileParams& s = file.sweep;
+  if (s.uavs) params.uavs = *s.uavs;
+  if (s.train_episodes) params.train_episodes = *s.train_episodes;
+  if (s.eval_episodes) params.eval_episodes = *s.eval_episodes;
+  if (s.seeds) params.seeds = *s.seeds;
+  if (s.seed) params.seed = *s.seed;
+  if (s.log_steps_uavs) params.log_steps_uavs = *s.log_steps_uavs;
+  if (s.log_steps_episodes) params.log_steps_episodes = *s.log_steps_episodes;
+  if (o.uavs) params.uavs = ParseUavsSpec(*o.uavs);
+  if (o.train_episodes) params.train_episodes = *o.train_episodes;
+  if (o.eval_episodes) params.eval_episodes = *o.eval_episodes;
+  if (o.seeds) params.seeds = *o.seeds;
+  if (o.seed) params.seed = *o.seed;
+  if (o.log_steps_uavs) params.log_steps_uavs = *o.log_steps_uavs;
+  if (o.log_steps_episodes) params.log_steps_episodes = *o.log_steps_episodes;
+
+  // 3. The ranks (MPI when launched by mpirun), and how this one runs its jobs.
+  const std::unique_ptr<Communicator> comm = MakeCommunicator();
+  SweepRunOptions run;
+  run.out = o.out;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.threads = o.threads > 0 ? o.threads : std::max(1, cores / std::max(1, comm->local_size()));
+  run.checkpoint_every = o.checkpoint_every;
+  run.version = FWUAV_VERSION;
+  run.extra = {{"preset", preset ? *preset : ""},
+               {"config_file", o.config_path ? *o.config_path : ""},
+               {"overrides", overrides},
+               {"ranks", comm->size()}};
+  run.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  const bool tty = ::isatty(STDERR_FILENO) == 1 && comm->size() == 1;
+  const auto start = std::chrono::steady_clock::now();
+  run.train_progress = [tty, start](const SweepJob& job, int done, int total, double epsilon,
+                                    double recent) {
+    if (!tty && done % std::max(1, total / 10) != 0 && done != total) return;
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr,
+                 "%s  U=%d seed %d train: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) "
+                 "%.4f  %.0f s elapsed%s",
+                 tty ? "\r" : "", job.uavs, job.seed_index, done, total, epsilon, recent, secs,
+                 tty && done != total ? "   " : "\n");
+  };
+
+  const std::string csv = RunSweep(file.config, params, run, *comm);
+  if (comm->rank() == 0) {
+    std::cout << SweepTable(csv);
+    std::cout << "wrote " << o.out << "/sweep.csv, config.json and one folder per fleet size\n";
+  }
+  return 0;
+}
+
+}  // namespace fwuav
