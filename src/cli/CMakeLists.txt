@@ -21,3 +21,7 @@ endif()
 
 # --- sweep (helper) ---
 target_sources(fwuav PRIVATE sweep_command.cc)
+fwuav_test(cli_sweep_e2e_test sweep_e2e_test.cc)
+if(TARGET cli_sweep_e2e_test)
+  add_dependencies(cli_sweep_e2e_test fwuav)
+endif()

@@ -1,0 +1,75 @@
+// End-to-end: a tiny `fwuav sweep` on the real binary, then `fwuav report` writing every figure.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+namespace {
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SweepE2eTest, TinySweepThenReportWritesEveryFigure) {
+  const fs::path dir = fs::temp_directory_path() / ("fwuav_sweep_e2e_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string sweep =
+      std::string(FWUAV_BINARY) +
+      " sweep --uavs 2,3 --train-episodes 3 --eval-episodes 4 --steps 20 --seed 3 --log-steps-uavs 3"
+      " --set ddqn.batch_size=16 --set ddqn.warmup_transitions=16 --set ddqn.replay_capacity=100"
+      " --out " + (dir / "s").string() + " >" + (dir.string() + ".out") + " 2>&1";
+  ASSERT_EQ(std::system(sweep.c_str()), 0) << Slurp(dir.string() + ".out");
+  std::ifstream in(dir / "s" / "sweep.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line,
+            "uavs,strategy,episodes,norm_ee_mean,norm_ee_ci95,norm_throughput_mean,"
+            "norm_throughput_ci95,norm_energy_mean,norm_energy_ci95");
+  int rows = 0, baseline_rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> c;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) c.push_back(cell);
+    ASSERT_EQ(c.size(), 9u) << line;
+    ++rows;
+    for (int k = 3; k < 9; ++k) EXPECT_TRUE(std::isfinite(std::stod(c[k]))) << line;
+    if (c[1] == "min-radius") {
+      ++baseline_rows;
+      for (int k : {3, 5, 7}) EXPECT_EQ(std::stod(c[k]), 1.0) << line;
+      for (int k : {4, 6, 8}) EXPECT_EQ(std::stod(c[k]), 0.0) << line;
+    }
+  }
+  EXPECT_EQ(rows, 2 * 5);  // 2 fleet sizes x (ddqn + 4 heuristics)
+  EXPECT_EQ(baseline_rows, 2);
+
+  const std::string report = std::string(FWUAV_BINARY) + " report " + (dir / "s").string() + " >" +
+                             (dir.string() + ".out") + " 2>&1";
+  ASSERT_EQ(std::system(report.c_str()), 0) << Slurp(dir.string() + ".out");
+  for (const char* fig : {"fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy"}) {
+    for (const char* ext : {".png", ".pdf"}) {
+      const fs::path f = dir / "s" / "figures" / (std::string(fig) + ext);
+      ASSERT_TRUE(fs::exists(f)) << f;
+      EXPECT_GT(fs::file_size(f), 1000u) << f;
+    }
+  }
+  EXPECT_THAT(Slurp(dir / "s" / "report.md"), HasSubstr("holds"));
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".out");
+}
+
+}  // namespace
