@@ -29,7 +29,7 @@ fi
 
 if [ -x scripts/mpi_sweep_check.sh ]; then
   stage "MPI: 2-rank sweep equals 1-rank sweep"
-  scripts/mpi_sweep_check.sh
+  FWUAV_MPI_BIN=build/release/src/cli/fwuav scripts/mpi_sweep_check.sh
 fi
 
 if [ "${FWUAV_SKIP_ASAN:-0}" != 1 ]; then
