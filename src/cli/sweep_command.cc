@@ -101,6 +101,10 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
   cmd->add_option("--log-steps-episodes", o.log_steps_episodes,
                   "Evaluation episodes logged in steps.csv [1]")
       ->check(CLI::Range(0, 100000000));
+  cmd->add_option("--oracle-trials", o.oracle_trials,
+                  "Also evaluate the oracle (upper reference for static orbits; slow) on the first "
+                  "K evaluation trials of each job [0]")
+      ->check(CLI::Range(0, 100000000));
   cmd->add_option("--threads", o.threads,
                   "Worker threads per job (results do not depend on it); 0: the node's cores "
                   "divided by its MPI ranks")
@@ -149,6 +153,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   if (o.seed) params.seed = *o.seed;
   if (o.log_steps_uavs) params.log_steps_uavs = *o.log_steps_uavs;
   if (o.log_steps_episodes) params.log_steps_episodes = *o.log_steps_episodes;
+  if (o.oracle_trials) params.oracle_trials = *o.oracle_trials;
 
   // 3. The ranks (MPI when launched by mpirun), and how this one runs its jobs.
   const std::unique_ptr<Communicator> comm = MakeCommunicator();

@@ -17,7 +17,7 @@ struct SweepCommandOptions {
   std::vector<std::string> overrides;      // --set KEY=VALUE
   std::optional<std::string> uavs;         // 2:20:2 or 2,4,6
   std::optional<int> train_episodes, eval_episodes, seeds, steps, log_steps_uavs,
-      log_steps_episodes;
+      log_steps_episodes, oracle_trials;
   std::optional<std::uint64_t> seed;
   int threads = 0;  // 0: this node's cores / this node's ranks
   int checkpoint_every = 10;

@@ -380,11 +380,13 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
   const Checkpoint checkpoint = LoadCheckpoint(job.dir);
   SimulateRequest eval;
   eval.strategies = SweepStrategies();
+  if (params.oracle_trials > 0) eval.strategies.push_back("oracle");
+  eval.oracle_trials = params.oracle_trials;
   eval.uavs = job.uavs;
   eval.episodes = params.eval_episodes;
   eval.seed = job.eval_seed;
   eval.threads = options.threads;
-  eval.make_policy = CheckpointPolicyFactory(checkpoint, config.flight);
+  eval.make_policy = CheckpointPolicyFactory(checkpoint, config);
   const SimulateResult result = RunSimulate(config, eval);
   if (job.uavs == params.log_steps_uavs && params.log_steps_episodes > 0) {
     // The first episodes again with every step logged: the same trials, hence the same rows.
@@ -409,7 +411,8 @@ nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
                 {"eval_episodes", params.eval_episodes},
                 {"seeds", params.seeds},
                 {"log_steps_uavs", params.log_steps_uavs},
-                {"log_steps_episodes", params.log_steps_episodes}};
+                {"log_steps_episodes", params.log_steps_episodes},
+                {"oracle_trials", params.oracle_trials}};
   nlohmann::json run = options.extra.is_object() ? options.extra : nlohmann::json::object();
   run["threads"] = options.threads;
   run["checkpoint_every"] = options.checkpoint_every;
@@ -491,7 +494,9 @@ std::string SweepCsv(const SweepParams& params, const std::vector<SweepJob>& job
       std::vector<EpisodeResult> r = ReadEpisodesCsv((fs::path(job->dir) / "episodes.csv").string());
       rows.insert(rows.end(), r.begin(), r.end());
     }
-    for (const std::string& name : SweepStrategies()) {
+    std::vector<std::string> names = SweepStrategies();
+    if (params.oracle_trials > 0) names.push_back("oracle");
+    for (const std::string& name : names) {
       std::vector<double> ee, tp, en;
       for (const EpisodeResult& r : rows) {
         if (r.strategy != name) continue;

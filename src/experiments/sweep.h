@@ -53,6 +53,7 @@ struct SweepParams {
   std::uint64_t seed = 1;        // S
   int log_steps_uavs = 6;        // write steps.csv for this U's evaluation (0: none)
   int log_steps_episodes = 1;    // ... for its first this many evaluation episodes
+  int oracle_trials = 0;         // evaluate the oracle on the first this many trials (0: none)
 };
 
 // One (U, seed index) job.
