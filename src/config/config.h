@@ -20,6 +20,7 @@
 #include "model/channel_params.h"
 #include "model/energy_params.h"
 #include "sim/sim_params.h"
+#include "util/one_line.h"
 
 namespace fwuav {
 
@@ -41,7 +42,8 @@ struct Config {
 //   config: unknown key 'channel.bandwith_hz' (did you mean 'channel.bandwidth_hz'?)
 class ConfigError : public std::invalid_argument {
  public:
-  explicit ConfigError(const std::string& message) : std::invalid_argument(message) {}
+  // The message is made one line (control characters escaped).
+  explicit ConfigError(const std::string& message) : std::invalid_argument(OneLine(message)) {}
 };
 
 // Builds the configuration of a run: the defaults, then the TOML file at `toml_path` (if

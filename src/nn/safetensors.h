@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "util/one_line.h"
 
 namespace fwuav {
 
@@ -15,7 +16,8 @@ namespace fwuav {
 // naming what is wrong.
 class FormatError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  // The message is made one line (control characters escaped).
+  explicit FormatError(const std::string& message) : std::runtime_error(OneLine(message)) {}
 };
 
 enum class DType { kF32, kF64, kI64, kI32, kU8 };

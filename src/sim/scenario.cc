@@ -117,6 +117,9 @@ Trial ParseScenario(const std::string& json_text, const std::string& source_name
   } catch (const json::parse_error& e) {
     // e.byte is the position of the error; keep the message on one line.
     parser.Fail("byte " + std::to_string(e.byte), "malformed JSON");
+  } catch (const json::exception& e) {
+    // e.g. out_of_range 406: a number too large for a double ("1e400").
+    parser.Fail("(parse)", std::string("malformed JSON: ") + e.what());
   }
   return parser.Parse(root, trial_params);
 }

@@ -6,6 +6,7 @@
 
 #include "sim/sim_params.h"
 #include "sim/trial.h"
+#include "util/one_line.h"
 
 namespace fwuav {
 
@@ -13,7 +14,9 @@ namespace fwuav {
 // of the offending entry and its value.
 class ScenarioError : public std::invalid_argument {
  public:
-  using std::invalid_argument::invalid_argument;
+  // The message is made one line (control characters escaped).
+  explicit ScenarioError(const std::string& message)
+      : std::invalid_argument(OneLine(message)) {}
 };
 
 // Parses a scenario (SPEC §10), units metres and radians:

@@ -60,3 +60,19 @@ TEST(ScenarioTest, UnreadableFileIsAScenarioError) {
 
 }  // namespace
 }  // namespace fwuav
+
+namespace fwuav {
+namespace {
+
+TEST(ScenarioTest, FuzzFindingsHugeNumbersAndControlCharactersInKeys) {
+  // Found by fuzz/scenario_fuzzer: a number beyond double range escaped as json::out_of_range,
+  // and an unknown key holding a newline broke the one-line message.
+  EXPECT_THAT(ErrorOf(R"({"area_m": 1e400, "users": [[1, 1]], "uavs": [{"center": [1, 1]}]})"),
+              HasSubstr("malformed JSON"));
+  const std::string msg = ErrorOf("{\"area_m\": 10, \"a\\nb\": 1, \"users\": [[1, 1]], \"uavs\": [{\"center\": [1, 1]}]}");
+  EXPECT_THAT(msg, HasSubstr("unknown key 'a\\nb'"));
+  EXPECT_EQ(msg.find('\n'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fwuav
