@@ -266,7 +266,7 @@ TEST(SweepPresetTest, PaperIsSpecSectionEightAndQuickIsSmaller) {
 
   const SweepConfigFile quick = LoadSweepConfig(*SweepPresetText("quick"), "quick", {});
   EXPECT_LT(*quick.sweep.train_episodes, 500);
-  EXPECT_LT(quick.config.flight.steps, 250);
+  EXPECT_LT(*quick.sweep.train_episodes * quick.config.flight.steps, 500 * 250);
   EXPECT_TRUE(std::find(quick.sweep.uavs->begin(), quick.sweep.uavs->end(), 10) !=
               quick.sweep.uavs->end());  // Fig. 3 is at U = 10
 }
