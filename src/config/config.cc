@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -40,11 +41,11 @@ constexpr double kMaxUsersPerUav = 1e5;   // lambda_user / lambda_uav
 
 [[noreturn]] void Fail(const std::string& message) { throw ConfigError("config: " + message); }
 
-std::string Quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
+std::string Quoted(std::string_view text) { return "'" + OneLine(std::string(text)) + "'"; }
 
 // "path:line:col: " of a TOML node or key.
 std::string Where(const toml::source_region& source) {
-  std::string where = source.path ? *source.path : std::string("<toml>");
+  std::string where = source.path ? OneLine(std::string(*source.path)) : std::string("<toml>");
   if (source.begin) {
     where += ":" + std::to_string(source.begin.line) + ":" + std::to_string(source.begin.column);
   }
@@ -178,8 +179,35 @@ std::optional<Value> FromJson(ValueType type, const nlohmann::json& json, std::s
   return std::nullopt;
 }
 
+// Compact JSON of a value for a message, at most 8 levels deep (deeper ones as [...]): written out
+// level by level rather than by json::dump, whose recursion a hostile document nesting arrays
+// 100000 deep (e.g. the "config" metadata of a checkpoint) would take past the end of the stack.
+void AppendJsonText(const nlohmann::json& json, int depth, std::string& out) {
+  if (!json.is_structured()) {
+    out += json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    return;
+  }
+  const bool array = json.is_array();
+  if (depth >= 8) {
+    out += array ? "[...]" : "{...}";
+    return;
+  }
+  out += array ? '[' : '{';
+  for (auto it = json.begin(); it != json.end(); ++it) {
+    if (it != json.begin()) out += ',';
+    if (!array) {
+      out += nlohmann::json(it.key()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      out += ':';
+    }
+    AppendJsonText(*it, depth + 1, out);
+  }
+  out += array ? ']' : '}';
+}
+
 std::string JsonText(const nlohmann::json& json) {
-  return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string out;
+  AppendJsonText(json, 0, out);
+  return out;
 }
 
 nlohmann::json ToJson(const Value& value) {
@@ -229,7 +257,8 @@ void ApplyTomlFile(const std::string& path, Config& config) {
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& error) {
-    Fail(Where(error.source()) + std::string(error.description()));
+    // The description quotes the offending character, which may be a newline.
+    Fail(Where(error.source()) + OneLine(std::string(error.description())));
   }
   ApplyToml(root, config);
 }

@@ -22,10 +22,33 @@ class Parser {
     throw ScenarioError("scenario " + source_ + ": " + path + ": " + what);
   }
 
+  // `value` as compact JSON, cut to 60 characters. Written out level by level with a depth cap
+  // rather than by json::dump, whose recursion a hostile file nesting arrays 100000 deep would
+  // take past the end of the stack.
   static std::string Show(const json& value) {
-    std::string s = value.dump();
+    std::string s;
+    AppendShort(value, 0, s);
     if (s.size() > 60) s = s.substr(0, 57) + "...";
     return s;
+  }
+
+  static void AppendShort(const json& value, int depth, std::string& out) {
+    if (!value.is_structured()) {
+      out += value.dump();
+      return;
+    }
+    const bool array = value.is_array();
+    if (depth >= 8) {
+      out += array ? "[...]" : "{...}";
+      return;
+    }
+    out += array ? '[' : '{';
+    for (auto it = value.begin(); it != value.end() && out.size() <= 60; ++it) {
+      if (it != value.begin()) out += ',';
+      if (!array) out += json(it.key()).dump() + ':';
+      AppendShort(*it, depth + 1, out);
+    }
+    out += array ? ']' : '}';
   }
 
   double Number(const json& v, const std::string& path, double lo, double hi) const {
