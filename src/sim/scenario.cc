@@ -13,6 +13,11 @@ namespace {
 
 using nlohmann::json;
 
+// Caps that keep a hostile file from asking for unbounded work (the neighbour search is
+// quadratic in the UAVs, each step is UAVs x users links). The CLI's --uavs has the same cap.
+constexpr std::size_t kMaxUsers = 1000000;
+constexpr std::size_t kMaxUavs = 10000;
+
 class Parser {
  public:
   Parser(std::string source, const FlightParams& flight)
@@ -89,6 +94,9 @@ class Parser {
     const json& users = root["users"];
     if (!users.is_array()) Fail("users", "expected an array of [x, y]");
     if (users.empty()) Fail("users", "no users: a scenario needs at least one");
+    if (users.size() > kMaxUsers) {
+      Fail("users", std::to_string(users.size()) + " users: at most " + std::to_string(kMaxUsers));
+    }
     for (std::size_t j = 0; j < users.size(); ++j) {
       double x, y;
       Point(users[j], "users[" + std::to_string(j) + "]", t.area_m, x, y);
@@ -98,6 +106,9 @@ class Parser {
     const json& uavs = root["uavs"];
     if (!uavs.is_array()) Fail("uavs", "expected an array of objects");
     if (uavs.empty()) Fail("uavs", "no UAVs: a scenario needs at least one");
+    if (uavs.size() > kMaxUavs) {
+      Fail("uavs", std::to_string(uavs.size()) + " UAVs: at most " + std::to_string(kMaxUavs));
+    }
     for (std::size_t i = 0; i < uavs.size(); ++i) {
       const std::string path = "uavs[" + std::to_string(i) + "]";
       const json& uav = uavs[i];
