@@ -2,7 +2,6 @@
 // determinism of episodes.csv, and the exit status, message and absence of outputs on bad input.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -11,40 +10,22 @@
 #include <string>
 #include <vector>
 
+#include "cli/test_util.h"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using namespace fwuav::testing;
 
 namespace {
-
-struct RunResult {
-  int status;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class E2eTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fwuav_e2e_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = FreshTestDir("fwuav_e2e", ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  RunResult Run(const std::string& args) {
-    const std::string cmd = std::string(FWUAV_BINARY) + " " + args + " >" + (dir_ / "stdout").string() +
-                            " 2>" + (dir_ / "stderr").string() + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(dir_ / "stdout"), Slurp(dir_ / "stderr")};
-  }
+  RunResult Run(const std::string& args) { return RunFwuav(args, dir_); }
 
   fs::path Write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
@@ -53,20 +34,6 @@ class E2eTest : public ::testing::Test {
 
   fs::path dir_;
 };
-
-std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 constexpr const char* kTwoUavScenario = R"({"area_m": 3000, "users": [[550, 500], [2000, 550]],
   "uavs": [{"center": [500, 500]}, {"center": [2000, 500], "phase_rad": 1.5707963267948966}]})";

@@ -17,7 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "cli/test_util.h"
+
 namespace fs = std::filesystem;
+using fwuav::testing::SplitCsvLine;
 
 namespace {
 
@@ -28,10 +31,7 @@ std::map<std::string, double> MeanNormEe(const fs::path& episodes_csv) {
   std::map<std::string, double> sum;
   std::map<std::string, int> count;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    const std::vector<std::string> cells = SplitCsvLine(line);
     sum[cells[1]] += std::stod(cells[7]);
     ++count[cells[1]];
   }

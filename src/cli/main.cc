@@ -184,7 +184,7 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
     throw UsageError("--uavs = " + std::to_string(request.uavs) + ": the checkpoint's fleet has " +
                      std::to_string(checkpoint->uavs) + " UAVs");
   }
-  const Progress progress("simulate");
+  const Progress progress(cmd.get_name());
   request.progress = std::cref(progress);
 
   // All input is valid: from here on failures are exit 1.
@@ -199,7 +199,7 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   WriteFileAtomic(o.common.out + "/episodes.csv", EpisodesCsv(result.episodes));
   if (request.log_steps) WriteFileAtomic(o.common.out + "/steps.csv", StepsCsv(result.steps));
   WriteFileAtomic(o.common.out + "/config.json",
-                  RunConfigJson(config, "simulate", o.common.seed, run).dump(2) + "\n");
+                  RunConfigJson(config, cmd.get_name(), o.common.seed, run).dump(2) + "\n");
   std::cout << SummaryTable(result.episodes, strategies);
   std::cout << "wrote " << o.common.out << "/episodes.csv"
             << (request.log_steps ? ", steps.csv" : "") << ", config.json\n";

@@ -12,17 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "cli/test_util.h"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using namespace fwuav::testing;
 
 namespace {
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(SweepE2eTest, TinySweepThenReportWritesEveryFigure) {
   const fs::path dir = fs::temp_directory_path() / ("fwuav_sweep_e2e_" + std::to_string(::getpid()));
@@ -41,10 +37,7 @@ TEST(SweepE2eTest, TinySweepThenReportWritesEveryFigure) {
             "norm_throughput_ci95,norm_energy_mean,norm_energy_ci95");
   int rows = 0, baseline_rows = 0;
   while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) c.push_back(cell);
+    const std::vector<std::string> c = SplitCsvLine(line);
     ASSERT_EQ(c.size(), 9u) << line;
     ++rows;
     for (int k = 3; k < 9; ++k) EXPECT_TRUE(std::isfinite(std::stod(c[k]))) << line;

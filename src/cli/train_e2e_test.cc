@@ -15,8 +15,11 @@
 #include <thread>
 #include <vector>
 
+#include "cli/test_util.h"
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using namespace fwuav::testing;
 
 namespace {
 
@@ -27,13 +30,6 @@ const std::vector<std::string> kTiny = {
     "--set", "ddqn.replay_capacity=200", "--set", "ddqn.target_period=10",
     "--set", "ddqn.epsilon_decay=0.99"};
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string Join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& a : v) s += " " + a;
@@ -43,20 +39,14 @@ std::string Join(const std::vector<std::string>& v) {
 class TrainE2eTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fwuav_train_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = FreshTestDir("fwuav_train", ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   int Run(const std::string& args, std::string* err = nullptr) {
-    const std::string cmd = std::string(FWUAV_BINARY) + " " + args + " >/dev/null 2>" +
-                            (dir_ / "stderr").string() + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    if (err) *err = Slurp(dir_ / "stderr");
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    const RunResult r = RunFwuav(args, dir_);
+    if (err) *err = r.err;
+    return r.status;
   }
 
   std::string Train(const std::string& out, int episodes, const std::string& extra = "") {

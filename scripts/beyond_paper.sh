@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Beyond the paper: how far the ddqn is from an oracle, how it copes with moving users, which of
+# its design choices matter, and what fleets of 50 and 100 UAVs cost. Reuses the trained
+# checkpoints of a quick reproduction (scripts/reproduce.sh) and writes OUT/*/ plus
+# OUT/summary.md with the tables of docs/results.md.
+#   scripts/beyond_paper.sh [QUICK_DIR=runs/quick] [OUT=runs/beyond]
+# Environment: ORACLE_TRIALS (5), ABLATION_SEEDS (2), EVAL_EPISODES (40).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+quick=${1:-runs/quick}
+out=${2:-runs/beyond}
+bin=build/release/src/cli/fwuav
+oracle_trials=${ORACLE_TRIALS:-5}
+seeds=${ABLATION_SEEDS:-2}
+eval_episodes=${EVAL_EPISODES:-40}
+eval_seed=4242
+[ -x "$bin" ] || { echo "beyond_paper: build first (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
+[ -f "$quick/sweep.csv" ] || { echo "beyond_paper: no quick sweep in $quick (run scripts/reproduce.sh)" >&2; exit 2; }
+mkdir -p "$out"
+log() { printf '%s beyond_paper: %s\n' "$(date +%T)" "$*" >&2; }
+timed() {  # timed NAME command...: runs it and appends "NAME milliseconds" to OUT/timings.txt
+  local name=$1; shift
+  local start; start=$(date +%s%N)
+  "$@" > "$out/$name.log" 2>&1
+  echo "$name $(( ($(date +%s%N) - start) / 1000000 ))" >> "$out/timings.txt"  # milliseconds
+}
+: > "$out/timings.txt"
+
+# 1. Oracle: the trained ddqn, every heuristic and the oracle on the same fresh trials.
+for u in 2 10 20; do
+  d=$(printf 'u%02d' "$u")
+  log "oracle at U = $u ($oracle_trials trials)"
+  rm -rf "$out/oracle/$d"
+  timed "oracle_$d" "$bin" evaluate --checkpoint "$quick/$d" --episodes "$oracle_trials" \
+    --oracle-trials "$oracle_trials" --seed "$eval_seed" --out "$out/oracle/$d"
+done
+
+# 2. Mobile users (random waypoint, no pause), the U = 10 fleet trained on static users.
+for case in "static 0 0" "pedestrian 1 2" "vehicle 10 20"; do
+  set -- $case
+  log "mobility: $1"
+  rm -rf "$out/mobility/$1"
+  model=random-waypoint; [ "$1" = static ] && model=static
+  timed "mobility_$1" "$bin" evaluate --checkpoint "$quick/u10" --episodes "$eval_episodes" \
+    --seed "$eval_seed" --set mobility.model=$model --set mobility.speed_min_mps="$2" \
+    --set mobility.speed_max_mps="$3" --out "$out/mobility/$1"
+done
+
+# 3. Ablations at U = 10, quick preset, several training seeds each.
+ablate() {
+  local name=$1; shift
+  log "ablation: $name ($seeds seeds)"
+  timed "ablation_$name" "$bin" sweep --preset quick --uavs 10 --seeds "$seeds" "$@" \
+    --out "$out/ablation/$name"
+}
+ablate paper
+ablate no-communication --set ddqn.communication=false
+ablate fixed-order --set ddqn.decision_order=fixed
+ablate shared-parameters --set ddqn.shared_parameters=true
+ablate stack-1 --set ddqn.state_stack=1
+ablate relu-heads --set ddqn.relu_stream_outputs=true
+
+# 4. Scale: one episode's cost at U = 50 and 100 (areas 250 and 500 km^2).
+for u in 10 20 50 100; do
+  log "scale: U = $u"
+  rm -rf "$out/scale/sim$u" "$out/scale/train$u"
+  timed "scale_simulate_$u" "$bin" simulate --strategy all --uavs "$u" --episodes 2 --threads 1 \
+    --out "$out/scale/sim$u"
+  timed "scale_train_$u" "$bin" train --uavs "$u" --episodes 2 --threads 2 \
+    --set ddqn.batch_size=64 --set ddqn.warmup_transitions=128 --out "$out/scale/train$u"
+done
+
+/usr/bin/python3 scripts/beyond_summary.py "$out" > "$out/summary.md"
+log "done: $out/summary.md"
