@@ -2,14 +2,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli/test_util.h"
@@ -63,6 +66,50 @@ TEST(SweepE2eTest, TinySweepThenReportWritesEveryFigure) {
   EXPECT_THAT(Slurp(dir / "s" / "report.md"), HasSubstr("holds"));
   fs::remove_all(dir);
   fs::remove(dir.string() + ".out");
+}
+
+}  // namespace
+
+namespace {
+
+// SIGKILL a sweep at two points (mid-training of the first job, then mid-training of the second)
+// and rerun the same command each time: the final sweep.csv and every episodes.csv equal those
+// of an uninterrupted sweep, byte for byte.
+TEST(SweepE2eTest, SigkillTwiceThenRerunEqualsAnUninterruptedSweep) {
+  const fs::path dir = FreshTestDir("fwuav_sweep_kill", "sigkill");
+  const std::string args =
+      " sweep --uavs 2,3 --train-episodes 12 --eval-episodes 3 --steps 20 --seed 8 --threads 1"
+      " --checkpoint-every 1 --log-steps-uavs 0 --set ddqn.batch_size=16"
+      " --set ddqn.warmup_transitions=16 --set ddqn.replay_capacity=100 --out ";
+  ASSERT_EQ(RunFwuav(args + (dir / "whole").string(), dir).status, 0);
+  const fs::path out = dir / "killed";
+  // Jobs run largest first: u03 then u02. Kill once u03 has trained a few episodes, then once
+  // u02 has.
+  for (const char* job : {"u03", "u02"}) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const std::string cmd = "exec " + std::string(FWUAV_BINARY) + args + out.string() + " >/dev/null 2>&1";
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    for (int i = 0; i < 1200; ++i) {
+      const std::string csv = Slurp(out / job / "training.csv");
+      if (std::count(csv.begin(), csv.end(), '\n') >= 1 + 5 * 4) break;  // 4 episodes done
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+  }
+  const RunResult r = RunFwuav(args + out.string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(Slurp(out / "sweep.csv"), Slurp(dir / "whole" / "sweep.csv"));
+  for (const char* job : {"u02", "u03"}) {
+    EXPECT_EQ(Slurp(out / job / "episodes.csv"), Slurp(dir / "whole" / job / "episodes.csv")) << job;
+    EXPECT_EQ(Slurp(out / job / "training.csv"), Slurp(dir / "whole" / job / "training.csv")) << job;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
