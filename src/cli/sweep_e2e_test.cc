@@ -78,7 +78,7 @@ namespace {
 TEST(SweepE2eTest, SigkillTwiceThenRerunEqualsAnUninterruptedSweep) {
   const fs::path dir = FreshTestDir("fwuav_sweep_kill", "sigkill");
   const std::string args =
-      " sweep --uavs 2,3 --train-episodes 12 --eval-episodes 3 --steps 20 --seed 8 --threads 1"
+      " sweep --uavs 2,3 --train-episodes 40 --eval-episodes 3 --steps 20 --seed 8 --threads 1"
       " --checkpoint-every 1 --log-steps-uavs 0 --set ddqn.batch_size=16"
       " --set ddqn.warmup_transitions=16 --set ddqn.replay_capacity=100 --out ";
   ASSERT_EQ(RunFwuav(args + (dir / "whole").string(), dir).status, 0);
@@ -101,6 +101,9 @@ TEST(SweepE2eTest, SigkillTwiceThenRerunEqualsAnUninterruptedSweep) {
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
+    // The kill must have landed mid-job, or this test would test nothing.
+    ASSERT_TRUE(WIFSIGNALED(status)) << job << " finished before the kill";
+    ASSERT_FALSE(fs::exists(out / job / "episodes.csv")) << job;
   }
   const RunResult r = RunFwuav(args + out.string(), dir);
   ASSERT_EQ(r.status, 0) << r.err;

@@ -73,7 +73,7 @@ TEST_F(TrainE2eTest, SameSeedAndThreadsGiveIdenticalTrainingCsv) {
 }
 
 TEST_F(TrainE2eTest, SigkillThenResumeReachesTheSameFinalCheckpoint) {
-  const int episodes = 14;
+  const int episodes = 30;
   ASSERT_EQ(Run(Train("whole", episodes, "--checkpoint-every 2")), 0);
 
   // Start the same run, kill it with SIGKILL once a few checkpoints exist, resume; twice.
@@ -89,14 +89,15 @@ TEST_F(TrainE2eTest, SigkillThenResumeReachesTheSameFinalCheckpoint) {
     }
     // Wait until training.csv has rows past the next checkpoint, then kill mid-run.
     const std::size_t want_lines = 1 + 5 * (3 + 5 * kill_round);
-    for (int i = 0; i < 600; ++i) {
+    for (int i = 0; i < 6000; ++i) {
       const std::string csv = Slurp(out / "training.csv");
       if (static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) >= want_lines) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "round " << kill_round << ": finished before the kill";
   }
   ASSERT_EQ(Run(Train("killed", episodes, "--checkpoint-every 2 --resume")), 0);
   EXPECT_EQ(Slurp(out / "training.csv"), Slurp(dir_ / "whole" / "training.csv"));
