@@ -89,7 +89,7 @@ TEST(PropertyTest, SimulateIsDeterministicAndThreadIndependent) {
   req.uavs = 5;
   req.episodes = 6;
   req.seed = 99;
-  req.make_policy = HeuristicFactory(config.flight);
+  req.make_policy = BaselineFactory(config);
   req.threads = 1;
   const SimulateResult a = RunSimulate(config, req);
   req.threads = 2;

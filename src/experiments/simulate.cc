@@ -15,10 +15,6 @@
 
 namespace fwuav {
 
-PolicyFactory HeuristicFactory(const FlightParams& flight) {
-  return [flight](const std::string& name) { return MakeHeuristic(name, flight); };
-}
-
 PolicyFactory BaselineFactory(const Config& config) {
   const WorldParams world = WorldOf(config);
   return [world](const std::string& name) -> std::unique_ptr<Policy> {

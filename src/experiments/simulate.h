@@ -18,9 +18,6 @@ namespace fwuav {
 // Makes a fresh policy by strategy name (one per worker thread). nullptr: unknown name.
 using PolicyFactory = std::function<std::unique_ptr<Policy>(const std::string& name)>;
 
-// The heuristics of SPEC §6 by name (MakeHeuristic).
-PolicyFactory HeuristicFactory(const FlightParams& flight);
-
 // The heuristics and the oracle (agents/oracle.h) by name.
 PolicyFactory BaselineFactory(const Config& config);
 

@@ -175,14 +175,6 @@ std::string RunTrain(const Config& config, const TrainRequest& request) {
   return ckpt_path;
 }
 
-PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const FlightParams& flight) {
-  return CheckpointPolicyFactory(checkpoint, [flight] {
-    Config c;
-    c.flight = flight;
-    return c;
-  }());
-}
-
 PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const Config& config) {
   const PolicyFactory baselines = BaselineFactory(config);
   // Serialise once; each worker thread gets its own fleet copy (GreedyAction uses workspaces).

@@ -60,9 +60,7 @@ Checkpoint LoadCheckpoint(const std::string& file_or_folder);
 std::string RunTrain(const Config& config, const TrainRequest& request);
 
 // A factory of greedy ddqn policies (one fleet copy per call) from a checkpoint, plus the
-// heuristics, for RunSimulate.
-PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const FlightParams& flight);
-// The same with the oracle among the baselines.
+// baselines of BaselineFactory (heuristics and oracle), for RunSimulate.
 PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const Config& config);
 
 }  // namespace fwuav
