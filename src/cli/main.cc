@@ -64,11 +64,14 @@ void AddCommonOptions(CLI::App& cmd, CommonOptions& o) {
       ->capture_default_str();
 }
 
-Config BuildConfig(const CommonOptions& o) {
+// The --set overrides, with --steps as flight.steps last.
+std::vector<std::string> Overrides(const CommonOptions& o) {
   std::vector<std::string> overrides = o.overrides;
   if (o.steps) overrides.push_back("flight.steps=" + std::to_string(*o.steps));
-  return LoadConfig(o.config_path, overrides);
+  return overrides;
 }
+
+Config BuildConfig(const CommonOptions& o) { return LoadConfig(o.config_path, Overrides(o)); }
 
 // Progress on stderr, only when it is a terminal.
 class Progress {
@@ -123,16 +126,7 @@ Config EvaluationConfig(const CommonOptions& o, const Checkpoint& checkpoint) {
     c.ddqn = checkpoint.config.ddqn;
     return c;
   }
-  Config c = checkpoint.config;
-  std::vector<std::string> overrides = o.overrides;
-  if (o.steps) overrides.push_back("flight.steps=" + std::to_string(*o.steps));
-  for (const std::string& kv : overrides) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw ConfigError("config: --set '" + kv + "': expected KEY=VALUE");
-    SetConfigValue(c, kv.substr(0, eq), kv.substr(eq + 1));
-  }
-  ValidateConfig(c);
-  return c;
+  return ApplyOverrides(checkpoint.config, Overrides(o));
 }
 
 Checkpoint LoadCheckpointOrUsage(const std::string& path) {

@@ -309,9 +309,13 @@ Config LoadConfig(const std::optional<std::string>& toml_path,
                   const std::vector<std::string>& overrides) {
   Config config;
   if (toml_path) ApplyTomlFile(*toml_path, config);
-  for (const std::string& assignment : overrides) ApplyOverride(assignment, config);
-  ValidateConfig(config);
-  return config;
+  return ApplyOverrides(std::move(config), overrides);
+}
+
+Config ApplyOverrides(Config base, const std::vector<std::string>& overrides) {
+  for (const std::string& assignment : overrides) ApplyOverride(assignment, base);
+  ValidateConfig(base);
+  return base;
 }
 
 void ValidateConfig(const Config& config) {

@@ -52,6 +52,10 @@ class ConfigError : public std::invalid_argument {
 Config LoadConfig(const std::optional<std::string>& toml_path,
                   const std::vector<std::string>& overrides);
 
+// `base` with each `key=value` of `overrides` applied in order, as LoadConfig applies them,
+// then ValidateConfig (e.g. a checkpoint's configuration under a run's --set options).
+Config ApplyOverrides(Config base, const std::vector<std::string>& overrides);
+
 // Checks every single-key range and every cross-key rule (r_min < r_max, batch_size <=
 // warmup_transitions <= replay_capacity, ...), including caps on sizes so that no config can
 // ask for unbounded memory. Throws ConfigError naming the keys and values at the first
