@@ -65,8 +65,7 @@ void LoadLayered(const std::vector<DenseLayer>& layers, const TensorMap& in,
                  const std::string& group, std::span<float> values) {
   for (const DenseLayer& layer : layers) {
     const std::vector<float> w =
-        Expect(in, Join(group, layer.name + ".weight"), DType::kF32, {layer.out, layer.in})
-            .ToF32();
+        Expect(in, Join(group, layer.name + ".weight"), DType::kF32, {layer.out, layer.in}).ToF32();
     for (int o = 0; o < layer.out; ++o) {
       for (int i = 0; i < layer.in; ++i) {
         values[layer.weight_offset + static_cast<std::ptrdiff_t>(i) * layer.out + o] =
@@ -119,8 +118,7 @@ void LearnerConfig::Validate() const {
   Require(huber_delta > 0 && std::isfinite(huber_delta), "huber_delta", huber_delta);
 }
 
-LearnerConfig LearnerConfig::FromDdqnParams(const DdqnParams& p, int input_size,
-                                            int num_actions) {
+LearnerConfig LearnerConfig::FromDdqnParams(const DdqnParams& p, int input_size, int num_actions) {
   LearnerConfig c;
   c.shape.input_size = input_size;
   c.shape.trunk = p.trunk_layers;
@@ -159,20 +157,22 @@ DqnLearner::DqnLearner(const LearnerConfig& config, std::uint64_t seed)
   const int b = config_.batch_size;
   const int s = config_.shape.input_size;
   const int a = config_.shape.num_actions;
-  online_.Reserve(2 * b, b);
-  target_.Reserve(b, 0);
+  const int block = std::min(b, kLearnBlock);
+  online_.Reserve(block, block);
+  target_.Reserve(block, 0);
   indices_.assign(b, 0);
-  inputs_.assign(static_cast<std::size_t>(s) * 2 * b, 0.0f);
+  inputs_.assign(static_cast<std::size_t>(s) * 2 * kLearnBlock, 0.0f);
   actions_.assign(b, 0);
   rewards_.assign(b, 0.0f);
-  dloss_dq_.assign(static_cast<std::size_t>(a) * b, 0.0f);
+  best_.assign(block, 0);
+  targets_.assign(block, 0.0f);
+  dloss_dq_.assign(static_cast<std::size_t>(a) * block, 0.0f);
   q_single_.assign(a, 0.0f);
 }
 
 int DqnLearner::GreedyAction(const float* state) {
   QValues(state, q_single_.data());
-  return static_cast<int>(std::max_element(q_single_.begin(), q_single_.end()) -
-                          q_single_.begin());
+  return static_cast<int>(std::max_element(q_single_.begin(), q_single_.end()) - q_single_.begin());
 }
 
 void DqnLearner::QValues(const float* state, float* q) {
@@ -184,8 +184,7 @@ void DqnLearner::Store(std::span<const float> state, int action, float reward,
                        std::span<const float> next_state) {
   if (action < 0 || action >= config_.shape.num_actions) {
     throw std::invalid_argument("DqnLearner::Store: action " + std::to_string(action) +
-                                " outside [0, " + std::to_string(config_.shape.num_actions) +
-                                ")");
+                                " outside [0, " + std::to_string(config_.shape.num_actions) + ")");
   }
   replay_.Add(state, action, reward, next_state);
 }
@@ -195,45 +194,59 @@ std::optional<float> DqnLearner::Learn() {
   const int b = config_.batch_size;
   const int s = config_.shape.input_size;
   const int na = config_.shape.num_actions;
-
-  // Sample s into columns [0, B) and s' into [B, 2B) of one input matrix.
   replay_.SampleIndices(rng_, indices_);
-  float* states = inputs_.data();
-  float* next_states = inputs_.data() + static_cast<std::size_t>(s) * b;
-  replay_.Gather(indices_, states, next_states, actions_.data(), rewards_.data());
 
-  // One online pass over [s, s'] (the s half is kept for the gradient), one target pass on s'.
-  const float* q_online = online_.Forward(states, 2 * b);
-  const float* q_next_online = q_online + static_cast<std::size_t>(na) * b;
-  const float* q_next_target = target_.Forward(next_states, b);
-
-  // Double-DQN target y = r + γ Q_target(s', argmax_a Q_online(s', a)); loss on the taken action.
+  // The loss of sample j needs only Q_online(s_j), Q_online(s'_j) and Q_target(s'_j), so the
+  // whole step runs over blocks of kLearnBlock samples: gather the block, forward it, its loss
+  // gradient, backward with the gradients accumulated over blocks. A block's activations stay in
+  // L1/L2 from one layer to the next, where the whole batch's (3 MB) would go through L3, which
+  // two cores share: 10 agents on 2 threads went from 829-851 to 1000 agent-updates/s (bench/).
+  // Blocks are a multiple of 64 columns, so the gradients equal bit for bit those of one pass
+  // over the batch (gemm.h; tested).
   const float gamma = static_cast<float>(config_.discount);
   const float delta = static_cast<float>(config_.huber_delta);
   const float inv_b = 1.0f / static_cast<float>(b);
-  std::fill(dloss_dq_.begin(), dloss_dq_.end(), 0.0f);
   double loss = 0.0;
-  for (int j = 0; j < b; ++j) {
-    const float* qn = q_next_online + static_cast<std::size_t>(j) * na;
-    const int best = static_cast<int>(std::max_element(qn, qn + na) - qn);
-    const float y = rewards_[j] + gamma * q_next_target[static_cast<std::size_t>(j) * na + best];
-    const std::size_t taken = static_cast<std::size_t>(j) * na + actions_[j];
-    const float diff = q_online[taken] - y;
-    if (config_.loss == LossKind::kMse) {
-      // L = mean (Q − y)²,  dL/dQ = 2 (Q − y) / B.
-      loss += static_cast<double>(diff) * diff;
-      dloss_dq_[taken] = 2.0f * diff * inv_b;
-    } else if (std::abs(diff) <= delta) {
-      // Huber: ½ d² for |d| <= δ, dL/dQ = d / B.
-      loss += 0.5 * static_cast<double>(diff) * diff;
-      dloss_dq_[taken] = diff * inv_b;
-    } else {
-      // Huber: δ (|d| − ½ δ) beyond, dL/dQ = δ sign(d) / B.
-      loss += static_cast<double>(delta) * (std::abs(diff) - 0.5 * delta);
-      dloss_dq_[taken] = std::copysign(delta, diff) * inv_b;
+  for (int j0 = 0; j0 < b; j0 += kLearnBlock) {
+    const int nb = std::min(kLearnBlock, b - j0);
+    float* states = inputs_.data();
+    float* next_states = inputs_.data() + static_cast<std::size_t>(s) * kLearnBlock;
+    replay_.Gather(std::span<const int>(indices_).subspan(j0, nb), states, next_states,
+                   actions_.data() + j0, rewards_.data() + j0);
+
+    // Double-DQN target y = r + γ Q_target(s', argmax_a Q_online(s', a)).
+    const float* q_next_online = online_.Forward(next_states, nb);
+    for (int j = 0; j < nb; ++j) {
+      const float* qn = q_next_online + static_cast<std::size_t>(j) * na;
+      best_[j] = static_cast<int>(std::max_element(qn, qn + na) - qn);
     }
+    const float* q_next_target = target_.Forward(next_states, nb);
+    for (int j = 0; j < nb; ++j) {
+      targets_[j] =
+          rewards_[j0 + j] + gamma * q_next_target[static_cast<std::size_t>(j) * na + best_[j]];
+    }
+    // The online pass on s last: Backward uses its activations.
+    const float* q_online = online_.Forward(states, nb);
+    std::fill_n(dloss_dq_.begin(), static_cast<std::size_t>(na) * nb, 0.0f);
+    for (int j = 0; j < nb; ++j) {
+      const std::size_t taken = static_cast<std::size_t>(j) * na + actions_[j0 + j];
+      const float diff = q_online[taken] - targets_[j];
+      if (config_.loss == LossKind::kMse) {
+        // L = mean (Q − y)²,  dL/dQ = 2 (Q − y) / B.
+        loss += static_cast<double>(diff) * diff;
+        dloss_dq_[taken] = 2.0f * diff * inv_b;
+      } else if (std::abs(diff) <= delta) {
+        // Huber: ½ d² for |d| <= δ, dL/dQ = d / B.
+        loss += 0.5 * static_cast<double>(diff) * diff;
+        dloss_dq_[taken] = diff * inv_b;
+      } else {
+        // Huber: δ (|d| − ½ δ) beyond, dL/dQ = δ sign(d) / B.
+        loss += static_cast<double>(delta) * (std::abs(diff) - 0.5 * delta);
+        dloss_dq_[taken] = std::copysign(delta, diff) * inv_b;
+      }
+    }
+    online_.Backward(dloss_dq_.data(), nb, /*accumulate_gradients=*/j0 > 0);
   }
-  online_.Backward(dloss_dq_.data(), b);
   adam_.Step(online_.parameters(), online_.gradients());
 
   ++gradient_steps_;
@@ -261,8 +274,7 @@ void DqnLearner::SaveTensors(const std::string& prefix, TensorMap& out) const {
   out.tensors[Join(prefix, "replay.action")] = Tensor::I64({c}, actions);
   out.tensors[Join(prefix, "replay.reward")] = Tensor::F32({c}, replay_.rewards());
   out.tensors[Join(prefix, "replay.size")] = Tensor::ScalarI64(replay_.size());
-  out.tensors[Join(prefix, "replay.write_position")] =
-      Tensor::ScalarI64(replay_.write_position());
+  out.tensors[Join(prefix, "replay.write_position")] = Tensor::ScalarI64(replay_.write_position());
   out.tensors[Join(prefix, "gradient_steps")] = Tensor::ScalarI64(gradient_steps_);
   out.tensors[Join(prefix, "target_syncs")] = Tensor::ScalarI64(target_syncs_);
   std::ostringstream rng_text;

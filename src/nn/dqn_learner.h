@@ -28,7 +28,7 @@ struct LearnerConfig {
   int warmup_transitions = 1000;  // Learn() is a no-op until the buffer holds this many
   int target_period = 1000;       // gradient steps between hard target copies
   LossKind loss = LossKind::kMse;
-  double huber_delta = 1.0;       // Huber: quadratic for |Q − y| <= delta, linear beyond
+  double huber_delta = 1.0;  // Huber: quadratic for |Q − y| <= delta, linear beyond
 
   // Throws std::invalid_argument naming the bad field and value.
   void Validate() const;
@@ -105,12 +105,16 @@ class DqnLearner {
   ReplayBuffer replay_;
   std::int64_t gradient_steps_ = 0;
   std::int64_t target_syncs_ = 0;
-  // Preallocated batch workspaces.
+  // Samples per block of a Learn() step (a multiple of 64: see Learn()).
+  static constexpr int kLearnBlock = 192;  // 3 x 64, 2 forward column chunks of 96
+  // Preallocated workspaces: indices, actions and rewards for the batch, the rest per block.
   std::vector<int> indices_;
-  std::vector<float> inputs_;   // input_size x 2B: s in columns [0, B), s' in [B, 2B)
+  std::vector<float> inputs_;  // input_size x 2 blocks: s in the first, s' in the second
   std::vector<int> actions_;
   std::vector<float> rewards_;
-  std::vector<float> dloss_dq_;  // num_actions x B
+  std::vector<int> best_;        // argmax_a Q_online(s', a)
+  std::vector<float> targets_;   // y
+  std::vector<float> dloss_dq_;  // num_actions x block
   std::vector<float> q_single_;  // num_actions, for GreedyAction
 };
 

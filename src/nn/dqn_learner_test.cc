@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include "nn/gemm.h"
+
 // Counts malloc calls of this process while `g_count_mallocs` is set (operator new, Eigen and
 // std::vector all end in malloc), forwarding to glibc's implementation. Not under AddressSanitizer,
 // which owns malloc itself.
@@ -93,8 +95,8 @@ TEST(DqnLearner, TargetIsADeepCopyUpdatedExactlyEveryTargetPeriod) {
     EXPECT_EQ(learner.target_syncs(), step / 3) << step;
     EXPECT_EQ(SameParameters(learner.online(), learner.target()), synced) << step;
     if (step < 3) {
-      EXPECT_TRUE(std::equal(initial.begin(), initial.end(),
-                             learner.target().parameters().begin()));
+      EXPECT_TRUE(
+          std::equal(initial.begin(), initial.end(), learner.target().parameters().begin()));
     }
   }
   learner.SyncTarget();
@@ -135,6 +137,67 @@ TEST(DqnLearner, LossUsesTheDoubleDqnTargetOnTheTakenAction) {
     const std::optional<float> loss = learner.Learn();
     ASSERT_TRUE(loss.has_value());
     EXPECT_NEAR(*loss, want, 1e-5 * (1 + want)) << (kind == LossKind::kMse ? "mse" : "huber");
+  }
+}
+
+// Learn() runs the batch in blocks of samples (192 in dqn_learner.h); with a batch of 450
+// (blocks 192 + 192 + 66) its loss and gradients must equal those of the plain algorithm over the
+// whole batch at once, rebuilt here from the same sampled indices: one online pass on s', the
+// target pass on s', the online pass on s, dL/dQ on the taken actions, one Backward. With the
+// AVX-512 kernels block accumulation is exact, so the gradients are compared bit for bit.
+TEST(DqnLearner, BlockedStepEqualsOnePassOverTheBatch) {
+  LearnerConfig c;
+  c.batch_size = 450;
+  c.replay_capacity = 600;
+  c.warmup_transitions = 600;
+  c.discount = 0.3;
+  DqnLearner learner(c, 21);
+  FillBuffer(learner, 600, 22);
+  learner.Learn();  // online and target now differ
+  learner.SyncTarget();
+  learner.Learn();
+  ASSERT_FALSE(SameParameters(learner.online(), learner.target()));
+
+  // The reference, from copies taken before the step.
+  std::mt19937_64 rng = learner.rng();
+  DuelingNetwork online = learner.online();
+  DuelingNetwork target = learner.target();
+  const int b = c.batch_size;
+  std::vector<int> idx(b);
+  learner.replay().SampleIndices(rng, idx);
+  std::vector<float> s(64 * b), s2(64 * b), r(b);
+  std::vector<int> a(b);
+  learner.replay().Gather(idx, s.data(), s2.data(), a.data(), r.data());
+  std::vector<int> best(b);
+  const float* qn = online.Forward(s2.data(), b);
+  for (int j = 0; j < b; ++j)
+    best[j] = static_cast<int>(std::max_element(qn + 5 * j, qn + 5 * j + 5) - (qn + 5 * j));
+  std::vector<float> y(b);
+  const float* qt = target.Forward(s2.data(), b);
+  for (int j = 0; j < b; ++j) y[j] = r[j] + 0.3f * qt[5 * j + best[j]];
+  const float* q = online.Forward(s.data(), b);
+  std::vector<float> dq(5 * b, 0.0f);
+  double want_loss = 0;
+  for (int j = 0; j < b; ++j) {
+    const float d = q[5 * j + a[j]] - y[j];
+    want_loss += static_cast<double>(d) * d;
+    dq[5 * j + a[j]] = 2.0f * d * (1.0f / static_cast<float>(b));  // as Learn() rounds it
+  }
+  want_loss /= b;
+  online.Backward(dq.data(), b);
+
+  const std::optional<float> loss = learner.Learn();
+  ASSERT_TRUE(loss.has_value());
+  EXPECT_NEAR(*loss, want_loss, 1e-6 * (1 + want_loss));
+  const auto got = learner.online().gradients();
+  const auto want = online.gradients();
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    if (NativeKernelsEnabled()) {
+      ASSERT_EQ(got[i], want[i]) << "gradient " << i;
+    } else {
+      ASSERT_NEAR(got[i], want[i], 1e-6 + 1e-4 * std::abs(want[i])) << "gradient " << i;
+    }
   }
 }
 

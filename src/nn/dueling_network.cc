@@ -107,8 +107,8 @@ void DuelingNetworkT<Scalar>::BuildLayers() {
 template <typename Scalar>
 void DuelingNetworkT<Scalar>::Initialize(std::mt19937_64& rng) {
   for (const DenseLayer& layer : layers_) {
-    const double limit = layer.relu ? std::sqrt(6.0 / layer.in)
-                                    : std::sqrt(6.0 / (layer.in + layer.out));
+    const double limit =
+        layer.relu ? std::sqrt(6.0 / layer.in) : std::sqrt(6.0 / (layer.in + layer.out));
     Scalar* w = params_.data() + layer.weight_offset;
     for (std::ptrdiff_t i = 0; i < std::ptrdiff_t{layer.in} * layer.out; ++i) {
       w[i] = static_cast<Scalar>((2.0 * Uniform01(rng) - 1.0) * limit);
@@ -179,11 +179,12 @@ const Scalar* DuelingNetworkT<Scalar>::last_advantage() const {
 }
 
 template <typename Scalar>
-void DuelingNetworkT<Scalar>::Backward(const Scalar* dloss_dq, int batch) {
+void DuelingNetworkT<Scalar>::Backward(const Scalar* dloss_dq, int batch,
+                                       bool accumulate_gradients) {
   if (last_input_ == nullptr || batch <= 0 || batch > last_batch_) {
     throw std::invalid_argument("DuelingNetwork::Backward: batch " + std::to_string(batch) +
-                                " not covered by the last Forward (" +
-                                std::to_string(last_batch_) + ")");
+                                " not covered by the last Forward (" + std::to_string(last_batch_) +
+                                ")");
   }
   Reserve(0, batch);
   const int na = shape_.num_actions;
@@ -208,9 +209,9 @@ void DuelingNetworkT<Scalar>::Backward(const Scalar* dloss_dq, int batch) {
       }
     }
   }
-  BackwardStream(value_, batch, /*accumulate_into_trunk=*/false);
-  BackwardStream(advantage_, batch, /*accumulate_into_trunk=*/true);
-  BackwardStream(trunk_, batch, false);
+  BackwardStream(value_, batch, /*accumulate_into_trunk=*/false, accumulate_gradients);
+  BackwardStream(advantage_, batch, /*accumulate_into_trunk=*/true, accumulate_gradients);
+  BackwardStream(trunk_, batch, false, accumulate_gradients);
 }
 
 // Back-propagates the deltas of a stream's last layer (already in Delta()) through the stream:
@@ -219,7 +220,8 @@ void DuelingNetworkT<Scalar>::Backward(const Scalar* dloss_dq, int batch) {
 // trunk's first layer needs no input delta.
 template <typename Scalar>
 void DuelingNetworkT<Scalar>::BackwardStream(const Stream& stream, int batch,
-                                             bool accumulate_into_trunk) {
+                                             bool accumulate_into_trunk,
+                                             bool accumulate_gradients) {
   const bool is_trunk = (&stream == &trunk_);
   const int trunk_last = trunk_.count > 0 ? trunk_.first + trunk_.count - 1 : -1;
   for (int l = stream.first + stream.count - 1; l >= stream.first; --l) {
@@ -235,11 +237,11 @@ void DuelingNetworkT<Scalar>::BackwardStream(const Stream& stream, int batch,
     const Scalar* dz = Delta(l);
     // dW = dZ · Xᵀ,  db = Σ_j dZ(:, j).
     MatMulTransB<Scalar>(layer.out, layer.in, batch, dz, layer.out, x, layer.in,
-                         grads_.data() + layer.weight_offset, layer.out);
+                         grads_.data() + layer.weight_offset, layer.out, accumulate_gradients);
     // Summed column after column in a fixed order (vectorised over rows), so that the result does
     // not depend on the buffers' alignment, as Eigen's partial reductions can.
     Scalar* db = grads_.data() + layer.bias_offset;
-    std::fill_n(db, layer.out, Scalar(0));
+    if (!accumulate_gradients) std::fill_n(db, layer.out, Scalar(0));
     for (int j = 0; j < batch; ++j) {
       const Scalar* col = dz + std::ptrdiff_t{j} * layer.out;
       for (int i = 0; i < layer.out; ++i) db[i] += col[i];

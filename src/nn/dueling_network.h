@@ -13,10 +13,10 @@ namespace fwuav {
 // 4 x Dense(64, ReLU), value stream Dense(64, ReLU), Dense(64, ReLU), Dense(1), advantage stream
 // Dense(64, ReLU), Dense(64, ReLU), Dense(num_actions).
 struct NetworkShape {
-  int input_size = 64;                         // features per sample (16 features x 4 stacked)
-  std::vector<int> trunk = {64, 64, 64, 64};   // hidden sizes of the shared trunk (ReLU)
-  std::vector<int> value = {64, 64};           // hidden sizes of the value stream (ReLU)
-  std::vector<int> advantage = {64, 64};       // hidden sizes of the advantage stream (ReLU)
+  int input_size = 64;                        // features per sample (16 features x 4 stacked)
+  std::vector<int> trunk = {64, 64, 64, 64};  // hidden sizes of the shared trunk (ReLU)
+  std::vector<int> value = {64, 64};          // hidden sizes of the value stream (ReLU)
+  std::vector<int> advantage = {64, 64};      // hidden sizes of the advantage stream (ReLU)
   int num_actions = 5;
   bool relu_stream_outputs = false;  // ReLU on the V and A output layers too (paper, literally)
 
@@ -75,8 +75,10 @@ class DuelingNetworkT {
 
   // Gradients of a loss with respect to every parameter, for the first `batch` samples of the
   // last Forward (batch <= that Forward's batch), given dL/dQ (num_actions x batch,
-  // column-major). Overwrites gradients().
-  void Backward(const Scalar* dloss_dq, int batch);
+  // column-major). Overwrites gradients(), or adds to them with `accumulate_gradients`: with the
+  // AVX-512 kernels, a batch processed as consecutive column blocks whose sizes are multiples of
+  // 64 (except the last) accumulates bit for bit the gradients of one Backward over the batch.
+  void Backward(const Scalar* dloss_dq, int batch, bool accumulate_gradients = false);
 
   std::span<Scalar> parameters() { return params_; }
   std::span<const Scalar> parameters() const { return params_; }
@@ -98,7 +100,8 @@ class DuelingNetworkT {
     return act_.data() + act_offset_[layer] * forward_capacity_;
   }
   Scalar* Delta(int layer) { return dz_.data() + act_offset_[layer] * backward_capacity_; }
-  void BackwardStream(const Stream& stream, int batch, bool accumulate_into_trunk);
+  void BackwardStream(const Stream& stream, int batch, bool accumulate_into_trunk,
+                      bool accumulate_gradients);
 
   NetworkShape shape_;
   std::vector<DenseLayer> layers_;

@@ -60,11 +60,15 @@ void EigenMatMulTransAMasked(int m, int n, int k, const Scalar* a, int lda, cons
 
 template <typename Scalar>
 void EigenMatMulTransB(int m, int k, int n, const Scalar* a, int lda, const Scalar* b, int ldb,
-                       Scalar* c, int ldc) {
+                       Scalar* c, int ldc, bool accumulate) {
   ConstMap<Scalar> A(a, m, n, Eigen::OuterStride<>(lda));
   ConstMap<Scalar> B(b, k, n, Eigen::OuterStride<>(ldb));
   MutMap<Scalar> C(c, m, k, Eigen::OuterStride<>(ldc));
-  C.noalias() = A * B.transpose();
+  if (accumulate) {
+    C.noalias() += A * B.transpose();
+  } else {
+    C.noalias() = A * B.transpose();
+  }
 }
 
 #if FWUAV_NN_HAVE_AVX512
@@ -283,13 +287,13 @@ void MatMulTransAMasked(int m, int n, int k, const Scalar* a, int lda, const Sca
 
 template <typename Scalar>
 void MatMulTransB(int m, int k, int n, const Scalar* a, int lda, const Scalar* b, int ldb,
-                  Scalar* c, int ldc) {
+                  Scalar* c, int ldc, bool accumulate) {
   if (m <= 0 || k <= 0) return;
 #if FWUAV_NN_HAVE_AVX512
   if constexpr (std::is_same_v<Scalar, float>) {
     if (UseNative()) {
       if (n <= 0) {
-        MutMap<float>(c, m, k, Eigen::OuterStride<>(ldc)).setZero();
+        if (!accumulate) MutMap<float>(c, m, k, Eigen::OuterStride<>(ldc)).setZero();
         return;
       }
       // C(:, q) = Σ_j A(:, j) B(q, j): reduction index j steps A by lda and B by ldb; output
@@ -298,14 +302,14 @@ void MatMulTransB(int m, int k, int n, const Scalar* a, int lda, const Scalar* b
         const int nc = std::min(kReductionChunk, n - j);
         NativeProduct(m, k, nc, a + static_cast<long>(j) * lda, lda,
                       b + static_cast<long>(j) * ldb, ldb, 1,
-                      j == 0 ? Init::kZero : Init::kAccumulate, nullptr, false, nullptr, 0, c,
-                      ldc);
+                      (j == 0 && !accumulate) ? Init::kZero : Init::kAccumulate, nullptr, false,
+                      nullptr, 0, c, ldc);
       }
       return;
     }
   }
 #endif
-  EigenMatMulTransB(m, k, n, a, lda, b, ldb, c, ldc);
+  EigenMatMulTransB(m, k, n, a, lda, b, ldb, c, ldc, accumulate);
 }
 
 template void MatMulBiasAct<float>(int, int, int, const float*, int, const float*, int,
@@ -317,8 +321,8 @@ template void MatMulTransAMasked<float>(int, int, int, const float*, int, const 
 template void MatMulTransAMasked<double>(int, int, int, const double*, int, const double*, int,
                                          const double*, int, bool, double*, int);
 template void MatMulTransB<float>(int, int, int, const float*, int, const float*, int, float*,
-                                  int);
+                                  int, bool);
 template void MatMulTransB<double>(int, int, int, const double*, int, const double*, int, double*,
-                                   int);
+                                   int, bool);
 
 }  // namespace fwuav

@@ -23,10 +23,13 @@ template <typename Scalar>
 void MatMulTransAMasked(int m, int n, int k, const Scalar* a, int lda, const Scalar* b, int ldb,
                         const Scalar* mask, int ldmask, bool accumulate, Scalar* c, int ldc);
 
-// Weight gradient of a dense layer:  C[m x k] = A[m x n] · B[k x n]ᵀ  (dW = dZ · Xᵀ).
+// Weight gradient of a dense layer:  C[m x k] = (accumulate ? C : 0) + A[m x n] · B[k x n]ᵀ
+// (dW = dZ · Xᵀ). With the AVX-512 kernels, accumulating over column blocks whose sizes are
+// multiples of 64 (except the last) gives bit for bit the result of one call over all the columns
+// (they reduce over 64-column chunks in order).
 template <typename Scalar>
 void MatMulTransB(int m, int k, int n, const Scalar* a, int lda, const Scalar* b, int ldb,
-                  Scalar* c, int ldc);
+                  Scalar* c, int ldc, bool accumulate = false);
 
 // Process-wide switch for the AVX-512 kernels (default on where compiled in); off routes every
 // product through Eigen. For benchmarks and tests that compare the two paths.
