@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -124,6 +125,43 @@ TEST_F(TrainE2eTest, EvaluateAndSimulateWithACheckpoint) {
   ASSERT_EQ(Run("simulate --strategy ddqn --checkpoint " + ckpt + "/checkpoint.safetensors --episodes 2 --out " +
                 (dir_ / "s").string()), 0);
   EXPECT_THAT(Slurp(dir_ / "s" / "episodes.csv"), HasSubstr(",ddqn,3,"));
+}
+
+// Training and evaluation run unchanged with moving users (issue: mobile users): the same
+// command plus --set mobility.*, deterministic, and the users' motion reaches the results (the
+// min-radius orbit, whose EE depends only on the users, differs from the static run's).
+TEST_F(TrainE2eTest, TrainAndEvaluateUnderMobility) {
+  const std::string moving =
+      "--set mobility.model=random-waypoint --set mobility.speed_min_mps=10 "
+      "--set mobility.speed_max_mps=20";
+  ASSERT_EQ(Run(Train("static", 4)), 0);
+  ASSERT_EQ(Run(Train("moving", 4, moving)), 0);
+  ASSERT_EQ(Run(Train("moving2", 4, moving)), 0);
+  const std::string csv = Slurp(dir_ / "moving" / "training.csv");
+  EXPECT_EQ(csv, Slurp(dir_ / "moving2" / "training.csv"));
+  const auto rows = ReadCsv(dir_ / "moving" / "training.csv");
+  ASSERT_EQ(rows.size(), 1u + 4 * 5);  // header, 4 episodes x 5 strategies
+  const auto static_rows = ReadCsv(dir_ / "static" / "training.csv");
+  ASSERT_EQ(static_rows.size(), rows.size());
+  int differing_min_radius = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 9u) << "row " << i;
+    const double ee = std::stod(rows[i][3]);
+    EXPECT_TRUE(std::isfinite(ee) && ee > 0) << "row " << i << ": ee " << rows[i][3];
+    if (rows[i][2] == "min-radius") {
+      EXPECT_EQ(rows[i][6], "1") << "row " << i;  // normalised to itself
+      if (rows[i][3] != static_rows[i][3]) ++differing_min_radius;
+    }
+  }
+  EXPECT_EQ(differing_min_radius, 4);
+  // The checkpoint evaluates under mobility too, greedily and deterministically.
+  const std::string ev = "evaluate --checkpoint " + (dir_ / "moving").string() +
+                         " --episodes 2 --seed 3 " + moving + " --out ";
+  ASSERT_EQ(Run(ev + (dir_ / "e1").string()), 0);
+  ASSERT_EQ(Run(ev + (dir_ / "e2").string()), 0);
+  const std::string eps = Slurp(dir_ / "e1" / "episodes.csv");
+  EXPECT_THAT(eps, HasSubstr(",ddqn,3,"));
+  EXPECT_EQ(eps, Slurp(dir_ / "e2" / "episodes.csv"));
 }
 
 TEST_F(TrainE2eTest, BadCheckpointsExitTwoWithAClearMessage) {
