@@ -182,6 +182,21 @@ int RunSweepCommand(const SweepCommandOptions& o) {
                  tty && done != total ? "   " : "\n");
   };
 
+  const int oracle_trials = std::min(params.oracle_trials, params.eval_episodes);
+  run.eval_progress = [tty, start, oracle_trials, last = -1](const SweepJob& job, int done,
+                                                             int total) mutable {
+    if (done == last) return;  // RunSimulate's final call may repeat the last count
+    last = done;
+    if (!tty && done % std::max(1, total / 10) != 0 && done != total) return;
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::string oracle;
+    if (oracle_trials > 0) oracle = " (oracle on the first " + std::to_string(oracle_trials) + ")";
+    std::fprintf(stderr, "%s  U=%d seed %d evaluate: episode %d/%d%s  %.0f s elapsed%s",
+                 tty ? "\r" : "", job.uavs, job.seed_index, done, total, oracle.c_str(), secs,
+                 tty && done != total ? "   " : "\n");
+  };
+
   const std::string csv = RunSweep(file.config, params, run, *comm);
   if (comm->rank() == 0) {
     std::cout << SweepTable(csv);

@@ -387,7 +387,11 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
   eval.seed = job.eval_seed;
   eval.threads = options.threads;
   eval.make_policy = CheckpointPolicyFactory(checkpoint, config);
+  if (options.eval_progress) {
+    eval.progress = [&](int done, int total) { options.eval_progress(job, done, total); };
+  }
   const SimulateResult result = RunSimulate(config, eval);
+  eval.progress = nullptr;  // not for the steps.csv pass below
   if (job.uavs == params.log_steps_uavs && params.log_steps_episodes > 0) {
     // The first episodes again with every step logged: the same trials, hence the same rows.
     SimulateRequest logged = eval;

@@ -78,6 +78,9 @@ struct SweepRunOptions {
   // Training progress of the current job, as TrainRequest::progress, prefixed by the job.
   std::function<void(const SweepJob& job, int done, int total, double epsilon, double recent)>
       train_progress;
+  // Evaluation progress of the current job (episodes done of total), as
+  // SimulateRequest::progress; the oracle's trials make it slow.
+  std::function<void(const SweepJob& job, int done, int total)> eval_progress;
 };
 
 // Parses a fleet-size spec: `START:STOP:STEP` (STOP included), `START:STOP` (step 1), or a
