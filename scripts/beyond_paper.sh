@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # Beyond the paper: how far the ddqn is from an oracle, how it copes with moving users, which of
 # its design choices matter, and what fleets of 50 and 100 UAVs cost. Reuses the trained
-# checkpoints of a quick reproduction (scripts/reproduce.sh) and writes OUT/*/ plus
-# OUT/summary.md with the tables of docs/results.md.
+# checkpoints of a quick reproduction (scripts/reproduce.sh; run it with --oracle-trials K for
+# the oracle at every fleet size) and writes OUT/*/ plus OUT/summary.md with the tables of
+# docs/results.md.
 #   scripts/beyond_paper.sh [QUICK_DIR=runs/quick] [OUT=runs/beyond]
-# Environment: ORACLE_TRIALS (5), ABLATION_SEEDS (2), EVAL_EPISODES (40).
+# Environment: ORACLE_TRIALS (5; only without oracle rows in QUICK_DIR), ABLATION_SEEDS (5),
+# EVAL_EPISODES (40).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=${1:-runs/quick}
 out=${2:-runs/beyond}
 bin=build/release/src/cli/fwuav
 oracle_trials=${ORACLE_TRIALS:-5}
-seeds=${ABLATION_SEEDS:-2}
+seeds=${ABLATION_SEEDS:-5}
 eval_episodes=${EVAL_EPISODES:-40}
 eval_seed=4242
 [ -x "$bin" ] || { echo "beyond_paper: build first (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
@@ -26,14 +28,21 @@ timed() {  # timed NAME command...: runs it and appends "NAME milliseconds" to O
 }
 : > "$out/timings.txt"
 
-# 1. Oracle: the trained ddqn, every heuristic and the oracle on the same fresh trials.
-for u in 2 10 20; do
-  d=$(printf 'u%02d' "$u")
-  log "oracle at U = $u ($oracle_trials trials)"
-  rm -rf "$out/oracle/$d"
-  timed "oracle_$d" "$bin" evaluate --checkpoint "$quick/$d" --episodes "$oracle_trials" \
-    --oracle-trials "$oracle_trials" --seed "$eval_seed" --out "$out/oracle/$d"
-done
+# 1. Oracle: the trained ddqn, every heuristic and the oracle on the same fresh trials. A quick
+#    sweep run with --oracle-trials already holds them (every U); otherwise evaluate the oracle
+#    here at U = 2, 10, 20 on ORACLE_TRIALS new trials.
+if grep -q ',oracle,' "$quick/sweep.csv"; then
+  log "oracle: from the sweep in $quick (run with --oracle-trials)"
+  rm -rf "$out/oracle"
+else
+  for u in 2 10 20; do
+    d=$(printf 'u%02d' "$u")
+    log "oracle at U = $u ($oracle_trials trials)"
+    rm -rf "$out/oracle/$d"
+    timed "oracle_$d" "$bin" evaluate --checkpoint "$quick/$d" --episodes "$oracle_trials" \
+      --oracle-trials "$oracle_trials" --seed "$eval_seed" --out "$out/oracle/$d"
+  done
+fi
 
 # 2. Mobile users (random waypoint, no pause), the U = 10 fleet trained on static users.
 for case in "static 0 0" "pedestrian 1 2" "vehicle 10 20"; do
@@ -70,5 +79,5 @@ for u in 10 20 50 100; do
     --set ddqn.batch_size=64 --set ddqn.warmup_transitions=128 --out "$out/scale/train$u"
 done
 
-/usr/bin/python3 scripts/beyond_summary.py "$out" > "$out/summary.md"
+/usr/bin/python3 scripts/beyond_summary.py "$out" "$quick" > "$out/summary.md"
 log "done: $out/summary.md"
