@@ -59,7 +59,7 @@ done
 ablate() {
   local name=$1; shift
   log "ablation: $name ($seeds seeds)"
-  timed "ablation_$name" "$bin" sweep --preset quick --uavs 10 --seeds "$seeds" "$@" \
+  timed "ablation_$name" "$bin" sweep --preset quick --uavs 10 --seeds "$seeds" --oracle-trials 0 "$@" \
     --out "$out/ablation/$name"
 }
 ablate paper

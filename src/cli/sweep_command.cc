@@ -103,7 +103,7 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
       ->check(CLI::Range(0, 100000000));
   cmd->add_option("--oracle-trials", o.oracle_trials,
                   "Also evaluate the oracle (upper reference for static orbits; slow) on the first "
-                  "K evaluation trials of each job [0]")
+                  "K evaluation trials of each job [preset's, else 0]")
       ->check(CLI::Range(0, 100000000));
   cmd->add_option("--threads", o.threads,
                   "Worker threads per job (results do not depend on it); 0: the node's cores "
@@ -146,6 +146,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   if (s.seed) params.seed = *s.seed;
   if (s.log_steps_uavs) params.log_steps_uavs = *s.log_steps_uavs;
   if (s.log_steps_episodes) params.log_steps_episodes = *s.log_steps_episodes;
+  if (s.oracle_trials) params.oracle_trials = *s.oracle_trials;
   if (o.uavs) params.uavs = ParseUavsSpec(*o.uavs);
   if (o.train_episodes) params.train_episodes = *o.train_episodes;
   if (o.eval_episodes) params.eval_episodes = *o.eval_episodes;

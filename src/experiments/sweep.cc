@@ -231,11 +231,13 @@ SweepFileParams ParseSweepTable(const toml::table& table, const std::string& sou
       p.log_steps_uavs = static_cast<int>(TomlInteger(node, full, source, 0, kMaxUavs));
     } else if (key == "log_steps_episodes") {
       p.log_steps_episodes = static_cast<int>(TomlInteger(node, full, source, 0, kMaxEpisodes));
+    } else if (key == "oracle_trials") {
+      p.oracle_trials = static_cast<int>(TomlInteger(node, full, source, 0, kMaxEpisodes));
     } else {
       FailAt(source, key_node.source(),
              "unknown key '" + full + "' (the [sweep] table takes uavs, train_episodes, "
-             "eval_episodes, seeds, seed, log_steps_uavs, log_steps_episodes; the episode "
-             "length is [flight] steps)");
+             "eval_episodes, seeds, seed, log_steps_uavs, log_steps_episodes, oracle_trials; "
+             "the episode length is [flight] steps)");
     }
   }
   return p;

@@ -139,7 +139,8 @@ std::string RunSweep(const Config& config, const SweepParams& params,
 // log_steps_uavs, log_steps_episodes. Unset members are nullopt.
 struct SweepFileParams {
   std::optional<std::vector<int>> uavs;
-  std::optional<int> train_episodes, eval_episodes, seeds, log_steps_uavs, log_steps_episodes;
+  std::optional<int> train_episodes, eval_episodes, seeds, log_steps_uavs, log_steps_episodes,
+      oracle_trials;
   std::optional<std::uint64_t> seed;
 };
 struct SweepConfigFile {

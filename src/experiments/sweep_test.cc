@@ -211,6 +211,7 @@ TEST(LoadSweepConfigTest, TakesTheSweepTableOutAndKeepsLineNumbers) {
       "uavs = [4, 2]\n"
       "train_episodes = 9\n"
       "seeds = 2\n"
+      "oracle_trials = 4\n"
       "\n"
       "[ddqn]\n"
       "batch_size = 32\n"
@@ -219,6 +220,7 @@ TEST(LoadSweepConfigTest, TakesTheSweepTableOutAndKeepsLineNumbers) {
   EXPECT_EQ(*f.sweep.uavs, (std::vector<int>{2, 4}));
   EXPECT_EQ(*f.sweep.train_episodes, 9);
   EXPECT_EQ(*f.sweep.seeds, 2);
+  EXPECT_EQ(*f.sweep.oracle_trials, 4);
   EXPECT_FALSE(f.sweep.eval_episodes.has_value());
   EXPECT_EQ(f.config.ddqn.batch_size, 32);
   EXPECT_EQ(f.config.flight.steps, 33);
@@ -249,6 +251,7 @@ TEST(LoadSweepConfigTest, TakesTheSweepTableOutAndKeepsLineNumbers) {
     EXPECT_THAT(e.what(), HasSubstr("sweep.uavs = '4:2'"));
   }
   EXPECT_THROW(LoadSweepConfig("[sweep]\ntrain_episodes = 0\n", "x", {}), ConfigError);
+  EXPECT_THROW(LoadSweepConfig("[sweep]\noracle_trials = -1\n", "x", {}), ConfigError);
   EXPECT_THROW(LoadSweepConfig("[sweep\n", "x", {}), ConfigError);
   EXPECT_THROW(LoadSweepConfig("[flights]\n", "x", {}), ConfigError);
 }
@@ -269,6 +272,9 @@ TEST(SweepPresetTest, PaperIsSpecSectionEightAndQuickIsSmaller) {
   EXPECT_LT(*quick.sweep.train_episodes * quick.config.flight.steps, 500 * 250);
   EXPECT_TRUE(std::find(quick.sweep.uavs->begin(), quick.sweep.uavs->end(), 10) !=
               quick.sweep.uavs->end());  // Fig. 3 is at U = 10
+  // The quick run reports the oracle headline; the paper preset is SPEC §8 only.
+  EXPECT_GT(quick.sweep.oracle_trials.value_or(0), 0);
+  EXPECT_FALSE(paper.sweep.oracle_trials.has_value());
 }
 
 }  // namespace
