@@ -6,12 +6,12 @@
 # docs/results.md.
 #   scripts/beyond_paper.sh [QUICK_DIR=runs/quick] [OUT=runs/beyond]
 # Environment: ORACLE_TRIALS (5; only without oracle rows in QUICK_DIR), ABLATION_SEEDS (5),
-# EVAL_EPISODES (40).
+# EVAL_EPISODES (40), FWUAV_BIN (build/release/src/cli/fwuav).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=${1:-runs/quick}
 out=${2:-runs/beyond}
-bin=build/release/src/cli/fwuav
+bin=${FWUAV_BIN:-build/release/src/cli/fwuav}
 oracle_trials=${ORACLE_TRIALS:-5}
 seeds=${ABLATION_SEEDS:-5}
 eval_episodes=${EVAL_EPISODES:-40}
