@@ -161,7 +161,7 @@ DqnLearner::DqnLearner(const LearnerConfig& config, std::uint64_t seed)
   online_.Reserve(block, block);
   target_.Reserve(block, 0);
   indices_.assign(b, 0);
-  inputs_.assign(static_cast<std::size_t>(s) * 2 * kLearnBlock, 0.0f);
+  inputs_.assign(static_cast<std::size_t>(s) * 2 * block, 0.0f);
   actions_.assign(b, 0);
   rewards_.assign(b, 0.0f);
   best_.assign(block, 0);
@@ -200,17 +200,19 @@ std::optional<float> DqnLearner::Learn() {
   // whole step runs over blocks of kLearnBlock samples: gather the block, forward it, its loss
   // gradient, backward with the gradients accumulated over blocks. A block's activations stay in
   // L1/L2 from one layer to the next, where the whole batch's (3 MB) would go through L3, which
-  // two cores share: 10 agents on 2 threads went from 829-851 to 1000 agent-updates/s (bench/).
+  // two cores share: 10 agents on 2 threads went from 829-851 to 981-1011 agent-updates/s
+  // (bench/ddqn_bench.cc).
   // Blocks are a multiple of 64 columns, so the gradients equal bit for bit those of one pass
   // over the batch (gemm.h; tested).
   const float gamma = static_cast<float>(config_.discount);
   const float delta = static_cast<float>(config_.huber_delta);
   const float inv_b = 1.0f / static_cast<float>(b);
+  const int block = std::min(b, kLearnBlock);
   double loss = 0.0;
-  for (int j0 = 0; j0 < b; j0 += kLearnBlock) {
-    const int nb = std::min(kLearnBlock, b - j0);
+  for (int j0 = 0; j0 < b; j0 += block) {
+    const int nb = std::min(block, b - j0);
     float* states = inputs_.data();
-    float* next_states = inputs_.data() + static_cast<std::size_t>(s) * kLearnBlock;
+    float* next_states = inputs_.data() + static_cast<std::size_t>(s) * block;
     replay_.Gather(std::span<const int>(indices_).subspan(j0, nb), states, next_states,
                    actions_.data() + j0, rewards_.data() + j0);
 
