@@ -327,7 +327,21 @@ def rel(path, root):
 # Statistics
 # --------------------------------------------------------------------------------------
 
+# Two-sided 95 % Student-t quantiles for 1..30 degrees of freedom, as src/experiments/stats.cc.
+T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+        2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+        2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
+
+
+def student_t975(dof):
+    if dof <= 30:
+        return T975[dof - 1]
+    z = 1.959963984540054  # Cornish-Fisher, as stats.cc
+    return z + (z ** 3 + z) / (4 * dof) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * dof * dof)
+
+
 def mean_ci95(x):
+    """(mean, half-width of the Student-t 95 % CI, n) of the finite values of x."""
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     n = len(x)
@@ -335,7 +349,7 @@ def mean_ci95(x):
         return math.nan, math.nan, 0
     if n == 1:
         return float(x[0]), 0.0, 1
-    return float(x.mean()), float(1.96 * x.std(ddof=1) / math.sqrt(n)), n
+    return float(x.mean()), float(student_t975(n - 1) * x.std(ddof=1) / math.sqrt(n)), n
 
 
 def rolling_centered(y, w):
@@ -360,6 +374,9 @@ class SweepStats:
     def __init__(self):
         self.stats = {}
         self.source = None
+        # oracle_ratio[U] = (mean, ci95, n) of EE_ddqn / EE_oracle over the trials that have
+        # both (from the episodes.csv files; empty without them).
+        self.oracle_ratio = {}
 
     def fleets(self):
         return sorted({u for u, _ in self.stats})
@@ -377,8 +394,28 @@ class SweepStats:
         return any(k[1] == s for k in self.stats)
 
 
+def oracle_ratios(files):
+    """{U: (mean, ci95, n)} of EE_ddqn / EE_oracle per trial, pairing the two strategies'
+    rows of the same episode in the same file (the oracle runs on the first K trials only)."""
+    ratios = {}
+    for p in files:
+        t = read_csv(p, ["episode", "strategy", "uavs", "ee_bits_per_j"])
+        ee = {}
+        for i in range(len(t["strategy"])):
+            if t["strategy"][i] in (LEARNED, ORACLE) and np.isfinite(t["uavs"][i]):
+                ee[(int(t["uavs"][i]), t["episode"][i], t["strategy"][i])] = t["ee_bits_per_j"][i]
+        for (u, e, s), v in ee.items():
+            o = ee.get((u, e, ORACLE))
+            if s == LEARNED and o is not None and o > 0:
+                ratios.setdefault(u, []).append(v / o)
+    return {u: mean_ci95(r) for u, r in ratios.items()}
+
+
 def load_sweep(layout):
     st = SweepStats()
+    episode_files = ([layout.top["episodes.csv"]] if "episodes.csv" in layout.top else []) + \
+        [p for _, p in layout.leaves_with("episodes.csv")]
+    st.oracle_ratio = oracle_ratios(episode_files)
     if "sweep.csv" in layout.top:
         p = layout.top["sweep.csv"]
         t = read_csv(p, SWEEP_COLS)
@@ -391,8 +428,7 @@ def load_sweep(layout):
         st.source = p
         return st
     # Fallback: aggregate episodes.csv files (top level and/or fleet subfolders).
-    files = ([layout.top["episodes.csv"]] if "episodes.csv" in layout.top else []) + \
-        [p for _, p in layout.leaves_with("episodes.csv")]
+    files = episode_files
     if not files:
         return st
     pooled = {}
@@ -933,15 +969,26 @@ def claims(stats, tr):
     else:
         rows.append((7, c, "n/a (no training.csv with ddqn)", th, "n/a"))
 
-    # (8) oracle
+    # (8) oracle: per trial EE_ddqn / EE_oracle on the trials that have both, where the
+    # episodes.csv files are at hand; else the ratio of the sweep's means (whose ddqn mean also
+    # covers trials without an oracle run).
     if stats.has(ORACLE) and have:
         parts = []
-        for u in fleets:
-            o, d = stats.mean(u, ORACLE), stats.mean(u, LEARNED)
-            if np.isfinite(o) and np.isfinite(d) and o > 0:
-                parts.append("U = %d: %.1f %%" % (u, 100.0 * d / o))
+        if stats.oracle_ratio:
+            for u in sorted(stats.oracle_ratio):
+                m, ci, n = stats.oracle_ratio[u]
+                parts.append("U = %d: %.1f %% ± %.1f" % (u, 100.0 * m, 100.0 * ci))
+            n = sum(v[2] for v in stats.oracle_ratio.values())
+            how = ("mean over trials of EE_ddqn / EE_oracle on the %d trials with an oracle "
+                   "run, ± 95 %% CI" % n)
+        else:
+            for u in fleets:
+                o, d = stats.mean(u, ORACLE), stats.mean(u, LEARNED)
+                if np.isfinite(o) and np.isfinite(d) and o > 0:
+                    parts.append("U = %d: %.1f %%" % (u, 100.0 * d / o))
+            how = "ratio of the sweep's mean normalised EEs"
         rows.append((8, "DDQN reaches X % of the oracle's EE (beyond the paper)",
-                     "; ".join(parts) if parts else "n/a", "informational", "n/a"))
+                     "; ".join(parts) if parts else "n/a", how, "n/a"))
     return rows
 
 
@@ -1044,7 +1091,7 @@ def write_report(root, layout, stats, tr, orbit_info, figures, outdir):
     lines.append("")
     if stats.stats:
         src = stats.source if "sweep.csv" in layout.top else \
-            "aggregated from episodes.csv (mean, 95 % CI = 1.96 s/sqrt(n))"
+            "aggregated from episodes.csv (mean, Student-t 95 % CI)"
         if "sweep.csv" in layout.top:
             src = "`%s`" % rel(stats.source, root)
         lines.append("Mean ± 95 %% CI per strategy and fleet size; source: %s." % src)

@@ -160,6 +160,30 @@ class PlotTests(unittest.TestCase):
         self.assertEqual(c["7"][3], "yes" if ep <= 150 else "no")
         self.assertNotIn("8", c)  # no oracle in the data
 
+    # -- oracle: claim 8 pairs ddqn and oracle on the same trials -----------------------
+    def test_oracle_ratio_is_per_trial_on_the_oracle_trials(self):
+        root = os.path.join(self.tmp, "oracle_sweep")
+        os.makedirs(os.path.join(root, "u02"), exist_ok=True)
+        header = ("episode,strategy,uavs,users,throughput_bits,energy_j,ee_bits_per_j,norm_ee,"
+                  "norm_throughput,norm_energy\n")
+        # EE [bits/J] per trial: min-radius 1, ddqn 3 / 4 / 9, oracle 4 / 5 on trials 0 and 1
+        # only. Per trial ddqn / oracle = 0.75 and 0.8: mean 77.5 %, CI half-width
+        # t(1) * s / sqrt(2) = 12.706 * 0.035355 / 1.41421 = 0.31765 (31.8 points). The ratio of
+        # the mean normalised EEs would be (16 / 3) / 4.5 = 118.5 %, trial 2 included.
+        rows = []
+        for e, (d, o) in enumerate([(3, 4), (4, 5), (9, None)]):
+            rows.append("%d,ddqn,2,10,1,1,%g,%g,1,1" % (e, d, d))
+            rows.append("%d,min-radius,2,10,1,1,1,1,1,1" % e)
+            if o is not None:
+                rows.append("%d,oracle,2,10,1,1,%g,%g,1,1" % (e, o, o))
+        with open(os.path.join(root, "u02", "episodes.csv"), "w") as f:
+            f.write(header + "\n".join(rows) + "\n")
+        rc, out, err = run_plot(root, "--report")
+        self.assertEqual(rc, 0, err)
+        c = claims_table(self.report(root))
+        self.assertIn("U = 2: 77.5 % ± 31.8", c["8"][1])
+        self.assertIn("on the 2 trials with an oracle run", c["8"][2])
+
     # -- train folder only -------------------------------------------------------------
     def test_train_folder(self):
         root = os.path.join(self.tmp, "one", "train10")
