@@ -55,6 +55,18 @@ for case in "static 0 0" "pedestrian 1 2" "vehicle 10 20"; do
     --set mobility.speed_max_mps="$3" --out "$out/mobility/$1"
 done
 
+# 2b. The U = 10 fleet trained with vehicle-speed users (quick preset), evaluated on the same
+#     trials as above.
+vehicle=(--set mobility.model=random-waypoint --set mobility.speed_min_mps=10
+         --set mobility.speed_max_mps=20)
+log "mobility: trained on vehicle-speed users"
+timed mobility_train_vehicle "$bin" sweep --preset quick --uavs 10 --oracle-trials 0 \
+  "${vehicle[@]}" --out "$out/mobility/train-vehicle"
+rm -rf "$out/mobility/vehicle-trained"
+timed mobility_vehicle_trained "$bin" evaluate --checkpoint "$out/mobility/train-vehicle/u10" \
+  --episodes "$eval_episodes" --seed "$eval_seed" "${vehicle[@]}" \
+  --out "$out/mobility/vehicle-trained"
+
 # 3. Ablations at U = 10, quick preset, several training seeds each.
 ablate() {
   local name=$1; shift

@@ -98,12 +98,14 @@ def main(out, quick=None):
               f"{100 * m:.1f} % ± {100 * ci:.1f} |")
 
     print("\n## Mobile users (random waypoint), U = 10\n")
-    print("The U = 10 ddqn trained on static users, evaluated on 40 fresh trials with users "
-          "moving at the given speeds (no pause); normalised EE, mean ± 95 % CI.\n")
+    print("The U = 10 ddqn trained on static users (last row: trained with vehicle-speed "
+          "users, quick preset), evaluated on the same 40 fresh trials with users moving at the "
+          "given speeds (no pause); normalised EE, mean ± 95 % CI.\n")
     print("| users | ddqn | min-radius | hover | random-walk | energy-saving |")
     print("|---|---|---|---|---|---|")
     for case, label in (("static", "static"), ("pedestrian", "pedestrian, 1-2 m/s"),
-                        ("vehicle", "vehicle, 10-20 m/s")):
+                        ("vehicle", "vehicle, 10-20 m/s"),
+                        ("vehicle-trained", "vehicle, 10-20 m/s, ddqn trained on them")):
         p = os.path.join(out, "mobility", case, "episodes.csv")
         if not os.path.exists(p):
             continue
