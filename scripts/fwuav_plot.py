@@ -1110,8 +1110,18 @@ def write_report(root, layout, stats, tr, orbit_info, figures, outdir):
                                  "%.3f ± %.3f" % (m, ci) if np.isfinite(ci) else "%.3f" % m)
                 lines.append("| %d | %s |" % (u, " | ".join(cells)))
             lines.append("")
-        ns = sorted({stats.get(u, s, "norm_ee")[2] for u, s in stats.stats})
-        lines.append("Evaluation episodes per cell: %s." % ", ".join(map(str, ns)))
+        # Per strategy: the oracle usually runs on the first K trials only.
+        per = {}
+        for u, s in stats.stats:
+            per.setdefault(s, set()).add(stats.get(u, s, "norm_ee")[2])
+        common = max((tuple(sorted(v)) for v in per.values()),
+                     key=lambda t: sum(tuple(sorted(v)) == t for v in per.values()))
+        text = ", ".join(map(str, common))
+        odd = ["%s: %s" % (s, ", ".join(map(str, sorted(per[s]))))
+               for s in order_strategies(list(per)) if tuple(sorted(per[s])) != common]
+        if odd:
+            text += " (" + "; ".join(odd) + ")"
+        lines.append("Evaluation episodes per cell: %s." % text)
     else:
         lines.append("No sweep.csv or episodes.csv found.")
     lines.append("")

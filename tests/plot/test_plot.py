@@ -183,6 +183,7 @@ class PlotTests(unittest.TestCase):
         c = claims_table(self.report(root))
         self.assertIn("U = 2: 77.5 % ± 31.8", c["8"][1])
         self.assertIn("on the 2 trials with an oracle run", c["8"][2])
+        self.assertIn("Evaluation episodes per cell: 3 (oracle: 2).", self.report(root))
 
     # -- train folder only -------------------------------------------------------------
     def test_train_folder(self):
