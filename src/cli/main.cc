@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "agents/heuristics.h"
+#include "cli/progress_line.h"
 #include "cli/sweep_command.h"
 #include "config/config.h"
 #include "experiments/output.h"
@@ -221,14 +222,13 @@ int RunTrainCommand(const TrainOptions& o) {
   request.resume = o.resume;
   request.threads = o.common.threads;
   // A progress line on stderr every episode when it is a terminal, every 10 % otherwise.
-  const bool tty = ::isatty(STDERR_FILENO) == 1;
-  const auto start = std::chrono::steady_clock::now();
+  const ProgressLine progress(::isatty(STDERR_FILENO) == 1);
   request.progress = [&](int done, int total, double epsilon, double recent) {
-    if (!tty && done % std::max(1, total / 10) != 0 && done != total) return;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "%strain: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) %.4f  "
-                 "%.0f s elapsed, ETA %.0f s%s", tty ? "\r" : "", done, total, epsilon, recent, s,
-                 s / std::max(1, done) * (total - done), tty && done != total ? "   " : "\n");
+    const double s = progress.ElapsedSeconds();
+    progress.Report(done, total,
+                    "train: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) %.4f  "
+                    "%.0f s elapsed, ETA %.0f s",
+                    done, total, epsilon, recent, s, s / std::max(1, done) * (total - done));
   };
   nlohmann::json run = {{"uavs", o.uavs}, {"episodes", o.episodes},
                         {"checkpoint_every", o.checkpoint_every}, {"threads", o.common.threads}};

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cli/progress_line.h"
 #include "config/config.h"
 #include "experiments/distributed.h"
 #include "experiments/sweep.h"
@@ -169,33 +169,25 @@ int RunSweepCommand(const SweepCommandOptions& o) {
                {"overrides", overrides},
                {"ranks", comm->size()}};
   run.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  const bool tty = ::isatty(STDERR_FILENO) == 1 && comm->size() == 1;
-  const auto start = std::chrono::steady_clock::now();
-  run.train_progress = [tty, start](const SweepJob& job, int done, int total, double epsilon,
-                                    double recent) {
-    if (!tty && done % std::max(1, total / 10) != 0 && done != total) return;
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr,
-                 "%s  U=%d seed %d train: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) "
-                 "%.4f  %.0f s elapsed%s",
-                 tty ? "\r" : "", job.uavs, job.seed_index, done, total, epsilon, recent, secs,
-                 tty && done != total ? "   " : "\n");
+  const ProgressLine progress(::isatty(STDERR_FILENO) == 1 && comm->size() == 1);
+  run.train_progress = [progress](const SweepJob& job, int done, int total, double epsilon,
+                                  double recent) {
+    progress.Report(done, total,
+                    "  U=%d seed %d train: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) "
+                    "%.4f  %.0f s elapsed",
+                    job.uavs, job.seed_index, done, total, epsilon, recent,
+                    progress.ElapsedSeconds());
   };
-
   const int oracle_trials = std::min(params.oracle_trials, params.eval_episodes);
-  run.eval_progress = [tty, start, oracle_trials, last = -1](const SweepJob& job, int done,
-                                                             int total) mutable {
+  const std::string oracle =
+      oracle_trials > 0 ? " (oracle on the first " + std::to_string(oracle_trials) + ")" : "";
+  run.eval_progress = [progress, oracle, last = -1](const SweepJob& job, int done,
+                                                    int total) mutable {
     if (done == last) return;  // RunSimulate's final call may repeat the last count
     last = done;
-    if (!tty && done % std::max(1, total / 10) != 0 && done != total) return;
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::string oracle;
-    if (oracle_trials > 0) oracle = " (oracle on the first " + std::to_string(oracle_trials) + ")";
-    std::fprintf(stderr, "%s  U=%d seed %d evaluate: episode %d/%d%s  %.0f s elapsed%s",
-                 tty ? "\r" : "", job.uavs, job.seed_index, done, total, oracle.c_str(), secs,
-                 tty && done != total ? "   " : "\n");
+    progress.Report(done, total, "  U=%d seed %d evaluate: episode %d/%d%s  %.0f s elapsed",
+                    job.uavs, job.seed_index, done, total, oracle.c_str(),
+                    progress.ElapsedSeconds());
   };
 
   const std::string csv = RunSweep(file.config, params, run, *comm);
