@@ -20,7 +20,7 @@ def mean_ci(values):
     if n < 2:
         return m, 0.0
     s = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
-    return m, T975.get(n - 1, 1.96 if n > 30 else 2.04) * s / math.sqrt(n)
+    return m, t975(n - 1) * s / math.sqrt(n)
 
 
 def episodes(path):
