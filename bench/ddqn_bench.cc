@@ -85,9 +85,8 @@ void RunUpdates(benchmark::State& state, bool native) {
   }
   state.counters["updates_per_s"] =
       benchmark::Counter(agents, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["gflops"] = benchmark::Counter(
-      agents * config.batch_size * kFlopPerSample * 1e-9,
-      benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["gflops"] = benchmark::Counter(agents * config.batch_size * kFlopPerSample * 1e-9,
+                                                benchmark::Counter::kIsIterationInvariantRate);
   std::string label = fwuav::NativeKernelsEnabled() ? "avx512-kernels" : "eigen";
   if (!fwuav::NativeKernelsEnabled() && openblas_get_corename != nullptr) {
     label += std::string("+openblas(") + openblas_get_corename() + ")";

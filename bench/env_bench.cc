@@ -49,7 +49,14 @@ void BM_Episode(benchmark::State& state) {
   state.counters["links_per_s"] =
       benchmark::Counter(links * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Episode)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Episode)
+    ->ArgName("uavs")
+    ->Arg(2)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace fwuav

@@ -65,7 +65,8 @@ MemFile& RoundTripFile() {
 void ExpectSame(const Config& a, const Config& b, const char* what) {
   const nlohmann::json ja = fwuav::ConfigToJson(a);
   const nlohmann::json jb = fwuav::ConfigToJson(b);
-  if (ja != jb) Finding(std::string(what) + " changed the configuration:\n" + ja.dump() + "\n" + jb.dump());
+  if (ja != jb)
+    Finding(std::string(what) + " changed the configuration:\n" + ja.dump() + "\n" + jb.dump());
 }
 
 // Properties of a configuration that passed validation.

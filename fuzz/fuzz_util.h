@@ -25,8 +25,8 @@ namespace fwuav::fuzz {
 
 // For `catch (const std::exception& e)`: an exception of a type the API promises not to throw.
 [[noreturn]] inline void UnexpectedException(const char* call, const std::exception& e) {
-  Finding(std::string(call) + " threw " + typeid(e).name() + " (not the documented error type): " +
-          e.what());
+  Finding(std::string(call) + " threw " + typeid(e).name() +
+          " (not the documented error type): " + e.what());
 }
 
 // FWUAV_FUZZ_KNOWN_ISSUES=1 in the environment tolerates the findings already reported and not
@@ -48,7 +48,8 @@ inline void CheckMessage(const char* call, std::string_view message, std::string
             "': " + std::string(message));
   }
   if (TolerateKnownIssues()) return;
-  if (message.find('\n') != std::string_view::npos || message.find('\r') != std::string_view::npos) {
+  if (message.find('\n') != std::string_view::npos ||
+      message.find('\r') != std::string_view::npos) {
     Finding(std::string(call) + ": error message is not one line: " + std::string(message));
   }
 }
@@ -77,8 +78,8 @@ class MemFile {
     }
     std::size_t done = 0;
     while (done < content.size()) {
-      const ssize_t n = ::pwrite(fd_, content.data() + done, content.size() - done,
-                                 static_cast<off_t>(done));
+      const ssize_t n =
+          ::pwrite(fd_, content.data() + done, content.size() - done, static_cast<off_t>(done));
       if (n <= 0) {
         std::perror("pwrite");
         std::abort();

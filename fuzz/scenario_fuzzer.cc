@@ -83,8 +83,9 @@ void CheckTrial(const Trial& t, const FlightParams& flight, const TrialParams& p
     Require(n.size() == expected_neighbours, uav + "min(|U_i|, U - 1) neighbours");
     std::set<int> seen;
     for (std::size_t k = 0; k < n.size(); ++k) {
-      Require(n[k] >= 0 && static_cast<std::size_t>(n[k]) < u && static_cast<std::size_t>(n[k]) != i,
-              uav + "neighbour index valid and not itself");
+      Require(
+          n[k] >= 0 && static_cast<std::size_t>(n[k]) < u && static_cast<std::size_t>(n[k]) != i,
+          uav + "neighbour index valid and not itself");
       Require(seen.insert(n[k]).second, uav + "neighbours distinct");
       if (k > 0) {
         Require(SquaredDistance(t, static_cast<int>(i), n[k - 1]) <=

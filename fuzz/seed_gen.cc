@@ -51,19 +51,12 @@ void ConfigSeeds(const fs::path& dir) {
   WriteText(dir / "default.toml", fwuav::ConfigToToml(defaults));
   WriteText(dir / "default.json", fwuav::ConfigToJson(defaults).dump(2) + "\n");
 
-  Config small = fwuav::LoadConfig(std::nullopt, {"flight.steps=20",
-                                                  "flight.radius_min_m=60.5",
-                                                  "channel.bandwidth_hz=1e6",
-                                                  "ddqn.trunk_layers=[32, 32]",
-                                                  "ddqn.value_layers=16",
-                                                  "ddqn.advantage_layers=16,8",
-                                                  "ddqn.loss=huber",
-                                                  "ddqn.decision_order=fixed",
-                                                  "ddqn.communication=false",
-                                                  "ddqn.batch_size=8",
-                                                  "ddqn.warmup_transitions=16",
-                                                  "ddqn.replay_capacity=1000",
-                                                  "trial.neighbours=2"});
+  Config small = fwuav::LoadConfig(
+      std::nullopt, {"flight.steps=20", "flight.radius_min_m=60.5", "channel.bandwidth_hz=1e6",
+                     "ddqn.trunk_layers=[32, 32]", "ddqn.value_layers=16",
+                     "ddqn.advantage_layers=16,8", "ddqn.loss=huber", "ddqn.decision_order=fixed",
+                     "ddqn.communication=false", "ddqn.batch_size=8", "ddqn.warmup_transitions=16",
+                     "ddqn.replay_capacity=1000", "trial.neighbours=2"});
   WriteText(dir / "small.toml", fwuav::ConfigToToml(small));
   WriteText(dir / "small.json", fwuav::ConfigToJson(small).dump() + "\n");
 
@@ -152,7 +145,10 @@ void CheckpointSeeds(const fs::path& dir) {
   mixed.tensors["d.empty"] = Tensor::F32({0, 4}, std::vector<float>{});
   mixed.tensors["e.i32"] = Raw(DType::kI32, {2, 2}, 16, 0x7f);
   mixed.tensors["f.u8"] = Raw(DType::kU8, {5}, 5, 0xab);
-  mixed.metadata["note"] = "\xc3\xbc" "n\xc3\xaf" "code \"quoted\"";
+  mixed.metadata["note"] =
+      "\xc3\xbc"
+      "n\xc3\xaf"
+      "code \"quoted\"";
   WriteMap(dir / "mixed.safetensors", mixed);
 
   TensorMap only_metadata;
@@ -194,8 +190,8 @@ void CheckpointSeeds(const fs::path& dir) {
            5);
   handmade("miss_shape_overflow.safetensors",
            R"({"a":{"dtype":"F64","shape":[4294967296,4294967296,16],"data_offsets":[0,8]}})", 8);
-  handmade("miss_dtype.safetensors",
-           R"({"a":{"dtype":"BF16","shape":[2],"data_offsets":[0,4]}})", 4);
+  handmade("miss_dtype.safetensors", R"({"a":{"dtype":"BF16","shape":[2],"data_offsets":[0,4]}})",
+           4);
   handmade("miss_negative.safetensors",
            R"({"a":{"dtype":"I64","shape":[-1],"data_offsets":[0,8]}})", 8);
   handmade("miss_offsets.safetensors",

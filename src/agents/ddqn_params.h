@@ -9,30 +9,30 @@ namespace fwuav {
 // Multi-agent Dueling DQN settings (SPEC §7). Defaults are the paper's / SPEC's.
 struct DdqnParams {
   // Network.
-  std::vector<int> trunk_layers = {64, 64, 64, 64};   // hidden sizes of the shared trunk
-  std::vector<int> value_layers = {64, 64};           // hidden sizes of the value stream
-  std::vector<int> advantage_layers = {64, 64};       // hidden sizes of the advantage stream
+  std::vector<int> trunk_layers = {64, 64, 64, 64};  // hidden sizes of the shared trunk
+  std::vector<int> value_layers = {64, 64};          // hidden sizes of the value stream
+  std::vector<int> advantage_layers = {64, 64};      // hidden sizes of the advantage stream
   bool relu_stream_outputs = false;  // paper's literal reading: ReLU on V and A outputs too
   // State.
-  int state_stack = 4;               // state vectors stacked into one input
-  bool communication = true;         // neighbours' already-chosen actions visible
+  int state_stack = 4;                    // state vectors stacked into one input
+  bool communication = true;              // neighbours' already-chosen actions visible
   std::string decision_order = "random";  // "random" permutation per timestep, or "fixed"
-  bool shared_parameters = false;    // one network for all agents
+  bool shared_parameters = false;         // one network for all agents
   // Learning.
-  double learning_rate = 5e-5;       // Adam step size
+  double learning_rate = 5e-5;  // Adam step size
   double adam_beta1 = 0.9;
   double adam_beta2 = 0.999;
   double adam_epsilon = 1e-7;
-  double discount = 0.1;             // gamma
+  double discount = 0.1;  // gamma
   int batch_size = 1000;
-  int replay_capacity = 5000;        // transitions per agent (FIFO)
-  int warmup_transitions = 1000;     // learn once the buffer holds this many
-  int target_period = 1000;          // gradient steps between hard target copies
-  std::string loss = "mse";          // "mse" or "huber"
+  int replay_capacity = 5000;     // transitions per agent (FIFO)
+  int warmup_transitions = 1000;  // learn once the buffer holds this many
+  int target_period = 1000;       // gradient steps between hard target copies
+  std::string loss = "mse";       // "mse" or "huber"
   double huber_delta = 1.0;
   // Exploration.
   double epsilon_start = 1.0;
-  double epsilon_decay = 0.99995;    // multiplied after every timestep
+  double epsilon_decay = 0.99995;  // multiplied after every timestep
   double epsilon_min = 0.001;
 };
 

@@ -29,7 +29,8 @@ std::string HexDouble(double x) {
 double ParseHexDouble(const std::string& s, const std::string& key) {
   char* end = nullptr;
   const double x = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0') throw FormatError("checkpoint: metadata " + key + " = '" + s + "' is not a number");
+  if (s.empty() || *end != '\0')
+    throw FormatError("checkpoint: metadata " + key + " = '" + s + "' is not a number");
   return x;
 }
 
@@ -51,7 +52,8 @@ DdqnFleet::DdqnFleet(const DdqnParams& params, int uavs, std::uint64_t seed)
   const int count = params.shared_parameters ? 1 : uavs;
   for (int i = 0; i < count; ++i) {
     learners_.push_back(std::make_unique<DqnLearner>(
-        LearnerConfigFor(params), DeriveSeed(seed, RngStream::kAgents, static_cast<std::uint64_t>(i))));
+        LearnerConfigFor(params),
+        DeriveSeed(seed, RngStream::kAgents, static_cast<std::uint64_t>(i))));
   }
 }
 
@@ -122,7 +124,8 @@ EpisodeStart DdqnPolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
   // Exploration and decision order are seeded per episode, so that an episode's draws depend
   // only on the run seed and the episode index (and a resumed run repeats them exactly).
   for (int i = 0; i < uavs_; ++i) {
-    exploration_[i].seed(DeriveSeed(episode_seed, RngStream::kAgents, static_cast<std::uint64_t>(i)));
+    exploration_[i].seed(
+        DeriveSeed(episode_seed, RngStream::kAgents, static_cast<std::uint64_t>(i)));
   }
   order_rng_.seed(DeriveSeed(episode_seed, RngStream::kDecisionOrder, 0));
   for (StateStack& s : stacks_) s.Clear();

@@ -15,9 +15,7 @@ void KeepAll(std::span<int> actions) { std::fill(actions.begin(), actions.end(),
 EpisodeStart MinRadiusPolicy::Start(const Trial&, std::uint64_t) { return {}; }
 void MinRadiusPolicy::Act(const Environment&, std::span<int> actions) { KeepAll(actions); }
 
-EpisodeStart HoverPolicy::Start(const Trial&, std::uint64_t) {
-  return {Airframe::kQuadcopter, {}};
-}
+EpisodeStart HoverPolicy::Start(const Trial&, std::uint64_t) { return {Airframe::kQuadcopter, {}}; }
 void HoverPolicy::Act(const Environment&, std::span<int> actions) { KeepAll(actions); }
 
 EpisodeStart RandomWalkPolicy::Start(const Trial&, std::uint64_t episode_seed) {

@@ -115,7 +115,8 @@ std::vector<double> OraclePolicy::HeightGrid(const Trial& trial, int uav) const 
   // Heights reachable from the initial height by whole increments, inside the bounds.
   const FlightParams& f = world_.flight;
   const double h0 = trial.height_m[uav];
-  const double lowest = h0 - std::floor((h0 - f.height_min_m) / f.height_step_m + 1e-9) * f.height_step_m;
+  const double lowest =
+      h0 - std::floor((h0 - f.height_min_m) / f.height_step_m + 1e-9) * f.height_step_m;
   std::vector<double> g;
   for (double h = lowest; h <= f.height_max_m + 1e-6; h += f.height_step_m) g.push_back(h);
   return g;
@@ -143,8 +144,8 @@ EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t) {
   starts[0].h = trial.height_m;
   const double es = EnergySavingRadiusM(trial, f);
   starts[1].r.assign(u, *std::min_element(radii.begin(), radii.end(), [&](double a, double b) {
-    return std::abs(a - es) < std::abs(b - es);
-  }));
+                       return std::abs(a - es) < std::abs(b - es);
+                     }));
   for (int i = 0; i < u; ++i) starts[1].h.push_back(HeightGrid(trial, i).front());
 
   Config best;
@@ -153,11 +154,12 @@ EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t) {
       bool improved = false;
       for (int i = 0; i < u; ++i) {
         scorer.Summarise(c.r, c.h, i);
-        double energy_others = FleetEnergyJ(world_, c.r) -
-                               OptimalOrbitPowerW(c.r[i], world_.fixed_wing) * f.timestep_s * f.steps;
+        double energy_others =
+            FleetEnergyJ(world_, c.r) -
+            OptimalOrbitPowerW(c.r[i], world_.fixed_wing) * f.timestep_s * f.steps;
         auto score = [&](double r, double h) {
-          return scorer.Bits(i, r, h) /
-                 (energy_others + OptimalOrbitPowerW(r, world_.fixed_wing) * f.timestep_s * f.steps);
+          return scorer.Bits(i, r, h) / (energy_others + OptimalOrbitPowerW(r, world_.fixed_wing) *
+                                                             f.timestep_s * f.steps);
         };
         double best_ee = score(c.r[i], c.h[i]);
         double best_r = c.r[i], best_h = c.h[i];

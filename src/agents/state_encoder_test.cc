@@ -24,15 +24,15 @@ TEST(StateEncoderTest, HandMadeThreeUavStateWithPartialNeighbourActionsAndPaddin
   const int chosen[3] = {-1, 3, -1};  // B already chose height +5 m; C has not chosen yet
   float s[kStateFeatures];
   EncodeState(env, 0, 0.25, 2, chosen, true, s);
-  EXPECT_FLOAT_EQ(s[0], 50.0f / 1000.0f);    // r / r_max
-  EXPECT_FLOAT_EQ(s[1], 100.0f / 300.0f);    // h / h_max
-  EXPECT_FLOAT_EQ(s[2], 0.25f);              // relative EE change
-  EXPECT_FLOAT_EQ(s[3], 0.5f);               // previous action 2 / 4
-  EXPECT_FLOAT_EQ(s[4], 650.0f / 2000.0f);   // ||u_B - c_A|| = 650 m, / (2 r_max)
+  EXPECT_FLOAT_EQ(s[0], 50.0f / 1000.0f);   // r / r_max
+  EXPECT_FLOAT_EQ(s[1], 100.0f / 300.0f);   // h / h_max
+  EXPECT_FLOAT_EQ(s[2], 0.25f);             // relative EE change
+  EXPECT_FLOAT_EQ(s[3], 0.5f);              // previous action 2 / 4
+  EXPECT_FLOAT_EQ(s[4], 650.0f / 2000.0f);  // ||u_B - c_A|| = 650 m, / (2 r_max)
   EXPECT_FLOAT_EQ(s[5], static_cast<float>(std::hypot(50.0, 800.0) / 2000.0));  // 801.56 m
-  for (int k = 6; k < 10; ++k) EXPECT_EQ(s[k], 0.0f) << k;  // padding: distance 0
-  EXPECT_FLOAT_EQ(s[10], 0.75f);             // B's action 3 / 4
-  EXPECT_EQ(s[11], -1.0f);                   // C: not chosen yet
+  for (int k = 6; k < 10; ++k) EXPECT_EQ(s[k], 0.0f) << k;    // padding: distance 0
+  EXPECT_FLOAT_EQ(s[10], 0.75f);                              // B's action 3 / 4
+  EXPECT_EQ(s[11], -1.0f);                                    // C: not chosen yet
   for (int k = 12; k < 16; ++k) EXPECT_EQ(s[k], -1.0f) << k;  // padding: -1
 
   // Without communication the neighbour actions are always "not chosen"; no previous action -1.
@@ -45,7 +45,8 @@ TEST(StateEncoderTest, LocalEeSumsTheNeighbourhood) {
   Environment env(WorldParams{});
   env.Reset(ThreeUavs());
   // A's neighbourhood is all three UAVs: sum R / sum E.
-  const double bits = env.throughput_bits()[0] + env.throughput_bits()[1] + env.throughput_bits()[2];
+  const double bits =
+      env.throughput_bits()[0] + env.throughput_bits()[1] + env.throughput_bits()[2];
   const double joules = env.energy_j()[0] + env.energy_j()[1] + env.energy_j()[2];
   EXPECT_DOUBLE_EQ(LocalEeBitsPerJ(env, 0), bits / joules);
   EXPECT_DOUBLE_EQ(UavEeBitsPerJ(env, 1), env.throughput_bits()[1] / env.energy_j()[1]);

@@ -21,7 +21,8 @@ namespace {
 class E2eTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = FreshTestDir("fwuav_e2e", ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        FreshTestDir("fwuav_e2e", ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -53,10 +54,10 @@ TEST_F(E2eTest, ScenarioStepsMatchHandValues) {
   EXPECT_EQ(rows[1][1], "min-radius");
   EXPECT_EQ(rows[1][2], "1");
   EXPECT_EQ(rows[1][3], "0");
-  EXPECT_NEAR(std::stod(rows[1][4]), 550.0, 1e-9);             // x_m
-  EXPECT_NEAR(std::stod(rows[1][5]), 500.0, 1e-9);             // y_m
-  EXPECT_EQ(std::stod(rows[1][6]), 50.0);                      // radius_m
-  EXPECT_EQ(std::stod(rows[1][7]), 100.0);                     // height_m
+  EXPECT_NEAR(std::stod(rows[1][4]), 550.0, 1e-9);              // x_m
+  EXPECT_NEAR(std::stod(rows[1][5]), 500.0, 1e-9);              // y_m
+  EXPECT_EQ(std::stod(rows[1][6]), 50.0);                       // radius_m
+  EXPECT_EQ(std::stod(rows[1][7]), 100.0);                      // height_m
   EXPECT_NEAR(std::stod(rows[1][8]), 16.42807330152962, 1e-9);  // v*(50)
   EXPECT_EQ(rows[1][9], "0");                                   // action: keep
   EXPECT_EQ(rows[1][10], "1");                                  // users served
@@ -75,8 +76,9 @@ TEST_F(E2eTest, SameSeedGivesIdenticalEpisodesCsv) {
   const std::string args = "simulate --strategy all --uavs 4 --episodes 3 --steps 15 --seed 7 ";
   ASSERT_EQ(Run(args + "--out " + (dir_ / "a").string()).status, 0);
   ASSERT_EQ(Run(args + "--threads 1 --out " + (dir_ / "b").string()).status, 0);
-  const RunResult c = Run("simulate --strategy all --uavs 4 --episodes 3 --steps 15 --seed 8 --out " +
-                          (dir_ / "c").string());
+  const RunResult c =
+      Run("simulate --strategy all --uavs 4 --episodes 3 --steps 15 --seed 8 --out " +
+          (dir_ / "c").string());
   ASSERT_EQ(c.status, 0);
   const std::string a = Slurp(dir_ / "a" / "episodes.csv");
   EXPECT_EQ(a, Slurp(dir_ / "b" / "episodes.csv"));
@@ -88,7 +90,8 @@ TEST_F(E2eTest, SameSeedGivesIdenticalEpisodesCsv) {
 
 TEST_F(E2eTest, BadInputsExitTwoNamingTheCulpritAndWriteNothing) {
   const fs::path bad_json = Write("bad.json", "{\"area_m\": 100, \"users\": [[1, 2]");
-  const fs::path no_users = Write("empty.json", R"({"area_m": 100, "users": [], "uavs": [{"center": [1, 1]}]})");
+  const fs::path no_users =
+      Write("empty.json", R"({"area_m": 100, "users": [], "uavs": [{"center": [1, 1]}]})");
   const fs::path bad_toml = Write("bad.toml", "[channel]\nbandwith_hz = 3\n");
   struct Case {
     std::string args, culprit;
@@ -139,9 +142,15 @@ TEST_F(E2eTest, StaticMobilityReproducesTheDefaultBitForBitAndMobileUsersDiffer)
   const std::string args = "simulate --strategy all --uavs 3 --episodes 2 --steps 30 --seed 4 ";
   ASSERT_EQ(Run(args + "--out " + (dir_ / "a").string()).status, 0);
   ASSERT_EQ(Run(args + "--set mobility.speed_max_mps=40 --set mobility.pause_s=3 --out " +
-                (dir_ / "b").string()).status, 0);
-  ASSERT_EQ(Run(args + "--set mobility.model=random-waypoint --set mobility.speed_min_mps=10 "
-                       "--set mobility.speed_max_mps=20 --out " + (dir_ / "c").string()).status, 0);
+                (dir_ / "b").string())
+                .status,
+            0);
+  ASSERT_EQ(Run(args +
+                "--set mobility.model=random-waypoint --set mobility.speed_min_mps=10 "
+                "--set mobility.speed_max_mps=20 --out " +
+                (dir_ / "c").string())
+                .status,
+            0);
   const std::string a = Slurp(dir_ / "a" / "episodes.csv");
   EXPECT_EQ(a, Slurp(dir_ / "b" / "episodes.csv"));
   EXPECT_NE(a, Slurp(dir_ / "c" / "episodes.csv"));

@@ -49,8 +49,8 @@ TEST(LearningTest, GreedyDdqnBeatsMinRadiusAndRandomWalkOverSeveralSeeds) {
         std::string(FWUAV_BINARY) + " train --uavs 2 --episodes 60 --steps 60 --seed " +
         std::to_string(seed) +
         " --set ddqn.batch_size=128 --set ddqn.warmup_transitions=256"
-        " --set ddqn.epsilon_decay=0.999 --set ddqn.target_period=200 --out " + train.string() +
-        " >/dev/null 2>&1";
+        " --set ddqn.epsilon_decay=0.999 --set ddqn.target_period=200 --out " +
+        train.string() + " >/dev/null 2>&1";
     ASSERT_EQ(std::system(common.c_str()), 0) << common;
     const std::string evaluate = std::string(FWUAV_BINARY) + " evaluate --checkpoint " +
                                  train.string() + " --episodes 20 --steps 60 --seed " +

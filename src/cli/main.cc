@@ -10,10 +10,10 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -53,8 +53,9 @@ struct CommonOptions {
 void AddCommonOptions(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--config", o.config_path, "TOML configuration file (see `fwuav config --list`)")
       ->check(CLI::ExistingFile);
-  cmd.add_option("--set", o.overrides,
-                 "Override one parameter, KEY=VALUE (repeatable), e.g. --set channel.bandwidth_hz=10e6")
+  cmd.add_option(
+         "--set", o.overrides,
+         "Override one parameter, KEY=VALUE (repeatable), e.g. --set channel.bandwidth_hz=10e6")
       ->allow_extra_args(false);
   cmd.add_option("--seed", o.seed, "Seed of every random draw of the run")->capture_default_str();
   cmd.add_option("--steps", o.steps, "Timesteps T per episode (flight.steps)")
@@ -78,7 +79,8 @@ Config BuildConfig(const CommonOptions& o) { return LoadConfig(o.config_path, Ov
 class Progress {
  public:
   explicit Progress(std::string label)
-      : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) == 1),
+      : label_(std::move(label)),
+        enabled_(::isatty(STDERR_FILENO) == 1),
         start_(std::chrono::steady_clock::now()) {}
   void operator()(int done, int total) const {
     if (!enabled_) return;
@@ -96,8 +98,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-nlohmann::json RunConfigJson(const Config& config, const std::string& command,
-                             std::uint64_t seed, nlohmann::json run) {
+nlohmann::json RunConfigJson(const Config& config, const std::string& command, std::uint64_t seed,
+                             nlohmann::json run) {
   nlohmann::json j = ConfigToJson(config);
   j["seed"] = seed;
   j["version"] = FWUAV_VERSION;
@@ -150,11 +152,13 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   } else if (MakeHeuristic(o.strategy, config.flight) || o.strategy == "oracle") {
     strategies = {o.strategy};
   } else if (o.strategy == "ddqn") {
-    if (!checkpoint) throw UsageError("--strategy = 'ddqn': needs --checkpoint FILE_OR_TRAIN_FOLDER");
+    if (!checkpoint)
+      throw UsageError("--strategy = 'ddqn': needs --checkpoint FILE_OR_TRAIN_FOLDER");
     strategies = {"ddqn"};
   } else {
-    throw UsageError("--strategy = '" + o.strategy +
-                     "': expected one of ddqn, min-radius, hover, random-walk, energy-saving, oracle, all");
+    throw UsageError(
+        "--strategy = '" + o.strategy +
+        "': expected one of ddqn, min-radius, hover, random-walk, energy-saving, oracle, all");
   }
   SimulateRequest request;
   request.strategies = strategies;
@@ -163,8 +167,8 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   request.seed = o.common.seed;
   request.threads = o.common.threads;
   request.log_steps = o.log_steps || o.scenario.has_value();
-  request.make_policy = checkpoint ? CheckpointPolicyFactory(*checkpoint, config)
-                                   : BaselineFactory(config);
+  request.make_policy =
+      checkpoint ? CheckpointPolicyFactory(*checkpoint, config) : BaselineFactory(config);
   if (o.strategy != "oracle") request.oracle_trials = o.oracle_trials;
   if (checkpoint && !cmd.count("--uavs")) request.uavs = checkpoint->uavs;
   if (o.scenario) {
@@ -230,8 +234,10 @@ int RunTrainCommand(const TrainOptions& o) {
                     "%.0f s elapsed, ETA %.0f s",
                     done, total, epsilon, recent, s, s / std::max(1, done) * (total - done));
   };
-  nlohmann::json run = {{"uavs", o.uavs}, {"episodes", o.episodes},
-                        {"checkpoint_every", o.checkpoint_every}, {"threads", o.common.threads}};
+  nlohmann::json run = {{"uavs", o.uavs},
+                        {"episodes", o.episodes},
+                        {"checkpoint_every", o.checkpoint_every},
+                        {"threads", o.common.threads}};
   request.config_json = RunConfigJson(config, "train", o.common.seed, run).dump(2) + "\n";
   const std::string ckpt = RunTrain(config, request);
   std::cout << "wrote " << o.common.out << "/training.csv, " << ckpt << "\n";
@@ -252,7 +258,8 @@ int RunPlotCommand(const std::string& dir, const std::optional<std::string>& out
     throw std::runtime_error("the figure script " + script + " is missing (set FWUAV_PLOT_SCRIPT)");
   }
   // Debian's python3 has Debian's matplotlib; a python3 earlier in PATH (pyenv, venv) may not.
-  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string python =
+      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::vector<std::string> args = {python, script, dir};
   if (out) args.insert(args.end(), {"--out", *out});
   if (report) args.push_back("--report");
@@ -282,40 +289,53 @@ int RunConfigCommand(const ConfigOptions& o) {
 }
 
 int Main(int argc, char** argv) {
-  CLI::App app{"fwuav: fixed-wing UAV cellular access points, simulated and flown by "
-               "multi-agent Dueling DQN for energy efficiency.",
-               "fwuav"};
+  CLI::App app{
+      "fwuav: fixed-wing UAV cellular access points, simulated and flown by "
+      "multi-agent Dueling DQN for energy efficiency.",
+      "fwuav"};
   app.set_version_flag("--version", FWUAV_VERSION);
   app.require_subcommand(1);
 
   SimulateOptions sim;
   CLI::App* simulate = app.add_subcommand(
-      "simulate", "Run flight strategies on random trials (or one scenario file) and compare "
-                  "them, normalised to the min-radius orbit on each trial");
-  simulate->add_option("--strategy", sim.strategy,
-                       "min-radius, hover, random-walk, energy-saving, oracle, ddqn (with --checkpoint), or all (every heuristic, plus ddqn with --checkpoint, plus oracle with --oracle-trials)")
+      "simulate",
+      "Run flight strategies on random trials (or one scenario file) and compare "
+      "them, normalised to the min-radius orbit on each trial");
+  simulate
+      ->add_option(
+          "--strategy", sim.strategy,
+          "min-radius, hover, random-walk, energy-saving, oracle, ddqn (with --checkpoint), or all "
+          "(every heuristic, plus ddqn with --checkpoint, plus oracle with --oracle-trials)")
       ->required();
-  simulate->add_option("--uavs", sim.uavs, "Fleet size U")->check(CLI::Range(1, 10000))->capture_default_str();
+  simulate->add_option("--uavs", sim.uavs, "Fleet size U")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   simulate->add_option("--episodes", sim.episodes, "Trials (episodes) to run")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
   simulate->add_option("--scenario", sim.scenario, "Scenario JSON file: one given trial (SPEC §10)")
       ->check(CLI::ExistingFile);
-  simulate->add_flag("--log-steps", sim.log_steps, "Also write steps.csv (always on with --scenario)");
+  simulate->add_flag("--log-steps", sim.log_steps,
+                     "Also write steps.csv (always on with --scenario)");
   AddCommonOptions(*simulate, sim.common);
 
-  simulate->add_option("--oracle-trials", sim.oracle_trials,
-                       "With --strategy all: also run the oracle (upper reference for static orbits; "
-                       "slow) on the first K episodes")
+  simulate
+      ->add_option("--oracle-trials", sim.oracle_trials,
+                   "With --strategy all: also run the oracle (upper reference for static orbits; "
+                   "slow) on the first K episodes")
       ->check(CLI::Range(0, 100000000));
-  simulate->add_option("--checkpoint", sim.checkpoint,
-                       "Checkpoint file or train folder, for --strategy ddqn (or all, which adds ddqn)");
+  simulate->add_option(
+      "--checkpoint", sim.checkpoint,
+      "Checkpoint file or train folder, for --strategy ddqn (or all, which adds ddqn)");
 
   TrainOptions tr;
   CLI::App* train = app.add_subcommand(
-      "train", "Train the multi-agent Dueling DQN: each episode a fresh trial; ddqn (with "
-               "exploration) and every heuristic on it, normalised to min-radius, into training.csv");
-  train->add_option("--uavs", tr.uavs, "Fleet size U")->check(CLI::Range(1, 10000))->capture_default_str();
+      "train",
+      "Train the multi-agent Dueling DQN: each episode a fresh trial; ddqn (with "
+      "exploration) and every heuristic on it, normalised to min-radius, into training.csv");
+  train->add_option("--uavs", tr.uavs, "Fleet size U")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   train->add_option("--episodes", tr.episodes, "Training episodes (total, also when resuming)")
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
@@ -327,9 +347,11 @@ int Main(int argc, char** argv) {
 
   SimulateOptions ev;
   CLI::App* evaluate = app.add_subcommand(
-      "evaluate", "Evaluate a trained fleet greedily (epsilon = 0, no learning) beside every "
-                  "heuristic on fresh trials");
-  evaluate->add_option("--checkpoint", ev.checkpoint, "Checkpoint file or train folder (its latest)")
+      "evaluate",
+      "Evaluate a trained fleet greedily (epsilon = 0, no learning) beside every "
+      "heuristic on fresh trials");
+  evaluate
+      ->add_option("--checkpoint", ev.checkpoint, "Checkpoint file or train folder (its latest)")
       ->required();
   evaluate->add_option("--uavs", ev.uavs, "Fleet size U (must be the checkpoint's)")
       ->check(CLI::Range(1, 10000));
@@ -337,8 +359,9 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000000))
       ->capture_default_str();
   evaluate->add_flag("--log-steps", ev.log_steps, "Also write steps.csv");
-  evaluate->add_option("--oracle-trials", ev.oracle_trials,
-                       "Also run the oracle (slow) on the first K episodes")
+  evaluate
+      ->add_option("--oracle-trials", ev.oracle_trials,
+                   "Also run the oracle (slow) on the first K episodes")
       ->check(CLI::Range(0, 100000000));
   AddCommonOptions(*evaluate, ev.common);
 
@@ -349,19 +372,23 @@ int Main(int argc, char** argv) {
   std::optional<std::string> plot_out;
   bool plot_report = false;
   CLI::App* plot = app.add_subcommand(
-      "plot", "The paper's figures (Figs. 2-6, PNG and PDF) from a sweep, train or evaluation folder");
+      "plot",
+      "The paper's figures (Figs. 2-6, PNG and PDF) from a sweep, train or evaluation folder");
   plot->add_option("DIR", plot_dir, "Sweep, train or evaluation folder")->required();
   plot->add_option("--out", plot_out, "Figure folder (default DIR/figures)");
-  plot->add_flag("--report", plot_report, "Also write DIR/report.md (figures, tables, claims check)");
+  plot->add_flag("--report", plot_report,
+                 "Also write DIR/report.md (figures, tables, claims check)");
   CLI::App* report = app.add_subcommand(
-      "report", "Figures plus DIR/report.md: configuration, sweep table, check of the paper's claims");
+      "report",
+      "Figures plus DIR/report.md: configuration, sweep table, check of the paper's claims");
   report->add_option("DIR", plot_dir, "Sweep, train or evaluation folder")->required();
   report->add_option("--out", plot_out, "Figure folder (default DIR/figures)");
 
   ConfigOptions cfg;
   CLI::App* config = app.add_subcommand(
       "config", "Print the configuration a run would use, as an editable TOML file");
-  config->add_option("--config", cfg.config_path, "TOML configuration file")->check(CLI::ExistingFile);
+  config->add_option("--config", cfg.config_path, "TOML configuration file")
+      ->check(CLI::ExistingFile);
   config->add_option("--set", cfg.overrides, "Override one parameter, KEY=VALUE (repeatable)");
   config->add_flag("--list", cfg.list, "List every parameter with its type, default and unit");
 

@@ -45,9 +45,10 @@ std::string SweepTable(const std::string& csv) {
     std::stringstream fields(line);
     for (std::string s; std::getline(fields, s, ',');) f.push_back(s);
     if (f.size() != 9) continue;
-    std::snprintf(buf, sizeof buf, "%5s  %-14s %8s  %7.4f ± %-7.4f  %7.4f ± %-7.4f  %7.4f ± %-7.4f\n",
-                  f[0].c_str(), f[1].c_str(), f[2].c_str(), std::stod(f[3]), std::stod(f[4]),
-                  std::stod(f[5]), std::stod(f[6]), std::stod(f[7]), std::stod(f[8]));
+    std::snprintf(buf, sizeof buf,
+                  "%5s  %-14s %8s  %7.4f ± %-7.4f  %7.4f ± %-7.4f  %7.4f ± %-7.4f\n", f[0].c_str(),
+                  f[1].c_str(), f[2].c_str(), std::stod(f[3]), std::stod(f[4]), std::stod(f[5]),
+                  std::stod(f[6]), std::stod(f[7]), std::stod(f[8]));
     out += buf;
   }
   out += "(mean ± 95 % CI over the evaluation episodes of every seed; normalised to min-radius)\n";

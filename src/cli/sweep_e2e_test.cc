@@ -1,8 +1,8 @@
 // End-to-end: a tiny `fwuav sweep` on the real binary, then `fwuav report` writing every figure.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -24,13 +24,16 @@ using namespace fwuav::testing;
 namespace {
 
 TEST(SweepE2eTest, TinySweepThenReportWritesEveryFigure) {
-  const fs::path dir = fs::temp_directory_path() / ("fwuav_sweep_e2e_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("fwuav_sweep_e2e_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string sweep =
       std::string(FWUAV_BINARY) +
-      " sweep --uavs 2,3 --train-episodes 3 --eval-episodes 4 --steps 20 --seed 3 --log-steps-uavs 3"
+      " sweep --uavs 2,3 --train-episodes 3 --eval-episodes 4 --steps 20 --seed 3 --log-steps-uavs "
+      "3"
       " --set ddqn.batch_size=16 --set ddqn.warmup_transitions=16 --set ddqn.replay_capacity=100"
-      " --out " + (dir / "s").string() + " >" + (dir.string() + ".out") + " 2>&1";
+      " --out " +
+      (dir / "s").string() + " >" + (dir.string() + ".out") + " 2>&1";
   ASSERT_EQ(std::system(sweep.c_str()), 0) << Slurp(dir.string() + ".out");
   std::ifstream in(dir / "s" / "sweep.csv");
   std::string line;
@@ -56,7 +59,8 @@ TEST(SweepE2eTest, TinySweepThenReportWritesEveryFigure) {
   const std::string report = std::string(FWUAV_BINARY) + " report " + (dir / "s").string() + " >" +
                              (dir.string() + ".out") + " 2>&1";
   ASSERT_EQ(std::system(report.c_str()), 0) << Slurp(dir.string() + ".out");
-  for (const char* fig : {"fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy"}) {
+  for (const char* fig :
+       {"fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy"}) {
     for (const char* ext : {".png", ".pdf"}) {
       const fs::path f = dir / "s" / "figures" / (std::string(fig) + ext);
       ASSERT_TRUE(fs::exists(f)) << f;
@@ -89,7 +93,8 @@ TEST(SweepE2eTest, SigkillTwiceThenRerunEqualsAnUninterruptedSweep) {
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
-      const std::string cmd = "exec " + std::string(FWUAV_BINARY) + args + out.string() + " >/dev/null 2>&1";
+      const std::string cmd =
+          "exec " + std::string(FWUAV_BINARY) + args + out.string() + " >/dev/null 2>&1";
       execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
@@ -109,8 +114,10 @@ TEST(SweepE2eTest, SigkillTwiceThenRerunEqualsAnUninterruptedSweep) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(Slurp(out / "sweep.csv"), Slurp(dir / "whole" / "sweep.csv"));
   for (const char* job : {"u02", "u03"}) {
-    EXPECT_EQ(Slurp(out / job / "episodes.csv"), Slurp(dir / "whole" / job / "episodes.csv")) << job;
-    EXPECT_EQ(Slurp(out / job / "training.csv"), Slurp(dir / "whole" / job / "training.csv")) << job;
+    EXPECT_EQ(Slurp(out / job / "episodes.csv"), Slurp(dir / "whole" / job / "episodes.csv"))
+        << job;
+    EXPECT_EQ(Slurp(out / job / "training.csv"), Slurp(dir / "whole" / job / "training.csv"))
+        << job;
   }
   fs::remove_all(dir);
 }

@@ -25,11 +25,14 @@ using namespace fwuav::testing;
 namespace {
 
 // A small but real training problem: 3 UAVs, 20-step episodes, learning from episode 2 on.
-const std::vector<std::string> kTiny = {
-    "--uavs", "3", "--steps", "20", "--seed", "5",
-    "--set", "ddqn.batch_size=32", "--set", "ddqn.warmup_transitions=32",
-    "--set", "ddqn.replay_capacity=200", "--set", "ddqn.target_period=10",
-    "--set", "ddqn.epsilon_decay=0.99"};
+const std::vector<std::string> kTiny = {"--uavs",  "3",
+                                        "--steps", "20",
+                                        "--seed",  "5",
+                                        "--set",   "ddqn.batch_size=32",
+                                        "--set",   "ddqn.warmup_transitions=32",
+                                        "--set",   "ddqn.replay_capacity=200",
+                                        "--set",   "ddqn.target_period=10",
+                                        "--set",   "ddqn.epsilon_decay=0.99"};
 
 std::string Join(const std::vector<std::string>& v) {
   std::string s;
@@ -40,7 +43,8 @@ std::string Join(const std::vector<std::string>& v) {
 class TrainE2eTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = FreshTestDir("fwuav_train", ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = FreshTestDir("fwuav_train",
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -63,7 +67,8 @@ TEST_F(TrainE2eTest, SameSeedAndThreadsGiveIdenticalTrainingCsv) {
   ASSERT_EQ(Run(Train("b", 6, "--threads 2")), 0);
   const std::string a = Slurp(dir_ / "a" / "training.csv");
   EXPECT_EQ(a, Slurp(dir_ / "b" / "training.csv"));
-  EXPECT_EQ(Slurp(dir_ / "a" / "checkpoint.safetensors"), Slurp(dir_ / "b" / "checkpoint.safetensors"));
+  EXPECT_EQ(Slurp(dir_ / "a" / "checkpoint.safetensors"),
+            Slurp(dir_ / "b" / "checkpoint.safetensors"));
   // 6 episodes x 5 strategies + header.
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 31);
   EXPECT_THAT(a, HasSubstr("episode,epsilon,strategy,ee_bits_per_j"));
@@ -83,7 +88,8 @@ TEST_F(TrainE2eTest, SigkillThenResumeReachesTheSameFinalCheckpoint) {
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
-      std::string cmd = std::string(FWUAV_BINARY) + " " + Train("killed", episodes, "--checkpoint-every 2") +
+      std::string cmd = std::string(FWUAV_BINARY) + " " +
+                        Train("killed", episodes, "--checkpoint-every 2") +
                         (kill_round > 0 ? " --resume" : "") + " >/dev/null 2>&1";
       execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
       _exit(127);
@@ -102,7 +108,8 @@ TEST_F(TrainE2eTest, SigkillThenResumeReachesTheSameFinalCheckpoint) {
   }
   ASSERT_EQ(Run(Train("killed", episodes, "--checkpoint-every 2 --resume")), 0);
   EXPECT_EQ(Slurp(out / "training.csv"), Slurp(dir_ / "whole" / "training.csv"));
-  EXPECT_EQ(Slurp(out / "checkpoint.safetensors"), Slurp(dir_ / "whole" / "checkpoint.safetensors"));
+  EXPECT_EQ(Slurp(out / "checkpoint.safetensors"),
+            Slurp(dir_ / "whole" / "checkpoint.safetensors"));
 }
 
 TEST_F(TrainE2eTest, SecondRunIntoTheSameFolderRefusesWithoutResume) {
@@ -115,15 +122,20 @@ TEST_F(TrainE2eTest, SecondRunIntoTheSameFolderRefusesWithoutResume) {
 TEST_F(TrainE2eTest, EvaluateAndSimulateWithACheckpoint) {
   ASSERT_EQ(Run(Train("t", 3)), 0);
   const std::string ckpt = (dir_ / "t").string();
-  ASSERT_EQ(Run("evaluate --checkpoint " + ckpt + " --episodes 3 --seed 9 --out " + (dir_ / "e").string()), 0);
+  ASSERT_EQ(Run("evaluate --checkpoint " + ckpt + " --episodes 3 --seed 9 --out " +
+                (dir_ / "e").string()),
+            0);
   const std::string eps = Slurp(dir_ / "e" / "episodes.csv");
   EXPECT_EQ(std::count(eps.begin(), eps.end(), '\n'), 1 + 3 * 5);
   EXPECT_THAT(eps, HasSubstr(",ddqn,3,"));
   // Greedy evaluation is deterministic.
-  ASSERT_EQ(Run("evaluate --checkpoint " + ckpt + " --episodes 3 --seed 9 --out " + (dir_ / "e2").string()), 0);
+  ASSERT_EQ(Run("evaluate --checkpoint " + ckpt + " --episodes 3 --seed 9 --out " +
+                (dir_ / "e2").string()),
+            0);
   EXPECT_EQ(eps, Slurp(dir_ / "e2" / "episodes.csv"));
-  ASSERT_EQ(Run("simulate --strategy ddqn --checkpoint " + ckpt + "/checkpoint.safetensors --episodes 2 --out " +
-                (dir_ / "s").string()), 0);
+  ASSERT_EQ(Run("simulate --strategy ddqn --checkpoint " + ckpt +
+                "/checkpoint.safetensors --episodes 2 --out " + (dir_ / "s").string()),
+            0);
   EXPECT_THAT(Slurp(dir_ / "s" / "episodes.csv"), HasSubstr(",ddqn,3,"));
 }
 
@@ -169,16 +181,25 @@ TEST_F(TrainE2eTest, BadCheckpointsExitTwoWithAClearMessage) {
   const fs::path ckpt = dir_ / "t" / "checkpoint.safetensors";
   std::string err;
   // Another fleet size.
-  EXPECT_EQ(Run("evaluate --checkpoint " + ckpt.string() + " --uavs 4 --out " + (dir_ / "x").string(), &err), 2);
+  EXPECT_EQ(
+      Run("evaluate --checkpoint " + ckpt.string() + " --uavs 4 --out " + (dir_ / "x").string(),
+          &err),
+      2);
   EXPECT_THAT(err, HasSubstr("--uavs = 4"));
   // Truncated file.
   const std::string bytes = Slurp(ckpt);
   std::ofstream(dir_ / "trunc.safetensors", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  EXPECT_EQ(Run("evaluate --checkpoint " + (dir_ / "trunc.safetensors").string() + " --out " + (dir_ / "x").string(), &err), 2);
+  EXPECT_EQ(Run("evaluate --checkpoint " + (dir_ / "trunc.safetensors").string() + " --out " +
+                    (dir_ / "x").string(),
+                &err),
+            2);
   EXPECT_THAT(err, HasSubstr("trunc.safetensors"));
   // Not a checkpoint at all.
   std::ofstream(dir_ / "junk.safetensors") << "hello, world";
-  EXPECT_EQ(Run("evaluate --checkpoint " + (dir_ / "junk.safetensors").string() + " --out " + (dir_ / "x").string(), &err), 2);
+  EXPECT_EQ(Run("evaluate --checkpoint " + (dir_ / "junk.safetensors").string() + " --out " +
+                    (dir_ / "x").string(),
+                &err),
+            2);
   EXPECT_THAT(err, HasSubstr("junk.safetensors"));
   // Wrong format version.
   std::string other = bytes;
@@ -186,7 +207,10 @@ TEST_F(TrainE2eTest, BadCheckpointsExitTwoWithAClearMessage) {
   ASSERT_NE(at, std::string::npos);
   other[at + 18] = '7';
   std::ofstream(dir_ / "v7.safetensors", std::ios::binary) << other;
-  EXPECT_EQ(Run("evaluate --checkpoint " + (dir_ / "v7.safetensors").string() + " --out " + (dir_ / "x").string(), &err), 2);
+  EXPECT_EQ(Run("evaluate --checkpoint " + (dir_ / "v7.safetensors").string() + " --out " +
+                    (dir_ / "x").string(),
+                &err),
+            2);
   EXPECT_THAT(err, HasSubstr("format_version 7"));
   EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
@@ -200,7 +224,8 @@ TEST_F(TrainE2eTest, ConcurrentRunIntoTheSameFolderRefuses) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    const std::string cmd = "exec " + std::string(FWUAV_BINARY) + " " + Train("busy", 1000) + " >/dev/null 2>&1";
+    const std::string cmd =
+        "exec " + std::string(FWUAV_BINARY) + " " + Train("busy", 1000) + " >/dev/null 2>&1";
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -231,16 +256,19 @@ TEST_F(TrainE2eTest, FullDiskFailsCleanlyAndKeepsThePreviousCheckpoint) {
   const std::string mount = "mount -t tmpfs -o size=3m tmpfs " + mnt.string() + " 2>/dev/null";
   if (std::system(mount.c_str()) != 0) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
   std::string err;
-  const int status = Run("train" + Join(kTiny) + " --episodes 6 --checkpoint-every 2 --out " +
-                             (mnt / "run").string(), &err);
+  const int status = Run(
+      "train" + Join(kTiny) + " --episodes 6 --checkpoint-every 2 --out " + (mnt / "run").string(),
+      &err);
   const std::string ckpt = (mnt / "run" / "checkpoint.safetensors").string();
   EXPECT_EQ(status, 1) << err;
   EXPECT_THAT(err, HasSubstr("No space left on device"));
   // One error line, after the progress lines.
-  EXPECT_THAT(err.substr(err.rfind("\ntrain:") + 1), HasSubstr("\nfwuav: error: checkpoint ")) << err;
+  EXPECT_THAT(err.substr(err.rfind("\ntrain:") + 1), HasSubstr("\nfwuav: error: checkpoint "))
+      << err;
   EXPECT_FALSE(fs::exists(ckpt + ".tmp"));
   // The first checkpoint (2 episodes) is intact: evaluate can use it.
-  const int eval = Run("evaluate --checkpoint " + ckpt + " --episodes 1 --out " + (dir_ / "e").string(), &err);
+  const int eval =
+      Run("evaluate --checkpoint " + ckpt + " --episodes 1 --out " + (dir_ / "e").string(), &err);
   EXPECT_EQ(eval, 0) << err;
   std::system(("umount " + mnt.string()).c_str());
 }

@@ -196,7 +196,8 @@ void AppendJsonText(const nlohmann::json& json, int depth, std::string& out) {
   for (auto it = json.begin(); it != json.end(); ++it) {
     if (it != json.begin()) out += ',';
     if (!array) {
-      out += nlohmann::json(it.key()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      out +=
+          nlohmann::json(it.key()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
       out += ':';
     }
     AppendJsonText(*it, depth + 1, out);
@@ -332,8 +333,8 @@ void ValidateConfig(const Config& config) {
 
   // Rules across keys.
   Require(config.mobility.speed_min_mps <= config.mobility.speed_max_mps,
-          Show(config, "mobility.speed_min_mps") + " must be <= " +
-              Show(config, "mobility.speed_max_mps"));
+          Show(config, "mobility.speed_min_mps") +
+              " must be <= " + Show(config, "mobility.speed_max_mps"));
   const FlightParams& f = config.flight;
   Require(f.radius_min_m < f.radius_max_m, Show(config, "flight.radius_min_m") + " must be < " +
                                                Show(config, "flight.radius_max_m"));

@@ -63,19 +63,27 @@ TEST(NumericalGuardsTest, ExtremeButValidInputsStayFinite) {
   c.flight.steps = 12;
   c.flight.initial_height_m = c.flight.height_min_m;
   // One UAV at h = h_min, one user exactly below its orbit start (d = 0), at r = r_min.
-  RunAll(c, Scenario(R"({"area_m": 1000, "users": [[550, 500]], "uavs": [{"center": [500, 500]}]})", c),
-         "U=1, user below, h_min");
+  RunAll(
+      c,
+      Scenario(R"({"area_m": 1000, "users": [[550, 500]], "uavs": [{"center": [500, 500]}]})", c),
+      "U=1, user below, h_min");
   // r = r_max, user exactly at the center (the UAV never passes over it).
-  RunAll(c, Scenario(R"({"area_m": 3000, "users": [[1500, 1500]],
-                         "uavs": [{"center": [1500, 1500], "radius_m": 1000, "height_m": 300}]})", c),
+  RunAll(c,
+         Scenario(R"({"area_m": 3000, "users": [[1500, 1500]],
+                         "uavs": [{"center": [1500, 1500], "radius_m": 1000, "height_m": 300}]})",
+                  c),
          "r_max, one user");
   // Every user in one spot, several UAVs on that same center.
-  RunAll(c, Scenario(R"({"area_m": 100, "users": [[50, 50], [50, 50], [50, 50]],
-                         "uavs": [{"center": [50, 50]}, {"center": [50, 50]}, {"center": [50, 50]}]})", c),
+  RunAll(c,
+         Scenario(R"({"area_m": 100, "users": [[50, 50], [50, 50], [50, 50]],
+                         "uavs": [{"center": [50, 50]}, {"center": [50, 50]}, {"center": [50, 50]}]})",
+                  c),
          "one cluster, coincident centers");
   // A user at the area's corner, UAVs at the corners.
-  RunAll(c, Scenario(R"({"area_m": 10, "users": [[0, 0], [10, 10]],
-                         "uavs": [{"center": [0, 0]}, {"center": [10, 10], "phase_rad": 3.14159}]})", c),
+  RunAll(c,
+         Scenario(R"({"area_m": 10, "users": [[0, 0], [10, 10]],
+                         "uavs": [{"center": [0, 0]}, {"center": [10, 10], "phase_rad": 3.14159}]})",
+                  c),
          "corners");
 }
 
@@ -85,7 +93,8 @@ TEST(NumericalGuardsTest, KMeansWithMoreClustersThanDistinctPoints) {
   Rng rng(3);
   const Centers centers = KMeans(x, y, 4, 100, rng);
   ASSERT_EQ(centers.x_m.size(), 4u);
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(std::isfinite(centers.x_m[i]) && std::isfinite(centers.y_m[i]));
+  for (int i = 0; i < 4; ++i)
+    EXPECT_TRUE(std::isfinite(centers.x_m[i]) && std::isfinite(centers.y_m[i]));
   Config c;
   c.flight.steps = 8;
   Trial t;

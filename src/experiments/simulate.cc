@@ -60,12 +60,14 @@ SimulateResult RunSimulate(const Config& config, const SimulateRequest& request)
 #pragma omp for schedule(dynamic, 1)
     for (int e = 0; e < episodes; ++e) {
       try {
-        const Trial trial =
-            request.scenario ? *request.scenario : EpisodeTrial(config, request.uavs, request.seed, e);
+        const Trial trial = request.scenario ? *request.scenario
+                                             : EpisodeTrial(config, request.uavs, request.seed, e);
         const std::uint64_t episode_seed = EpisodeSeed(request.seed, e);
-        const EpisodeResult baseline = RunEpisode(env, policy("min-radius"), trial, episode_seed, e);
+        const EpisodeResult baseline =
+            RunEpisode(env, policy("min-radius"), trial, episode_seed, e);
         for (const std::string& name : names) {
-          if (name == "oracle" && request.oracle_trials >= 0 && e >= request.oracle_trials) continue;
+          if (name == "oracle" && request.oracle_trials >= 0 && e >= request.oracle_trials)
+            continue;
           EpisodeResult r = name == "min-radius" && !request.log_steps
                                 ? baseline
                                 : RunEpisode(env, policy(name), trial, episode_seed, e,
@@ -95,8 +97,8 @@ std::string SummaryTable(const std::vector<EpisodeResult>& episodes,
                          const std::vector<std::string>& strategies) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %8s  %-17s  %-17s  %-17s  %14s\n", "strategy",
-                "episodes", "norm EE", "norm throughput", "norm energy", "EE [bits/J]");
+  std::snprintf(line, sizeof line, "%-14s %8s  %-17s  %-17s  %-17s  %14s\n", "strategy", "episodes",
+                "norm EE", "norm throughput", "norm energy", "EE [bits/J]");
   out += line;
   for (const std::string& name : strategies) {
     std::vector<double> ee, tp, en, raw;
@@ -113,7 +115,8 @@ std::string SummaryTable(const std::vector<EpisodeResult>& episodes,
                   name.c_str(), ee.size(), a.mean, a.ci95, b.mean, b.ci95, c.mean, c.ci95, d.mean);
     out += line;
   }
-  out += "(mean ± 95 % CI over episodes; each episode normalised to min-radius on the same trial)\n";
+  out +=
+      "(mean ± 95 % CI over episodes; each episode normalised to min-radius on the same trial)\n";
   return out;
 }
 

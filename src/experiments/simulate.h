@@ -26,10 +26,10 @@ struct SimulateRequest {
   int uavs = 10;
   int episodes = 1;
   std::uint64_t seed = 1;
-  std::optional<Trial> scenario;        // run this trial in every episode instead of drawing
+  std::optional<Trial> scenario;  // run this trial in every episode instead of drawing
   bool log_steps = false;
-  int oracle_trials = -1;               // run "oracle" only on episodes < this (-1: all)
-  int threads = 1;                      // episodes run in parallel; results do not depend on it
+  int oracle_trials = -1;  // run "oracle" only on episodes < this (-1: all)
+  int threads = 1;         // episodes run in parallel; results do not depend on it
   PolicyFactory make_policy;
   std::function<void(int done, int total)> progress;  // called from one thread, may be empty
 };

@@ -1,9 +1,8 @@
 #include "experiments/sweep.h"
 
 #include <stdlib.h>  // mkstemps
-#include <unistd.h>
-
 #include <toml++/toml.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -63,7 +62,8 @@ std::vector<std::string_view> Split(std::string_view s, char sep) {
   std::size_t start = 0;
   while (true) {
     const std::size_t at = s.find(sep, start);
-    parts.push_back(s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
+    parts.push_back(
+        s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
     if (at == std::string_view::npos) break;
     start = at + 1;
   }
@@ -78,10 +78,12 @@ std::vector<int> CheckedUavs(std::vector<long long> values, const std::string& l
   std::set<long long> seen;
   for (long long u : values) {
     if (u < 1 || u > kMaxUavs) {
-      BadUavs(label, spec, "fleet size " + std::to_string(u) + " is outside [1, " +
-                               std::to_string(kMaxUavs) + "]");
+      BadUavs(
+          label, spec,
+          "fleet size " + std::to_string(u) + " is outside [1, " + std::to_string(kMaxUavs) + "]");
     }
-    if (!seen.insert(u).second) BadUavs(label, spec, "fleet size " + std::to_string(u) + " is repeated");
+    if (!seen.insert(u).second)
+      BadUavs(label, spec, "fleet size " + std::to_string(u) + " is repeated");
     out.push_back(static_cast<int>(u));
   }
   std::sort(out.begin(), out.end());
@@ -93,8 +95,9 @@ std::vector<int> ParseUavs(std::string_view spec, const std::string& label) {
   const auto number = [&](std::string_view part, const char* what) -> long long {
     const std::optional<long long> n = ParseInteger(Trim(part));
     if (!n) {
-      BadUavs(label, spec, std::string("expected START:STOP[:STEP] or a list like 2,4,6 (") + what +
-                               " '" + std::string(Trim(part)) + "' is not a whole number)");
+      BadUavs(label, spec,
+              std::string("expected START:STOP[:STEP] or a list like 2,4,6 (") + what + " '" +
+                  std::string(Trim(part)) + "' is not a whole number)");
     }
     return *n;
   };
@@ -106,11 +109,13 @@ std::vector<int> ParseUavs(std::string_view spec, const std::string& label) {
     const long long step = parts.size() == 3 ? number(parts[2], "STEP") : 1;
     if (start < 1) BadUavs(label, spec, "START " + std::to_string(start) + " must be >= 1");
     if (stop < start) {
-      BadUavs(label, spec, "STOP " + std::to_string(stop) + " is below START " + std::to_string(start));
+      BadUavs(label, spec,
+              "STOP " + std::to_string(stop) + " is below START " + std::to_string(start));
     }
     if (step < 1) BadUavs(label, spec, "STEP " + std::to_string(step) + " must be >= 1");
     if (stop > kMaxUavs) {
-      BadUavs(label, spec, "STOP " + std::to_string(stop) + " is above " + std::to_string(kMaxUavs));
+      BadUavs(label, spec,
+              "STOP " + std::to_string(stop) + " is above " + std::to_string(kMaxUavs));
     }
     std::vector<long long> values;
     for (long long u = start; u <= stop; u += step) values.push_back(u);
@@ -187,8 +192,9 @@ std::int64_t TomlInteger(const toml::node& node, const std::string& key, const s
   }
   const std::int64_t v = node.as_integer()->get();
   if (v < lo || v > hi) {
-    FailAt(source, node.source(), key + " = " + std::to_string(v) + ": must be in [" +
-                                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    FailAt(source, node.source(),
+           key + " = " + std::to_string(v) + ": must be in [" + std::to_string(lo) + ", " +
+               std::to_string(hi) + "]");
   }
   return v;
 }
@@ -206,8 +212,9 @@ SweepFileParams ParseSweepTable(const toml::table& table, const std::string& sou
         } else if (const toml::array* a = node.as_array()) {
           std::vector<long long> values;
           for (const toml::node& e : *a) {
-            if (!e.is_integer()) throw std::invalid_argument(full + " = " + TomlValueText(node) +
-                                                             ": expected an array of integers");
+            if (!e.is_integer())
+              throw std::invalid_argument(full + " = " + TomlValueText(node) +
+                                          ": expected an array of integers");
             values.push_back(e.as_integer()->get());
           }
           p.uavs = CheckedUavs(values, full, TomlValueText(node));
@@ -235,9 +242,10 @@ SweepFileParams ParseSweepTable(const toml::table& table, const std::string& sou
       p.oracle_trials = static_cast<int>(TomlInteger(node, full, source, 0, kMaxEpisodes));
     } else {
       FailAt(source, key_node.source(),
-             "unknown key '" + full + "' (the [sweep] table takes uavs, train_episodes, "
-             "eval_episodes, seeds, seed, log_steps_uavs, log_steps_episodes, oracle_trials; "
-             "the episode length is [flight] steps)");
+             "unknown key '" + full +
+                 "' (the [sweep] table takes uavs, train_episodes, "
+                 "eval_episodes, seeds, seed, log_steps_uavs, log_steps_episodes, oracle_trials; "
+                 "the episode length is [flight] steps)");
     }
   }
   return p;
@@ -276,7 +284,8 @@ class TempFile {
 
 void ReplaceAll(std::string& text, const std::string& from, const std::string& to) {
   if (from.empty()) return;
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size())) {
     text.replace(at, from.size(), to);
   }
 }
@@ -295,8 +304,9 @@ const std::vector<std::string>& SweepStrategies() {
 std::vector<int> ParseUavsSpec(std::string_view spec) { return ParseUavs(spec, "--uavs"); }
 
 std::uint64_t SweepTrainSeed(std::uint64_t seed, int seed_index) {
-  return seed_index == 0 ? seed
-                         : DeriveSeed(seed, kSweepSeedStream, static_cast<std::uint64_t>(seed_index));
+  return seed_index == 0
+             ? seed
+             : DeriveSeed(seed, kSweepSeedStream, static_cast<std::uint64_t>(seed_index));
 }
 
 std::uint64_t SweepEvalSeed(std::uint64_t train_seed) {
@@ -497,7 +507,8 @@ std::string SweepCsv(const SweepParams& params, const std::vector<SweepJob>& job
               [](const SweepJob* a, const SweepJob* b) { return a->seed_index < b->seed_index; });
     std::vector<EpisodeResult> rows;
     for (const SweepJob* job : of_u) {
-      std::vector<EpisodeResult> r = ReadEpisodesCsv((fs::path(job->dir) / "episodes.csv").string());
+      std::vector<EpisodeResult> r =
+          ReadEpisodesCsv((fs::path(job->dir) / "episodes.csv").string());
       rows.insert(rows.end(), r.begin(), r.end());
     }
     std::vector<std::string> names = SweepStrategies();
@@ -524,7 +535,8 @@ std::string RunSweep(const Config& config, const SweepParams& params,
   const auto start = std::chrono::steady_clock::now();
   const int rank = comm.rank();
   const std::string prefix =
-      comm.size() > 1 ? "[rank " + std::to_string(rank) + "/" + std::to_string(comm.size()) + "] " : "";
+      comm.size() > 1 ? "[rank " + std::to_string(rank) + "/" + std::to_string(comm.size()) + "] "
+                      : "";
   const auto log = [&](const std::string& line) {
     if (options.log) options.log(prefix + line);
   };
@@ -549,8 +561,11 @@ std::string RunSweep(const Config& config, const SweepParams& params,
     }
     const int worst = comm.AllMax(status);
     if (failure) std::rethrow_exception(failure);
-    if (worst == 2) throw std::invalid_argument("sweep: another rank refused the input (see its message)");
-    if (worst != 0) throw std::runtime_error("sweep: a job failed on another rank (see its message); rerun to resume");
+    if (worst == 2)
+      throw std::invalid_argument("sweep: another rank refused the input (see its message)");
+    if (worst != 0)
+      throw std::runtime_error(
+          "sweep: a job failed on another rank (see its message); rerun to resume");
   };
 
   // 1. The same sweep as the one already in DIR, if any; rank 0 holds DIR's lock throughout.
@@ -652,7 +667,8 @@ SweepConfigFile LoadSweepConfig(std::string_view toml_text, const std::string& s
     try {
       check = toml::parse(rest, source);
     } catch (const toml::parse_error& e) {
-      FailAt(source, e.source(), "cannot separate the [sweep] table: " + std::string(e.description()));
+      FailAt(source, e.source(),
+             "cannot separate the [sweep] table: " + std::string(e.description()));
     }
     if (check.contains("sweep")) {
       FailAt(source, node->source(), "cannot separate the [sweep] table from the rest of the file");

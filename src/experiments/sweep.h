@@ -49,11 +49,11 @@ struct SweepParams {
   std::vector<int> uavs = {2, 4, 6, 8, 10, 12, 14, 16, 18, 20};  // fleet sizes, ascending
   int train_episodes = 500;
   int eval_episodes = 400;
-  int seeds = 1;                 // training seeds per fleet size
-  std::uint64_t seed = 1;        // S
-  int log_steps_uavs = 6;        // write steps.csv for this U's evaluation (0: none)
-  int log_steps_episodes = 1;    // ... for its first this many evaluation episodes
-  int oracle_trials = 0;         // evaluate the oracle on the first this many trials (0: none)
+  int seeds = 1;               // training seeds per fleet size
+  std::uint64_t seed = 1;      // S
+  int log_steps_uavs = 6;      // write steps.csv for this U's evaluation (0: none)
+  int log_steps_episodes = 1;  // ... for its first this many evaluation episodes
+  int oracle_trials = 0;       // evaluate the oracle on the first this many trials (0: none)
 };
 
 // One (U, seed index) job.

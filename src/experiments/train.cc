@@ -71,11 +71,13 @@ Checkpoint LoadCheckpoint(const std::string& file_or_folder) {
     throw FormatError("checkpoint " + path + ": " + e.what());
   }
   auto meta = [&](const std::string& key) -> const std::string& {
-    if (!m.metadata.count(key)) throw FormatError("checkpoint " + path + ": no metadata '" + key + "'");
+    if (!m.metadata.count(key))
+      throw FormatError("checkpoint " + path + ": no metadata '" + key + "'");
     return m.metadata.at(key);
   };
   if (meta("format") != kCheckpointFormat) {
-    throw FormatError("checkpoint " + path + ": format '" + meta("format") + "' is not " + kCheckpointFormat);
+    throw FormatError("checkpoint " + path + ": format '" + meta("format") + "' is not " +
+                      kCheckpointFormat);
   }
   if (meta("format_version") != std::to_string(kCheckpointVersion)) {
     throw FormatError("checkpoint " + path + ": format_version " + meta("format_version") +
@@ -140,7 +142,8 @@ std::string RunTrain(const Config& config, const TrainRequest& request) {
   Environment env(WorldOf(config));
   DdqnPolicy ddqn(fleet, DdqnPolicy::Mode::kTrain);
   std::vector<std::unique_ptr<Policy>> heuristics;
-  for (const std::string& name : HeuristicNames()) heuristics.push_back(MakeHeuristic(name, config.flight));
+  for (const std::string& name : HeuristicNames())
+    heuristics.push_back(MakeHeuristic(name, config.flight));
   std::deque<double> recent;  // ddqn's normalised EE over the last 10 episodes
   for (int e = start; e < request.episodes; ++e) {
     const Trial trial = EpisodeTrial(config, request.uavs, request.seed, e);

@@ -23,10 +23,10 @@ double ThroughputBits(double sinr, double timestep_s, const ChannelParams& param
 // Per-user result buffers of the vectorised channel step, sized once and reused, so that a
 // step allocates nothing.
 struct LinkWorkspace {
-  std::vector<double> best_w;        // strongest received power per user [W]
-  std::vector<double> total_w;       // sum of received powers per user [W]
-  std::vector<double> bits;          // throughput per user this step [bits]
-  std::vector<std::int32_t> serving; // index of the serving UAV per user
+  std::vector<double> best_w;         // strongest received power per user [W]
+  std::vector<double> total_w;        // sum of received powers per user [W]
+  std::vector<double> bits;           // throughput per user this step [bits]
+  std::vector<std::int32_t> serving;  // index of the serving UAV per user
   void Resize(std::size_t users);
 };
 

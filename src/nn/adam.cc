@@ -8,8 +8,8 @@ namespace fwuav {
 
 void AdamParams::Validate() const {
   auto fail = [](const char* key, double value) {
-    throw std::invalid_argument(std::string("AdamParams.") + key + " out of range: " +
-                                std::to_string(value));
+    throw std::invalid_argument(std::string("AdamParams.") + key +
+                                " out of range: " + std::to_string(value));
   };
   if (!(learning_rate > 0) || !std::isfinite(learning_rate)) fail("learning_rate", learning_rate);
   if (!(beta1 >= 0 && beta1 < 1)) fail("beta1", beta1);
@@ -24,10 +24,9 @@ Adam::Adam(std::size_t num_parameters, const AdamParams& params)
 
 void Adam::Step(std::span<float> parameters, std::span<const float> gradients) {
   if (parameters.size() != m_.size() || gradients.size() != m_.size()) {
-    throw std::invalid_argument("Adam::Step: expected " + std::to_string(m_.size()) +
-                                " parameters and gradients, got " +
-                                std::to_string(parameters.size()) + " and " +
-                                std::to_string(gradients.size()));
+    throw std::invalid_argument(
+        "Adam::Step: expected " + std::to_string(m_.size()) + " parameters and gradients, got " +
+        std::to_string(parameters.size()) + " and " + std::to_string(gradients.size()));
   }
   ++step_;
   // 1 − β in double, then rounded: (1.0f − 0.999f) would be off by 1.3e-5 relative.

@@ -141,7 +141,7 @@ TEST(DuelingNetwork, DuelingMeanIsPerSample) {
   ASSERT_EQ(a.name, "advantage0");
   auto p = net.parameters();
   std::fill(p.begin(), p.end(), 0.0f);
-  p[v.weight_offset + 0] = 10.0f;  // W_v(0, 0)
+  p[v.weight_offset + 0] = 10.0f;          // W_v(0, 0)
   const float wa[6] = {1, 2, 3, 0, 0, 6};  // column-major 3 x 2
   std::copy(wa, wa + 6, p.begin() + a.weight_offset);
   const float x[4] = {1, 0, 0, 1};
@@ -163,8 +163,8 @@ TEST(DuelingNetwork, DuelingMeanIsPerSample) {
 
 TEST(DuelingNetwork, PaperShapeLayersAndParameterCount) {
   DuelingNetwork net{NetworkShape{}};
-  const std::vector<std::string> names = {"trunk0",  "trunk1",  "trunk2",     "trunk3",
-                                          "value0",  "value1",  "value2",     "advantage0",
+  const std::vector<std::string> names = {"trunk0",     "trunk1",    "trunk2", "trunk3",
+                                          "value0",     "value1",    "value2", "advantage0",
                                           "advantage1", "advantage2"};
   ASSERT_EQ(net.layers().size(), names.size());
   for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(net.layers()[i].name, names[i]);
@@ -189,8 +189,8 @@ TEST(DuelingNetwork, InitializationIsSeededAndWithinLimits) {
   EXPECT_TRUE(std::equal(a.parameters().begin(), a.parameters().end(), b.parameters().begin()));
   EXPECT_FALSE(std::equal(a.parameters().begin(), a.parameters().end(), c.parameters().begin()));
   for (const DenseLayer& layer : a.layers()) {
-    const double limit = layer.relu ? std::sqrt(6.0 / layer.in)
-                                    : std::sqrt(6.0 / (layer.in + layer.out));
+    const double limit =
+        layer.relu ? std::sqrt(6.0 / layer.in) : std::sqrt(6.0 / (layer.in + layer.out));
     double max_abs = 0;
     for (int i = 0; i < layer.in * layer.out; ++i) {
       max_abs = std::max(max_abs, double{std::abs(a.parameters()[layer.weight_offset + i])});

@@ -172,8 +172,7 @@ void RowBlock(int n, int k, const float* a, int lda, const float* b, int bsp, in
   int j = 0;
   for (; j + kTileCols <= n; j += kTileCols) {
     Tile<MV, kTileCols, kTail>(k, a, lda, b + j * bsj, bsp, bsj, init, bias, relu,
-                               mask ? mask + j * ldmask : nullptr, ldmask, c + j * ldc, ldc,
-                               tail);
+                               mask ? mask + j * ldmask : nullptr, ldmask, c + j * ldc, ldc, tail);
   }
   const float* bj = b + j * bsj;
   const float* mj = mask ? mask + j * ldmask : nullptr;
@@ -181,12 +180,23 @@ void RowBlock(int n, int k, const float* a, int lda, const float* b, int bsp, in
 #define FWUAV_TILE(NR) \
   Tile<MV, NR, kTail>(k, a, lda, bj, bsp, bsj, init, bias, relu, mj, ldmask, cj, ldc, tail)
   switch (n - j) {
-    case 5: FWUAV_TILE(5); break;
-    case 4: FWUAV_TILE(4); break;
-    case 3: FWUAV_TILE(3); break;
-    case 2: FWUAV_TILE(2); break;
-    case 1: FWUAV_TILE(1); break;
-    default: break;
+    case 5:
+      FWUAV_TILE(5);
+      break;
+    case 4:
+      FWUAV_TILE(4);
+      break;
+    case 3:
+      FWUAV_TILE(3);
+      break;
+    case 2:
+      FWUAV_TILE(2);
+      break;
+    case 1:
+      FWUAV_TILE(1);
+      break;
+    default:
+      break;
   }
 #undef FWUAV_TILE
 }
@@ -194,8 +204,8 @@ void RowBlock(int n, int k, const float* a, int lda, const float* b, int bsp, in
 // C[m x n] = Σ_p A(:, p) B(p, :): row blocks of 64, then the remainder in 1–4 vectors with the
 // last one masked.
 void NativeProduct(int m, int n, int k, const float* a, int lda, const float* b, int bsp, int bsj,
-                   Init init, const float* bias, bool relu, const float* mask, int ldmask,
-                   float* c, int ldc) {
+                   Init init, const float* bias, bool relu, const float* mask, int ldmask, float* c,
+                   int ldc) {
   for (int r = 0; r < m; r += 64) {
     const int rows = std::min(64, m - r);
     const int vectors = (rows + 15) / 16;
@@ -205,18 +215,34 @@ void NativeProduct(int m, int n, int k, const float* a, int lda, const float* b,
     const float* biasr = bias ? bias + r : nullptr;
     const float* maskr = mask ? mask + r : nullptr;
     float* cr = c + r;
-#define FWUAV_ROWS(MV, TAIL)                                                                  \
+#define FWUAV_ROWS(MV, TAIL)                                                                \
   RowBlock<MV, TAIL>(n, k, ar, lda, b, bsp, bsj, init, biasr, relu, maskr, ldmask, cr, ldc, \
                      tail_mask)
     switch (vectors * 2 + (tail ? 1 : 0)) {
-      case 8: FWUAV_ROWS(4, false); break;
-      case 9: FWUAV_ROWS(4, true); break;
-      case 6: FWUAV_ROWS(3, false); break;
-      case 7: FWUAV_ROWS(3, true); break;
-      case 4: FWUAV_ROWS(2, false); break;
-      case 5: FWUAV_ROWS(2, true); break;
-      case 2: FWUAV_ROWS(1, false); break;
-      default: FWUAV_ROWS(1, true); break;
+      case 8:
+        FWUAV_ROWS(4, false);
+        break;
+      case 9:
+        FWUAV_ROWS(4, true);
+        break;
+      case 6:
+        FWUAV_ROWS(3, false);
+        break;
+      case 7:
+        FWUAV_ROWS(3, true);
+        break;
+      case 4:
+        FWUAV_ROWS(2, false);
+        break;
+      case 5:
+        FWUAV_ROWS(2, true);
+        break;
+      case 2:
+        FWUAV_ROWS(1, false);
+        break;
+      default:
+        FWUAV_ROWS(1, true);
+        break;
     }
 #undef FWUAV_ROWS
   }
@@ -274,9 +300,9 @@ void MatMulTransAMasked(int m, int n, int k, const Scalar* a, int lda, const Sca
       for (int j = 0; j < n; j += kColumnChunk) {
         const int nc = std::min(kColumnChunk, n - j);
         NativeProduct(m, nc, k, at, m, b + static_cast<long>(j) * ldb, 1, ldb,
-                      accumulate ? Init::kAccumulate : Init::kZero,
-                      nullptr, false, mask ? mask + static_cast<long>(j) * ldmask : nullptr,
-                      ldmask, c + static_cast<long>(j) * ldc, ldc);
+                      accumulate ? Init::kAccumulate : Init::kZero, nullptr, false,
+                      mask ? mask + static_cast<long>(j) * ldmask : nullptr, ldmask,
+                      c + static_cast<long>(j) * ldc, ldc);
       }
       return;
     }
@@ -300,10 +326,9 @@ void MatMulTransB(int m, int k, int n, const Scalar* a, int lda, const Scalar* b
       // column q steps B by 1.
       for (int j = 0; j < n; j += kReductionChunk) {
         const int nc = std::min(kReductionChunk, n - j);
-        NativeProduct(m, k, nc, a + static_cast<long>(j) * lda, lda,
-                      b + static_cast<long>(j) * ldb, ldb, 1,
-                      (j == 0 && !accumulate) ? Init::kZero : Init::kAccumulate, nullptr, false,
-                      nullptr, 0, c, ldc);
+        NativeProduct(m, k, nc, a + static_cast<long>(j) * lda, lda, b + static_cast<long>(j) * ldb,
+                      ldb, 1, (j == 0 && !accumulate) ? Init::kZero : Init::kAccumulate, nullptr,
+                      false, nullptr, 0, c, ldc);
       }
       return;
     }
@@ -320,8 +345,8 @@ template void MatMulTransAMasked<float>(int, int, int, const float*, int, const 
                                         const float*, int, bool, float*, int);
 template void MatMulTransAMasked<double>(int, int, int, const double*, int, const double*, int,
                                          const double*, int, bool, double*, int);
-template void MatMulTransB<float>(int, int, int, const float*, int, const float*, int, float*,
-                                  int, bool);
+template void MatMulTransB<float>(int, int, int, const float*, int, const float*, int, float*, int,
+                                  bool);
 template void MatMulTransB<double>(int, int, int, const double*, int, const double*, int, double*,
                                    int, bool);
 

@@ -99,12 +99,12 @@ TEST_P(GemmTest, TransBMatchesReference) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Shapes, GemmTest,
-    ::testing::Combine(::testing::Values(Shape{64, 1000, 64}, Shape{64, 7, 64}, Shape{128, 13, 64},
-                                         Shape{48, 100, 5}, Shape{16, 1, 1}, Shape{5, 33, 64},
-                                         Shape{1, 20, 64}, Shape{80, 97, 130}),
-                       ::testing::Bool()));
+INSTANTIATE_TEST_SUITE_P(Shapes, GemmTest,
+                         ::testing::Combine(::testing::Values(Shape{64, 1000, 64}, Shape{64, 7, 64},
+                                                              Shape{128, 13, 64}, Shape{48, 100, 5},
+                                                              Shape{16, 1, 1}, Shape{5, 33, 64},
+                                                              Shape{1, 20, 64}, Shape{80, 97, 130}),
+                                            ::testing::Bool()));
 
 TEST(GemmSwitch, NativeKernelsFollowTheSwitch) {
   SetNativeKernelsEnabled(false);

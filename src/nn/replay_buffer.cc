@@ -44,10 +44,9 @@ void ReplayBuffer::Add(std::span<const float> state, int action, float reward,
                        std::span<const float> next_state) {
   if (state.size() != static_cast<std::size_t>(state_size_) ||
       next_state.size() != static_cast<std::size_t>(state_size_)) {
-    throw std::invalid_argument("ReplayBuffer::Add: states must have " +
-                                std::to_string(state_size_) + " values, got " +
-                                std::to_string(state.size()) + " and " +
-                                std::to_string(next_state.size()));
+    throw std::invalid_argument(
+        "ReplayBuffer::Add: states must have " + std::to_string(state_size_) + " values, got " +
+        std::to_string(state.size()) + " and " + std::to_string(next_state.size()));
   }
   if (action < 0) {
     throw std::invalid_argument("ReplayBuffer::Add: negative action " + std::to_string(action));

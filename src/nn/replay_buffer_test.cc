@@ -82,7 +82,8 @@ TEST(ReplayBuffer, RejectsBadInput) {
   std::vector<int> a(1);
   EXPECT_THROW(buffer.Gather(std::vector<int>{1}, s.data(), s2.data(), a.data(), r.data()),
                std::out_of_range);
-  EXPECT_THROW(buffer.RestorePosition(2, 0), std::invalid_argument);  // size < cap needs pos == size
+  EXPECT_THROW(buffer.RestorePosition(2, 0),
+               std::invalid_argument);  // size < cap needs pos == size
   EXPECT_THROW(buffer.RestorePosition(4, 0), std::invalid_argument);
   buffer.RestorePosition(3, 1);
   EXPECT_EQ(buffer.size(), 3);

@@ -138,8 +138,7 @@ std::vector<std::byte> SerializeSafetensors(const TensorMap& tensors) {
     const std::uint64_t bytes = static_cast<std::uint64_t>(t.num_elements()) * DTypeSize(t.dtype);
     if (bytes != t.data.size()) {
       throw FormatError("tensor '" + name + "': " + std::to_string(t.data.size()) +
-                        " bytes for shape " + ShapeString(t.shape) + " of " +
-                        DTypeName(t.dtype));
+                        " bytes for shape " + ShapeString(t.shape) + " of " + DTypeName(t.dtype));
     }
     header[name] = {{"dtype", DTypeName(t.dtype)},
                     {"shape", t.shape},
@@ -164,7 +163,8 @@ std::vector<std::byte> SerializeSafetensors(const TensorMap& tensors) {
 TensorMap ParseSafetensors(std::span<const std::byte> bytes) {
   if (bytes.size() < 8) Fail("file of " + std::to_string(bytes.size()) + " bytes has no header");
   const std::uint64_t header_len = ReadU64(bytes.data());
-  if (header_len > kMaxHeaderBytes) Fail("header length " + std::to_string(header_len) + " too large");
+  if (header_len > kMaxHeaderBytes)
+    Fail("header length " + std::to_string(header_len) + " too large");
   if (header_len > bytes.size() - 8) {
     Fail("header length " + std::to_string(header_len) + " exceeds the " +
          std::to_string(bytes.size() - 8) + " bytes after it");

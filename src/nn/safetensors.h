@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
 #include "util/one_line.h"
 
 namespace fwuav {

@@ -42,9 +42,8 @@ TEST(Safetensors, RoundTripsInMemoryAndOnDisk) {
   std::memcpy(&n, bytes.data(), 8);
   EXPECT_EQ(n % 8, 0u);
   EXPECT_EQ(bytes.size(), 8 + n + 48);
-  const auto header = nlohmann::json::parse(
-      reinterpret_cast<const char*>(bytes.data()) + 8,
-      reinterpret_cast<const char*>(bytes.data()) + 8 + n);
+  const auto header = nlohmann::json::parse(reinterpret_cast<const char*>(bytes.data()) + 8,
+                                            reinterpret_cast<const char*>(bytes.data()) + 8 + n);
   EXPECT_EQ(header["a.weight"]["dtype"], "F32");
   EXPECT_EQ(header["a.weight"]["shape"], nlohmann::json({2, 3}));
   EXPECT_EQ(header["a.weight"]["data_offsets"], nlohmann::json({0, 24}));
@@ -83,17 +82,17 @@ TEST(Safetensors, EveryTruncationRaisesFormatError) {
 
 TEST(Safetensors, CorruptedHeadersRaiseFormatError) {
   const char* bad_headers[] = {
-      "",                                                                  // empty
-      "[1, 2]",                                                            // not an object
-      "{\"a\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [0, 8]",  // bad JSON
-      "{\"a\": {\"dtype\": \"Q7\", \"shape\": [2], \"data_offsets\": [0, 8]}}",  // dtype
+      "",                                                                         // empty
+      "[1, 2]",                                                                   // not an object
+      "{\"a\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [0, 8]",    // bad JSON
+      "{\"a\": {\"dtype\": \"Q7\", \"shape\": [2], \"data_offsets\": [0, 8]}}",   // dtype
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [3], \"data_offsets\": [0, 8]}}",  // shape x size
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [-2], \"data_offsets\": [0, 8]}}",
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [2.0], \"data_offsets\": [0, 8]}}",
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [0, 9]}}",  // past the end
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [8, 0]}}",  // reversed
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [0]}}",
-      "{\"a\": {\"dtype\": \"F32\", \"shape\": [2]}}",                          // no offsets
+      "{\"a\": {\"dtype\": \"F32\", \"shape\": [2]}}",                            // no offsets
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [1], \"data_offsets\": [0, 4]}}",  // trailing gap
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [2], \"data_offsets\": [0, 8]},"
       " \"b\": {\"dtype\": \"F32\", \"shape\": [1], \"data_offsets\": [4, 8]}}",  // overlap
@@ -102,8 +101,8 @@ TEST(Safetensors, CorruptedHeadersRaiseFormatError) {
       "{\"__metadata__\": {\"k\": 5}, \"a\": {\"dtype\": \"F32\", \"shape\": [2], "
       "\"data_offsets\": [0, 8]}}",
       "{\"a\": {\"dtype\": \"F32\", \"shape\": [4294967296, 4294967296, 4294967296], "
-      "\"data_offsets\": [0, 8]}}",                                        // overflowing shape
-      "{\"a\": \"\xff\xfe\"}",                                             // invalid UTF-8
+      "\"data_offsets\": [0, 8]}}",  // overflowing shape
+      "{\"a\": \"\xff\xfe\"}",       // invalid UTF-8
   };
   for (const char* header : bad_headers) {
     EXPECT_THROW(ParseSafetensors(FileWithHeader(header, 8)), FormatError) << header;

@@ -98,9 +98,9 @@ void Environment::Step(std::span<const int> actions) {
       }
       radius_m_[i] = shape.radius_m;
       height_m_[i] = shape.height_m;
-      phase_rad_[i] = std::fmod(
-          phase_rad_[i] + PhaseAdvanceRad(radius_m_[i], speed_mps_[i], f.timestep_s),
-          2.0 * std::numbers::pi);
+      phase_rad_[i] =
+          std::fmod(phase_rad_[i] + PhaseAdvanceRad(radius_m_[i], speed_mps_[i], f.timestep_s),
+                    2.0 * std::numbers::pi);
     }
   }
   if (mobile_) mobility_.Advance(params_.flight.timestep_s, user_x_m_, user_y_m_);

@@ -4,9 +4,8 @@
 
 namespace fwuav {
 
-void RandomWaypoint::Reset(const MobilityParams& params, double area_m,
-                           std::span<const double> x_m, std::span<const double> y_m,
-                           std::uint64_t seed) {
+void RandomWaypoint::Reset(const MobilityParams& params, double area_m, std::span<const double> x_m,
+                           std::span<const double> y_m, std::uint64_t seed) {
   params_ = params;
   area_m_ = area_m;
   rng_.seed(seed);
@@ -22,7 +21,8 @@ void RandomWaypoint::Reset(const MobilityParams& params, double area_m,
 void RandomWaypoint::Draw(std::size_t j) {
   target_x_m_[j] = Uniform01(rng_) * area_m_;
   target_y_m_[j] = Uniform01(rng_) * area_m_;
-  speed_mps_[j] = params_.speed_min_mps + Uniform01(rng_) * (params_.speed_max_mps - params_.speed_min_mps);
+  speed_mps_[j] =
+      params_.speed_min_mps + Uniform01(rng_) * (params_.speed_max_mps - params_.speed_min_mps);
 }
 
 void RandomWaypoint::Advance(double dt_s, std::span<double> x_m, std::span<double> y_m) {

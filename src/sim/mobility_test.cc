@@ -19,7 +19,8 @@ TEST(MobilityTest, UsersStayInTheAreaAndMoveAtTheConfiguredSpeeds) {
   const double area = 500.0, dt = 2.0;
   Rng rng(1);
   std::vector<double> x(200), y(200);
-  for (std::size_t j = 0; j < x.size(); ++j) x[j] = Uniform01(rng) * area, y[j] = Uniform01(rng) * area;
+  for (std::size_t j = 0; j < x.size(); ++j)
+    x[j] = Uniform01(rng) * area, y[j] = Uniform01(rng) * area;
   RandomWaypoint rwp;
   rwp.Reset(p, area, x, y, 42);
   int straight = 0;
@@ -78,7 +79,8 @@ TEST(MobilityTest, EnvironmentMovesUsersOnlyWhenMobile) {
   b.Step(keep);
   int moved = 0;
   for (int j = 0; j < trial.users(); ++j) {
-    const double d = std::hypot(b.user_x_m()[j] - trial.user_x_m[j], b.user_y_m()[j] - trial.user_y_m[j]);
+    const double d =
+        std::hypot(b.user_x_m()[j] - trial.user_x_m[j], b.user_y_m()[j] - trial.user_y_m[j]);
     EXPECT_LE(d, 30.0 + 1e-9);
     moved += d > 29.0;
   }

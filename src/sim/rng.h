@@ -14,9 +14,9 @@ using Rng = std::mt19937_64;
 
 // Named streams, so that two components never share a sequence.
 enum class RngStream : std::uint64_t {
-  kTrial = 1,        // users, K-means seeding, phases of episode `index`
-  kRandomWalk = 2,   // bounded random walk of episode `index`
-  kAgents = 3,       // DDQN initialisation, exploration, replay sampling of agent `index`
+  kTrial = 1,       // users, K-means seeding, phases of episode `index`
+  kRandomWalk = 2,  // bounded random walk of episode `index`
+  kAgents = 3,      // DDQN initialisation, exploration, replay sampling of agent `index`
   kDecisionOrder = 4,
   kMobility = 5,
   kOracle = 6,

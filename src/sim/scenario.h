@@ -15,8 +15,7 @@ namespace fwuav {
 class ScenarioError : public std::invalid_argument {
  public:
   // The message is made one line (control characters escaped).
-  explicit ScenarioError(const std::string& message)
-      : std::invalid_argument(OneLine(message)) {}
+  explicit ScenarioError(const std::string& message) : std::invalid_argument(OneLine(message)) {}
 };
 
 // Parses a scenario (SPEC §10), units metres and radians:

@@ -8,7 +8,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Trial Parse(const std::string& text) { return ParseScenario(text, "s.json", FlightParams{}, TrialParams{}); }
+Trial Parse(const std::string& text) {
+  return ParseScenario(text, "s.json", FlightParams{}, TrialParams{});
+}
 
 std::string ErrorOf(const std::string& text) {
   try {
@@ -39,16 +41,20 @@ TEST(ScenarioTest, RejectsBadInputWithThePathAndValue) {
   EXPECT_THAT(ErrorOf("{\"area_m\": 10,"), HasSubstr("malformed JSON"));
   EXPECT_THAT(ErrorOf(R"({"area_m": 10, "users": [], "uavs": [{"center": [1, 1]}]})"),
               HasSubstr("users: no users"));
-  EXPECT_THAT(ErrorOf(R"({"area_m": 10, "users": [[1, 1]], "uavs": []})"), HasSubstr("uavs: no UAVs"));
+  EXPECT_THAT(ErrorOf(R"({"area_m": 10, "users": [[1, 1]], "uavs": []})"),
+              HasSubstr("uavs: no UAVs"));
   EXPECT_THAT(ErrorOf(R"({"area_m": 10, "users": [[1, 11]], "uavs": [{"center": [1, 1]}]})"),
               HasSubstr("users[0][1]: = 11 outside [0, 10]"));
   EXPECT_THAT(ErrorOf(R"({"area_m": 10, "users": [[1, 1]], "uavs": [{"center": [1, "a"]}]})"),
               HasSubstr("uavs[0].center[1]: expected a number, got \"a\""));
-  EXPECT_THAT(ErrorOf(R"({"area_m": 10, "users": [[1, 1]], "uavs": [{"center": [1, 1], "radius_m": 20}]})"),
-              HasSubstr("uavs[0].radius_m: = 20 outside [50, 1000]"));
-  EXPECT_THAT(ErrorOf(R"({"area_m": 10, "users": [[1, 1]], "uavs": [{"center": [1, 1], "height": 20}]})"),
-              HasSubstr("unknown key 'height'"));
-  EXPECT_THAT(ErrorOf(R"({"users": [[1, 1]], "uavs": [{"center": [1, 1]}]})"), HasSubstr("area_m: missing"));
+  EXPECT_THAT(
+      ErrorOf(R"({"area_m": 10, "users": [[1, 1]], "uavs": [{"center": [1, 1], "radius_m": 20}]})"),
+      HasSubstr("uavs[0].radius_m: = 20 outside [50, 1000]"));
+  EXPECT_THAT(
+      ErrorOf(R"({"area_m": 10, "users": [[1, 1]], "uavs": [{"center": [1, 1], "height": 20}]})"),
+      HasSubstr("unknown key 'height'"));
+  EXPECT_THAT(ErrorOf(R"({"users": [[1, 1]], "uavs": [{"center": [1, 1]}]})"),
+              HasSubstr("area_m: missing"));
   EXPECT_THAT(ErrorOf(R"({"area_m": -3, "users": [[1, 1]], "uavs": [{"center": [1, 1]}]})"),
               HasSubstr("area_m"));
   EXPECT_THAT(ErrorOf(R"([1, 2])"), HasSubstr("expected a JSON object"));
@@ -69,7 +75,8 @@ TEST(ScenarioTest, FuzzFindingsHugeNumbersAndControlCharactersInKeys) {
   // and an unknown key holding a newline broke the one-line message.
   EXPECT_THAT(ErrorOf(R"({"area_m": 1e400, "users": [[1, 1]], "uavs": [{"center": [1, 1]}]})"),
               HasSubstr("malformed JSON"));
-  const std::string msg = ErrorOf("{\"area_m\": 10, \"a\\nb\": 1, \"users\": [[1, 1]], \"uavs\": [{\"center\": [1, 1]}]}");
+  const std::string msg = ErrorOf(
+      "{\"area_m\": 10, \"a\\nb\": 1, \"users\": [[1, 1]], \"uavs\": [{\"center\": [1, 1]}]}");
   EXPECT_THAT(msg, HasSubstr("unknown key 'a\\nb'"));
   EXPECT_EQ(msg.find('\n'), std::string::npos);
 }

@@ -16,15 +16,15 @@ struct TrialParams {
 
 // Kinematics and episode timing (SPEC §2).
 struct FlightParams {
-  double timestep_s = 2.0;           // tau [s]
-  int steps = 250;                   // T: measured timesteps per episode
-  double radius_min_m = 50.0;        // r_min [m]
-  double radius_max_m = 1000.0;      // r_max [m]
-  double height_min_m = 20.0;        // h_min [m]
-  double height_max_m = 300.0;       // h_max [m]
-  double radius_step_m = 10.0;       // r_inc [m]
-  double height_step_m = 5.0;        // h_inc [m]
-  double initial_height_m = 100.0;   // h at t = 1 [m]
+  double timestep_s = 2.0;          // tau [s]
+  int steps = 250;                  // T: measured timesteps per episode
+  double radius_min_m = 50.0;       // r_min [m]
+  double radius_max_m = 1000.0;     // r_max [m]
+  double height_min_m = 20.0;       // h_min [m]
+  double height_max_m = 300.0;      // h_max [m]
+  double radius_step_m = 10.0;      // r_inc [m]
+  double height_step_m = 5.0;       // h_inc [m]
+  double initial_height_m = 100.0;  // h at t = 1 [m]
 };
 
 // Ground-user mobility (beyond the paper, which has static users). "static" (default) keeps users

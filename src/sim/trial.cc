@@ -57,8 +57,8 @@ int NearestCenter(double x, double y, const Centers& c) {
 
 }  // namespace
 
-Centers KMeans(std::span<const double> x_m, std::span<const double> y_m, int k,
-               int max_iterations, Rng& rng) {
+Centers KMeans(std::span<const double> x_m, std::span<const double> y_m, int k, int max_iterations,
+               Rng& rng) {
   const std::size_t n = x_m.size();
   if (k < 1 || n < static_cast<std::size_t>(k)) {
     throw std::invalid_argument("KMeans: need at least k = " + std::to_string(k) + " points, got " +
@@ -147,7 +147,8 @@ std::vector<std::vector<int>> NearestNeighbours(std::span<const double> x_m,
     }
     auto d2 = [&](int k) { return SquaredDistance(x_m[i], y_m[i], x_m[k], y_m[k]); };
     std::stable_sort(others.begin(), others.end(), [&](int a, int b) { return d2(a) < d2(b); });
-    others.resize(std::min<std::size_t>(others.size(), static_cast<std::size_t>(std::max(count, 0))));
+    others.resize(
+        std::min<std::size_t>(others.size(), static_cast<std::size_t>(std::max(count, 0))));
     result[i] = others;
   }
   return result;

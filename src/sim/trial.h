@@ -14,14 +14,14 @@ namespace fwuav {
 // initial orbit shapes, and each UAV's neighbour set. All strategies run on the same Trial.
 // Positions in metres in [0, area_m]^2, structure of arrays.
 struct Trial {
-  double area_m = 0.0;                   // side L of the square area
+  double area_m = 0.0;  // side L of the square area
   std::vector<double> user_x_m, user_y_m;
   std::vector<double> center_x_m, center_y_m;
-  std::vector<double> phase_rad;         // initial orbit phase per UAV
-  std::vector<double> radius_m;          // initial orbit radius per UAV
-  std::vector<double> height_m;          // initial height per UAV
+  std::vector<double> phase_rad;             // initial orbit phase per UAV
+  std::vector<double> radius_m;              // initial orbit radius per UAV
+  std::vector<double> height_m;              // initial height per UAV
   std::vector<std::vector<int>> neighbours;  // U_i: nearest center-points, closest first
-  std::uint64_t mobility_seed = 0;       // seeds user movement when users are mobile
+  std::uint64_t mobility_seed = 0;           // seeds user movement when users are mobile
 
   int uavs() const { return static_cast<int>(center_x_m.size()); }
   int users() const { return static_cast<int>(user_x_m.size()); }
@@ -36,8 +36,8 @@ double AreaSideM(int uavs, double uav_density_per_km2);
 struct Centers {
   std::vector<double> x_m, y_m;
 };
-Centers KMeans(std::span<const double> x_m, std::span<const double> y_m, int k,
-               int max_iterations, Rng& rng);
+Centers KMeans(std::span<const double> x_m, std::span<const double> y_m, int k, int max_iterations,
+               Rng& rng);
 
 // For each center, the indices of the `count` nearest other centers (all others if fewer),
 // closest first, ties broken by index.

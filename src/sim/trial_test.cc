@@ -70,7 +70,8 @@ TEST(TrialTest, KMeansRecoversWellSeparatedClusters) {
     const Centers found = KMeans(x, y, 3, 300, r);
     for (int c = 0; c < 3; ++c) {
       double best = 1e18;
-      for (int k = 0; k < 3; ++k) best = std::min(best, std::hypot(found.x_m[k] - cx[c], found.y_m[k] - cy[c]));
+      for (int k = 0; k < 3; ++k)
+        best = std::min(best, std::hypot(found.x_m[k] - cx[c], found.y_m[k] - cy[c]));
       EXPECT_LT(best, 5.0) << "seed " << seed << " cluster " << c;
     }
   }
@@ -101,7 +102,8 @@ TEST(TrialTest, SameSeedSameTrialDifferentSeedDifferentTrial) {
   const FlightParams fp;
   Rng a(DeriveSeed(9, RngStream::kTrial, 0)), b(DeriveSeed(9, RngStream::kTrial, 0)),
       c(DeriveSeed(9, RngStream::kTrial, 1));
-  const Trial ta = DrawTrial(10, tp, fp, a), tb = DrawTrial(10, tp, fp, b), tc = DrawTrial(10, tp, fp, c);
+  const Trial ta = DrawTrial(10, tp, fp, a), tb = DrawTrial(10, tp, fp, b),
+              tc = DrawTrial(10, tp, fp, c);
   EXPECT_EQ(ta.user_x_m, tb.user_x_m);
   EXPECT_EQ(ta.center_x_m, tb.center_x_m);
   EXPECT_EQ(ta.phase_rad, tb.phase_rad);
