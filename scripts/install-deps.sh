@@ -7,7 +7,9 @@ pkgs=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas-dev libopenmpi-dev openmpi-bin
-  python3 python3-matplotlib python3-numpy
+  python3 python3-dev python3-matplotlib python3-numpy python3-pytest python3-flake8
+  pybind11-dev python3-torch python3-cloudpickle python3-typing-extensions python3-setuptools
+  clang-format clang-tidy
   clang libclang-rt-14-dev
 )
 missing=()
