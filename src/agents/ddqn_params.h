@@ -1,10 +1,14 @@
 #ifndef FWUAV_AGENTS_DDQN_PARAMS_H_
 #define FWUAV_AGENTS_DDQN_PARAMS_H_
 
-#include <string>
 #include <vector>
 
+#include "nn/dqn_learner.h"
+
 namespace fwuav {
+
+// Order in which the agents decide within a timestep (config names "random", "fixed").
+enum class DecisionOrder { kRandom, kFixed };
 
 // Multi-agent Dueling DQN settings (SPEC §7). Defaults are the paper's / SPEC's.
 struct DdqnParams {
@@ -14,10 +18,10 @@ struct DdqnParams {
   std::vector<int> advantage_layers = {64, 64};      // hidden sizes of the advantage stream
   bool relu_stream_outputs = false;  // paper's literal reading: ReLU on V and A outputs too
   // State.
-  int state_stack = 4;                    // state vectors stacked into one input
-  bool communication = true;              // neighbours' already-chosen actions visible
-  std::string decision_order = "random";  // "random" permutation per timestep, or "fixed"
-  bool shared_parameters = false;         // one network for all agents
+  int state_stack = 4;        // state vectors stacked into one input
+  bool communication = true;  // neighbours' already-chosen actions visible
+  DecisionOrder decision_order = DecisionOrder::kRandom;  // random permutation per timestep
+  bool shared_parameters = false;                         // one network for all agents
   // Learning.
   double learning_rate = 5e-5;  // Adam step size
   double adam_beta1 = 0.9;
@@ -25,16 +29,21 @@ struct DdqnParams {
   double adam_epsilon = 1e-7;
   double discount = 0.1;  // gamma
   int batch_size = 1000;
-  int replay_capacity = 5000;     // transitions per agent (FIFO)
-  int warmup_transitions = 1000;  // learn once the buffer holds this many
-  int target_period = 1000;       // gradient steps between hard target copies
-  std::string loss = "mse";       // "mse" or "huber"
+  int replay_capacity = 5000;      // transitions per agent (FIFO)
+  int warmup_transitions = 1000;   // learn once the buffer holds this many
+  int target_period = 1000;        // gradient steps between hard target copies
+  LossKind loss = LossKind::kMse;  // config names "mse", "huber"
   double huber_delta = 1.0;
   // Exploration.
   double epsilon_start = 1.0;
   double epsilon_decay = 0.99995;  // multiplied after every timestep
   double epsilon_min = 0.001;
 };
+
+// The network and learning settings of `params`; input_size = features per stacked state.
+// Throws std::invalid_argument (naming the field) if they are not a valid LearnerConfig.
+LearnerConfig LearnerConfigFromDdqnParams(const DdqnParams& params, int input_size = 64,
+                                          int num_actions = 5);
 
 }  // namespace fwuav
 

@@ -16,7 +16,7 @@ double NextEpsilon(double epsilon, const DdqnParams& params) {
 namespace {
 
 LearnerConfig LearnerConfigFor(const DdqnParams& params) {
-  return LearnerConfig::FromDdqnParams(params, params.state_stack * kStateFeatures, kNumActions);
+  return LearnerConfigFromDdqnParams(params, params.state_stack * kStateFeatures, kNumActions);
 }
 
 // Doubles in checkpoint metadata as hexadecimal floating point: exact round trip.
@@ -167,7 +167,7 @@ void DdqnPolicy::Act(const Environment& env, std::span<int> actions) {
   MeasureTimestep(env);
   const bool learning = mode_ == Mode::kTrain && env.t() > 1;
   std::iota(order_.begin(), order_.end(), 0);
-  if (fleet_.params().decision_order == "random") {
+  if (fleet_.params().decision_order == DecisionOrder::kRandom) {
     // Fisher-Yates with our own uniform draws (reproducible across standard libraries).
     for (int k = uavs_ - 1; k > 0; --k) {
       std::swap(order_[k], order_[UniformIndex(order_rng_, static_cast<std::uint64_t>(k) + 1)]);

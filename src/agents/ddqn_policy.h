@@ -11,7 +11,7 @@
 #include "agents/state_encoder.h"
 #include "nn/dqn_learner.h"
 #include "nn/safetensors.h"
-#include "sim/rng.h"
+#include "util/rng.h"
 
 namespace fwuav {
 
@@ -52,7 +52,7 @@ class DdqnFleet {
 };
 
 // The multi-agent Dueling DQN policy (SPEC §7) over a fleet. Each timestep the agents decide one
-// after another in a random permutation (or index order with decision_order = "fixed"); each
+// after another in a random permutation (or index order with decision_order = DecisionOrder::kFixed); each
 // agent's state holds the actions its neighbours already chose at this timestep; then all actions
 // apply at once. In training mode it explores epsilon-greedily, stores each transition
 // (s_t, a_t, rho_{t+1}, s_{t+1}) when it builds s_{t+1}, and takes one gradient step per agent

@@ -91,5 +91,21 @@ TEST(DdqnPolicyTest, GreedyModeIsDeterministicPerEpisodeSeed) {
   EXPECT_EQ(fleet.epsilon(), 1.0);
 }
 
+TEST(DdqnParams, LearnerConfigFromDefaultsIsThePapers) {
+  DdqnParams p;
+  LearnerConfig c = LearnerConfigFromDdqnParams(p);
+  EXPECT_EQ(c.shape, NetworkShape{});
+  EXPECT_EQ(c.batch_size, 1000);
+  EXPECT_EQ(c.replay_capacity, 5000);
+  EXPECT_EQ(c.target_period, 1000);
+  EXPECT_DOUBLE_EQ(c.adam.learning_rate, 5e-5);
+  EXPECT_DOUBLE_EQ(c.discount, 0.1);
+  EXPECT_EQ(c.loss, LossKind::kMse);
+  p.loss = LossKind::kHuber;
+  EXPECT_EQ(LearnerConfigFromDdqnParams(p).loss, LossKind::kHuber);
+  p.batch_size = 0;
+  EXPECT_THROW(LearnerConfigFromDdqnParams(p), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace fwuav

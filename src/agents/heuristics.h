@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "agents/policy.h"
-#include "sim/rng.h"
 #include "sim/sim_params.h"
+#include "util/rng.h"
 
 namespace fwuav {
 

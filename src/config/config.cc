@@ -230,6 +230,16 @@ std::string ReadFile(const std::string& path) {
   return text;
 }
 
+// Stores `value` in `config`; an enum option's unknown name is refused here, since the enum
+// cannot hold it for ValidateConfig to see.
+void Assign(const ConfigEntry& entry, Config& config, const Value& value,
+            const std::string& where) {
+  if (entry.check_when_set && !entry.rule.allows(value)) {
+    Fail(where + entry.key + " = " + Quoted(FormatValue(value)) + ": must be " + entry.rule.text);
+  }
+  entry.set(config, value);
+}
+
 void ApplyToml(const toml::table& root, Config& config) {
   for (const auto& [section_key, section_node] : root) {
     const std::string section(section_key.str());
@@ -247,7 +257,7 @@ void ApplyToml(const toml::table& root, Config& config) {
       std::string problem;
       const std::optional<Value> value = FromToml(entry.type, node, problem);
       if (!value) Fail(Where(node.source()) + key + " = " + TomlText(node) + ": " + problem);
-      entry.set(config, *value);
+      Assign(entry, config, *value, Where(node.source()));
     }
   }
 }
@@ -293,7 +303,7 @@ void SetConfigValue(Config& config, std::string_view key, std::string_view value
   std::string problem;
   const std::optional<Value> parsed = config_internal::ParseValue(entry.type, value, problem);
   if (!parsed) Fail(entry.key + " = " + Quoted(value) + ": " + problem);
-  entry.set(config, *parsed);
+  Assign(entry, config, *parsed, "");
 }
 
 std::string GetConfigValue(const Config& config, std::string_view key) {
@@ -396,7 +406,7 @@ Config ConfigFromJson(const nlohmann::json& json, std::string_view source) {
       std::string problem;
       const std::optional<Value> parsed = FromJson(entry.type, value, problem);
       if (!parsed) Fail(where + entry.key + " = " + JsonText(value) + ": " + problem);
-      entry.set(config, *parsed);
+      Assign(entry, config, *parsed, where);
     }
   }
   try {

@@ -140,6 +140,45 @@ class SectionBuilder {
     return *this;
   }
 
+  // An option whose values are names: stored as the enum E, read and written (TOML, --set,
+  // config.json) as one of `names`, validated by name, never compared as a string at run time.
+  template <typename E>
+  SectionBuilder& AddEnum(std::string name, E S::*field, std::string help,
+                          std::vector<std::pair<std::string, E>> names) {
+    S Config::*section = section_;
+    ConfigEntry entry;
+    entry.section = name_;
+    entry.key = name_ + "." + name;
+    entry.name = std::move(name);
+    entry.type = ValueType::kString;
+    entry.check_when_set = true;
+    entry.help = std::move(help);
+    std::string text = "one of";
+    for (const auto& [n, e] : names) text += (n == names.front().first ? " " : ", ") + n;
+    entry.rule = {[names](const Value& v) {
+                    const std::string* s = std::get_if<std::string>(&v);
+                    return s != nullptr &&
+                           std::any_of(names.begin(), names.end(),
+                                       [&](const auto& p) { return p.first == *s; });
+                  },
+                  text};
+    entry.get = [section, field, names](const Config& c) {
+      const E value = (c.*section).*field;
+      for (const auto& [n, e] : names) {
+        if (e == value) return Value(n);
+      }
+      return Value(std::string("?"));  // unreachable: every enumerator has a name
+    };
+    // Called only with a name the rule allows (config.cc's Assign checks check_when_set).
+    entry.set = [section, field, names](Config& c, const Value& v) {
+      for (const auto& [n, e] : names) {
+        if (n == std::get<std::string>(v)) (c.*section).*field = e;
+      }
+    };
+    registry_.entries.push_back(std::move(entry));
+    return *this;
+  }
+
  private:
   Registry& registry_;
   std::string name_;
@@ -217,8 +256,9 @@ Registry BuildRegistry() {
 
   SectionBuilder<MobilityParams>(r, "mobility", &Config::mobility,
                                  "Ground-user mobility (beyond the paper: static users)")
-      .Add("model", &MobilityParams::model, "static or random-waypoint [-]",
-           OneOf({"static", "random-waypoint"}))
+      .AddEnum(
+          "model", &MobilityParams::model, "static or random-waypoint [-]",
+          {{"static", MobilityModel::kStatic}, {"random-waypoint", MobilityModel::kRandomWaypoint}})
       .Add("speed_min_mps", &MobilityParams::speed_min_mps, "slowest user speed [m/s]", AtLeast(0))
       .Add("speed_max_mps", &MobilityParams::speed_max_mps, "fastest user speed [m/s]",
            Between(0, 1000))
@@ -238,9 +278,9 @@ Registry BuildRegistry() {
            "state vectors stacked into one network input [-]", Between(1, 64))
       .Add("communication", &DdqnParams::communication,
            "neighbours' already-chosen actions are part of the state [-]", Any())
-      .Add("decision_order", &DdqnParams::decision_order,
-           "order the agents decide in each timestep: random permutation or fixed [-]",
-           OneOf({"random", "fixed"}))
+      .AddEnum("decision_order", &DdqnParams::decision_order,
+               "order the agents decide in each timestep: random permutation or fixed [-]",
+               {{"random", DecisionOrder::kRandom}, {"fixed", DecisionOrder::kFixed}})
       .Add("shared_parameters", &DdqnParams::shared_parameters,
            "one network shared by all agents [-]", Any())
       .Add("learning_rate", &DdqnParams::learning_rate, "Adam step size [-]", Above(0))
@@ -259,7 +299,8 @@ Registry BuildRegistry() {
            Between(1, kMaxReplayCapacity))
       .Add("target_period", &DdqnParams::target_period,
            "gradient steps between hard target-network copies [-]", Between(1, 1'000'000'000))
-      .Add("loss", &DdqnParams::loss, "TD loss [-]", OneOf({"mse", "huber"}))
+      .AddEnum("loss", &DdqnParams::loss, "TD loss [-]",
+               {{"mse", LossKind::kMse}, {"huber", LossKind::kHuber}})
       .Add("huber_delta", &DdqnParams::huber_delta, "threshold of the Huber loss [-]", Above(0))
       .Add("epsilon_start", &DdqnParams::epsilon_start, "exploration rate at the start [-]",
            Between(0, 1))

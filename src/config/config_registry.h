@@ -41,6 +41,8 @@ struct ConfigEntry {
   Rule rule;
   std::function<Value(const Config&)> get;
   std::function<void(Config&, const Value&)> set;  // the Value holds the alternative `type`
+  // Enum options: a value outside the rule cannot be stored, so it is refused when set.
+  bool check_when_set = false;
 };
 
 struct SectionInfo {

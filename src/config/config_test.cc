@@ -150,14 +150,14 @@ TEST(ConfigTest, DefaultsAreTheSpecValues) {
   EXPECT_EQ(c.ddqn.advantage_layers, (std::vector<int>{64, 64}));
   EXPECT_FALSE(c.ddqn.relu_stream_outputs);
   EXPECT_EQ(c.ddqn.state_stack, 4);
-  EXPECT_EQ(c.ddqn.decision_order, "random");
+  EXPECT_EQ(c.ddqn.decision_order, DecisionOrder::kRandom);
   EXPECT_FALSE(c.ddqn.shared_parameters);
   EXPECT_EQ(c.ddqn.learning_rate, 5e-5);
   EXPECT_EQ(c.ddqn.discount, 0.1);
   EXPECT_EQ(c.ddqn.batch_size, 1000);
   EXPECT_EQ(c.ddqn.replay_capacity, 5000);
   EXPECT_EQ(c.ddqn.target_period, 1000);
-  EXPECT_EQ(c.ddqn.loss, "mse");
+  EXPECT_EQ(c.ddqn.loss, LossKind::kMse);
   EXPECT_EQ(c.ddqn.epsilon_start, 1.0);
   EXPECT_EQ(c.ddqn.epsilon_decay, 0.99995);
   EXPECT_EQ(c.ddqn.epsilon_min, 0.001);
@@ -180,7 +180,7 @@ communication = false
   EXPECT_EQ(c.channel.pathloss_exponent, 3.0);
   EXPECT_EQ(c.flight.steps, 100);
   EXPECT_EQ(c.ddqn.trunk_layers, (std::vector<int>{32, 16}));
-  EXPECT_EQ(c.ddqn.loss, "huber");
+  EXPECT_EQ(c.ddqn.loss, LossKind::kHuber);
   EXPECT_FALSE(c.ddqn.communication);
   EXPECT_EQ(c.channel.noise_power_w, 8e-13);  // untouched keys keep their defaults
   EXPECT_EQ(c.flight.radius_min_m, 50.0);
@@ -402,7 +402,7 @@ TEST(ConfigJsonTest, RoundTripsEveryKey) {
   ExpectSameConfig(c, back);
   EXPECT_EQ(back.channel.noise_power_w, 1.1e-13);
   EXPECT_EQ(back.ddqn.advantage_layers, (std::vector<int>{32, 8, 4}));
-  EXPECT_EQ(back.ddqn.decision_order, "fixed");
+  EXPECT_EQ(back.ddqn.decision_order, DecisionOrder::kFixed);
   EXPECT_TRUE(back.ddqn.shared_parameters);
   ExpectSameConfig(Config{}, ConfigFromJson(ConfigToJson(Config{})));
 }

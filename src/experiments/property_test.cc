@@ -75,8 +75,12 @@ TEST(PropertyTest, EveryStrategyKeepsTheInvariantsOverManyTrials) {
         ASSERT_EQ(r.norm_throughput, 1.0);
         ASSERT_EQ(r.norm_energy, 1.0);
       }
-      if (name == "hover") ASSERT_GT(r.norm_energy, 3.0);  // 699 W vs <= 183 W
-      if (name == "energy-saving") ASSERT_LE(r.norm_energy, 1.0 + 1e-12);
+      if (name == "hover") {
+        ASSERT_GT(r.norm_energy, 3.0);  // 699 W vs <= 183 W
+      }
+      if (name == "energy-saving") {
+        ASSERT_LE(r.norm_energy, 1.0 + 1e-12);
+      }
     }
   }
 }

@@ -33,7 +33,7 @@
 #include "config/config.h"
 #include "experiments/distributed.h"
 #include "experiments/episode.h"
-#include "sim/rng.h"
+#include "util/rng.h"
 
 namespace fwuav {
 

@@ -118,33 +118,6 @@ void LearnerConfig::Validate() const {
   Require(huber_delta > 0 && std::isfinite(huber_delta), "huber_delta", huber_delta);
 }
 
-LearnerConfig LearnerConfig::FromDdqnParams(const DdqnParams& p, int input_size, int num_actions) {
-  LearnerConfig c;
-  c.shape.input_size = input_size;
-  c.shape.trunk = p.trunk_layers;
-  c.shape.value = p.value_layers;
-  c.shape.advantage = p.advantage_layers;
-  c.shape.num_actions = num_actions;
-  c.shape.relu_stream_outputs = p.relu_stream_outputs;
-  c.adam = {p.learning_rate, p.adam_beta1, p.adam_beta2, p.adam_epsilon};
-  c.discount = p.discount;
-  c.batch_size = p.batch_size;
-  c.replay_capacity = p.replay_capacity;
-  c.warmup_transitions = p.warmup_transitions;
-  c.target_period = p.target_period;
-  if (p.loss == "mse") {
-    c.loss = LossKind::kMse;
-  } else if (p.loss == "huber") {
-    c.loss = LossKind::kHuber;
-  } else {
-    throw std::invalid_argument("DdqnParams.loss must be \"mse\" or \"huber\", got \"" + p.loss +
-                                "\"");
-  }
-  c.huber_delta = p.huber_delta;
-  c.Validate();
-  return c;
-}
-
 DqnLearner::DqnLearner(const LearnerConfig& config, std::uint64_t seed)
     : config_((config.Validate(), config)),
       rng_(seed),

@@ -3,12 +3,10 @@
 
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "agents/ddqn_params.h"
 #include "nn/adam.h"
 #include "nn/dueling_network.h"
 #include "nn/replay_buffer.h"
@@ -32,9 +30,6 @@ struct LearnerConfig {
 
   // Throws std::invalid_argument naming the bad field and value.
   void Validate() const;
-  // The network and learning settings of `params`; input_size = features per stacked state.
-  static LearnerConfig FromDdqnParams(const DdqnParams& params, int input_size = 64,
-                                      int num_actions = 5);
 };
 
 // One agent's dueling double-DQN (SPEC §7): online and target networks, Adam, replay buffer and
@@ -90,7 +85,7 @@ class DqnLearner {
   const DuelingNetwork& target() const { return target_; }
   const Adam& adam() const { return adam_; }
   const ReplayBuffer& replay() const { return replay_; }
-  const std::mt19937_64& rng() const { return rng_; }
+  const Rng& rng() const { return rng_; }
   std::int64_t gradient_steps() const { return gradient_steps_; }
   std::int64_t target_syncs() const { return target_syncs_; }
   // For tests and tools that set weights directly (e.g. loading a policy from elsewhere).
@@ -98,7 +93,7 @@ class DqnLearner {
 
  private:
   LearnerConfig config_;
-  std::mt19937_64 rng_;
+  Rng rng_;
   DuelingNetwork online_;
   DuelingNetwork target_;
   Adam adam_;

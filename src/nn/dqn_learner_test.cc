@@ -368,18 +368,7 @@ TEST(DqnLearner, LearnDoesNotAllocateAfterWarmup) {
   EXPECT_EQ(g_mallocs.load(), 0);
 }
 
-TEST(DqnLearner, ConfigFromDdqnParamsAndValidation) {
-  DdqnParams p;
-  LearnerConfig c = LearnerConfig::FromDdqnParams(p);
-  EXPECT_EQ(c.shape, NetworkShape{});
-  EXPECT_EQ(c.batch_size, 1000);
-  EXPECT_EQ(c.replay_capacity, 5000);
-  EXPECT_EQ(c.target_period, 1000);
-  EXPECT_DOUBLE_EQ(c.adam.learning_rate, 5e-5);
-  EXPECT_DOUBLE_EQ(c.discount, 0.1);
-  EXPECT_EQ(c.loss, LossKind::kMse);
-  p.loss = "l1";
-  EXPECT_THROW(LearnerConfig::FromDdqnParams(p), std::invalid_argument);
+TEST(DqnLearner, ConfigValidation) {
   LearnerConfig bad;
   bad.batch_size = 0;
   EXPECT_THROW(DqnLearner(bad, 1), std::invalid_argument);

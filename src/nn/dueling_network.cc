@@ -18,9 +18,6 @@ void CheckPositive(const char* key, int value) {
   }
 }
 
-// Uniform double in [0, 1) from the top 53 bits (identical on every standard library).
-double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
 }  // namespace
 
 void NetworkShape::Validate() const {
@@ -105,7 +102,7 @@ void DuelingNetworkT<Scalar>::BuildLayers() {
 }
 
 template <typename Scalar>
-void DuelingNetworkT<Scalar>::Initialize(std::mt19937_64& rng) {
+void DuelingNetworkT<Scalar>::Initialize(Rng& rng) {
   for (const DenseLayer& layer : layers_) {
     const double limit =
         layer.relu ? std::sqrt(6.0 / layer.in) : std::sqrt(6.0 / (layer.in + layer.out));

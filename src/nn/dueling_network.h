@@ -2,10 +2,11 @@
 #define FWUAV_NN_DUELING_NETWORK_H_
 
 #include <cstddef>
-#include <random>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "util/rng.h"
 
 namespace fwuav {
 
@@ -62,7 +63,7 @@ class DuelingNetworkT {
   // He-uniform weights (limit sqrt(6 / fan_in)) for ReLU layers, Glorot-uniform
   // (sqrt(6 / (fan_in + fan_out))) for linear ones, zero biases; draws from `rng` only, in layer
   // order, weights in storage order.
-  void Initialize(std::mt19937_64& rng);
+  void Initialize(Rng& rng);
 
   // Preallocates workspaces for Forward over up to `max_forward_batch` samples and Backward over
   // up to `max_backward_batch`.

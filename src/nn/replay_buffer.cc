@@ -6,23 +6,6 @@
 
 namespace fwuav {
 
-namespace {
-__extension__ typedef unsigned __int128 Uint128;  // GCC/Clang 128-bit product
-}  // namespace
-
-std::uint64_t UniformIndex(std::mt19937_64& rng, std::uint64_t n) {
-  Uint128 product = static_cast<Uint128>(rng()) * n;
-  auto low = static_cast<std::uint64_t>(product);
-  if (low < n) {
-    const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
-    while (low < threshold) {
-      product = static_cast<Uint128>(rng()) * n;
-      low = static_cast<std::uint64_t>(product);
-    }
-  }
-  return static_cast<std::uint64_t>(product >> 64);
-}
-
 ReplayBuffer::ReplayBuffer(int capacity, int state_size)
     : capacity_(capacity), state_size_(state_size) {
   if (capacity <= 0) {
@@ -60,7 +43,7 @@ void ReplayBuffer::Add(std::span<const float> state, int action, float reward,
   size_ = std::min(size_ + 1, capacity_);
 }
 
-void ReplayBuffer::SampleIndices(std::mt19937_64& rng, std::span<int> indices) const {
+void ReplayBuffer::SampleIndices(Rng& rng, std::span<int> indices) const {
   if (size_ <= 0) throw std::logic_error("ReplayBuffer::SampleIndices on an empty buffer");
   for (int& index : indices) {
     index = static_cast<int>(UniformIndex(rng, static_cast<std::uint64_t>(size_)));

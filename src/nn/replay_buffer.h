@@ -2,9 +2,10 @@
 #define FWUAV_NN_REPLAY_BUFFER_H_
 
 #include <cstdint>
-#include <random>
 #include <span>
 #include <vector>
+
+#include "util/rng.h"
 
 namespace fwuav {
 
@@ -23,7 +24,7 @@ class ReplayBuffer {
 
   // Draws `batch` slot indices uniformly from [0, size()) with replacement, from `rng` only
   // (Lemire's unbiased multiply-shift, identical on every standard library). Requires size() > 0.
-  void SampleIndices(std::mt19937_64& rng, std::span<int> indices) const;
+  void SampleIndices(Rng& rng, std::span<int> indices) const;
 
   // Copies the transitions at `indices` into the caller's preallocated arrays: states and
   // next_states as columns (state_size x indices.size(), leading dimension state_size), actions
@@ -61,9 +62,6 @@ class ReplayBuffer {
   std::vector<std::int32_t> actions_;
   std::vector<float> rewards_;
 };
-
-// Uniform integer in [0, n), n > 0, by Lemire's multiply-shift with rejection (unbiased).
-std::uint64_t UniformIndex(std::mt19937_64& rng, std::uint64_t n);
 
 }  // namespace fwuav
 

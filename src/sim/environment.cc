@@ -68,7 +68,7 @@ void Environment::Reset(const Trial& trial, const EpisodeStart& start) {
   links_.Resize(n);
   total_throughput_bits_ = 0.0;
   total_energy_j_ = 0.0;
-  mobile_ = params_.mobility.model == "random-waypoint";
+  mobile_ = params_.mobility.model == MobilityModel::kRandomWaypoint;
   if (mobile_) {
     mobility_.Reset(params_.mobility, trial.area_m, user_x_m_, user_y_m_, trial.mobility_seed);
   }

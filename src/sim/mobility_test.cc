@@ -12,7 +12,7 @@ namespace {
 
 TEST(MobilityTest, UsersStayInTheAreaAndMoveAtTheConfiguredSpeeds) {
   MobilityParams p;
-  p.model = "random-waypoint";
+  p.model = MobilityModel::kRandomWaypoint;
   p.speed_min_mps = 10.0;
   p.speed_max_mps = 20.0;
   p.pause_s = 0.0;
@@ -44,7 +44,7 @@ TEST(MobilityTest, UsersStayInTheAreaAndMoveAtTheConfiguredSpeeds) {
 
 TEST(MobilityTest, PauseHoldsUsersAtTheirWaypoint) {
   MobilityParams p;
-  p.model = "random-waypoint";
+  p.model = MobilityModel::kRandomWaypoint;
   p.speed_min_mps = p.speed_max_mps = 1000.0;  // reaches any waypoint of a 100 m area in one step
   p.pause_s = 10.0;
   std::vector<double> x{50.0}, y{50.0};
@@ -71,7 +71,7 @@ TEST(MobilityTest, EnvironmentMovesUsersOnlyWhenMobile) {
   a.Step(keep);
   EXPECT_EQ(std::vector<double>(a.user_x_m().begin(), a.user_x_m().end()), trial.user_x_m);
   WorldParams moving;
-  moving.mobility.model = "random-waypoint";
+  moving.mobility.model = MobilityModel::kRandomWaypoint;
   moving.mobility.speed_min_mps = 15.0;
   moving.mobility.speed_max_mps = 15.0;
   Environment b(moving);

@@ -31,11 +31,13 @@ struct FlightParams {
 // where the PPP put them; "random-waypoint" moves each user toward a waypoint drawn uniformly in
 // the area at a speed drawn uniformly in [speed_min, speed_max], pauses there, then draws the
 // next. Users re-associate every timestep; center-points stay those of the initial positions.
+enum class MobilityModel { kStatic, kRandomWaypoint };  // config names "static", "random-waypoint"
+
 struct MobilityParams {
-  std::string model = "static";  // "static" or "random-waypoint"
-  double speed_min_mps = 1.0;    // slowest user speed [m/s] (pedestrian ~1-2, vehicle ~10-20)
-  double speed_max_mps = 2.0;    // fastest user speed [m/s]
-  double pause_s = 0.0;          // pause at each waypoint [s]
+  MobilityModel model = MobilityModel::kStatic;
+  double speed_min_mps = 1.0;  // slowest user speed [m/s] (pedestrian ~1-2, vehicle ~10-20)
+  double speed_max_mps = 2.0;  // fastest user speed [m/s]
+  double pause_s = 0.0;        // pause at each waypoint [s]
 };
 
 }  // namespace fwuav

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "sim/rng.h"
 #include "sim/sim_params.h"
+#include "util/rng.h"
 
 namespace fwuav {
 

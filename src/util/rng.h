@@ -1,5 +1,5 @@
-#ifndef FWUAV_SIM_RNG_H_
-#define FWUAV_SIM_RNG_H_
+#ifndef FWUAV_UTIL_RNG_H_
+#define FWUAV_UTIL_RNG_H_
 
 #include <cstdint>
 #include <random>
@@ -51,4 +51,4 @@ inline std::uint64_t UniformIndex(Rng& rng, std::uint64_t n) {
 
 }  // namespace fwuav
 
-#endif  // FWUAV_SIM_RNG_H_
+#endif  // FWUAV_UTIL_RNG_H_
