@@ -125,7 +125,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   if (!preset && !o.config_path && !o.uavs) preset = "quick";
   std::string text, source;
   if (preset) {
-    const std::optional<std::string_view> t = SweepPresetText(*preset);
+    const std::optional<std::string_view> t = PresetText(*preset);
     if (!t) throw std::invalid_argument("--preset = '" + *preset + "': expected paper or quick");
     text = std::string(*t);
     source = "configs/" + *preset + ".toml";

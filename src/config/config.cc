@@ -240,9 +240,13 @@ void Assign(const ConfigEntry& entry, Config& config, const Value& value,
   entry.set(config, value);
 }
 
-void ApplyToml(const toml::table& root, Config& config) {
+void ApplyToml(const toml::table& root, Config& config,
+               const std::vector<std::string>& foreign_tables) {
   for (const auto& [section_key, section_node] : root) {
     const std::string section(section_key.str());
+    if (std::find(foreign_tables.begin(), foreign_tables.end(), section) != foreign_tables.end()) {
+      continue;
+    }
     if (!config_internal::IsSection(section)) {
       FailUnknownSection(section, Where(section_key.source()));
     }
@@ -262,16 +266,16 @@ void ApplyToml(const toml::table& root, Config& config) {
   }
 }
 
-void ApplyTomlFile(const std::string& path, Config& config) {
-  const std::string text = ReadFile(path);
+void ApplyTomlText(std::string_view text, const std::string& origin, Config& config,
+                   const std::vector<std::string>& foreign_tables) {
   toml::table root;
   try {
-    root = toml::parse(text, path);
+    root = toml::parse(text, origin);
   } catch (const toml::parse_error& error) {
     // The description quotes the offending character, which may be a newline.
     Fail(Where(error.source()) + OneLine(std::string(error.description())));
   }
-  ApplyToml(root, config);
+  ApplyToml(root, config, foreign_tables);
 }
 
 void ApplyOverride(std::string_view assignment, Config& config) {
@@ -317,10 +321,41 @@ std::vector<std::string> ConfigKeys() {
 }
 
 Config LoadConfig(const std::optional<std::string>& toml_path,
-                  const std::vector<std::string>& overrides) {
+                  const std::vector<std::string>& overrides,
+                  const std::vector<std::string>& foreign_tables) {
+  if (!toml_path) return ApplyOverrides(Config{}, overrides);
+  return LoadConfigText(ReadFile(*toml_path), *toml_path, overrides, foreign_tables);
+}
+
+Config LoadConfigText(std::string_view toml_text, const std::string& origin,
+                      const std::vector<std::string>& overrides,
+                      const std::vector<std::string>& foreign_tables) {
   Config config;
-  if (toml_path) ApplyTomlFile(*toml_path, config);
+  ApplyTomlText(toml_text, origin, config, foreign_tables);
   return ApplyOverrides(std::move(config), overrides);
+}
+
+namespace {
+struct Preset {
+  const char* name;
+  const char* text;
+};
+constexpr Preset kPresets[] = {
+#include "config_presets.inc"
+};
+}  // namespace
+
+std::optional<std::string_view> PresetText(std::string_view name) {
+  for (const Preset& p : kPresets) {
+    if (name == p.name) return std::string_view(p.text);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> PresetNames() {
+  std::vector<std::string> names;
+  for (const Preset& p : kPresets) names.emplace_back(p.name);
+  return names;
 }
 
 Config ApplyOverrides(Config base, const std::vector<std::string>& overrides) {

@@ -48,9 +48,23 @@ class ConfigError : public std::invalid_argument {
 
 // Builds the configuration of a run: the defaults, then the TOML file at `toml_path` (if
 // given; sections are tables, every key optional), then each `key=value` of `overrides` in
-// order (a later override wins), then ValidateConfig. Throws ConfigError, nothing else.
+// order (a later override wins), then ValidateConfig. Top-level tables named in
+// `foreign_tables` (e.g. a preset's "sweep") are skipped, for the caller to read; any other
+// unknown table is an error. Throws ConfigError, nothing else.
 Config LoadConfig(const std::optional<std::string>& toml_path,
-                  const std::vector<std::string>& overrides);
+                  const std::vector<std::string>& overrides,
+                  const std::vector<std::string>& foreign_tables = {});
+
+// LoadConfig from TOML text; `origin` (a path, "configs/quick.toml") prefixes its messages.
+Config LoadConfigText(std::string_view toml_text, const std::string& origin,
+                      const std::vector<std::string>& overrides,
+                      const std::vector<std::string>& foreign_tables = {});
+
+// The built-in presets, configs/<name>.toml compiled in: their names ("paper", "quick") and
+// the text of one (nullopt for an unknown name). A preset may hold a [sweep] table beside the
+// configuration sections: pass {"sweep"} as foreign_tables to load one as a run configuration.
+std::vector<std::string> PresetNames();
+std::optional<std::string_view> PresetText(std::string_view name);
 
 // `base` with each `key=value` of `overrides` applied in order, as LoadConfig applies them,
 // then ValidateConfig (e.g. a checkpoint's configuration under a run's --set options).

@@ -61,17 +61,6 @@ Rule Between(double lo, double hi, bool lo_open = false, bool hi_open = false) {
           text};
 }
 
-Rule OneOf(std::initializer_list<const char*> choices) {
-  std::vector<std::string> allowed(choices.begin(), choices.end());
-  std::string text = "one of";
-  for (const std::string& c : allowed) text += (c == allowed.front() ? " " : ", ") + c;
-  return {[allowed](const Value& v) {
-            const std::string* s = std::get_if<std::string>(&v);
-            return s != nullptr && std::find(allowed.begin(), allowed.end(), *s) != allowed.end();
-          },
-          text};
-}
-
 // A non-empty list of at most `max_count` layer sizes, each in [1, max_width].
 Rule LayerSizes(int max_count, int max_width) {
   return {[=](const Value& v) {

@@ -154,11 +154,6 @@ struct SweepConfigFile {
 SweepConfigFile LoadSweepConfig(std::string_view toml_text, const std::string& source,
                                 const std::vector<std::string>& overrides);
 
-// The text of a built-in preset ("paper", "quick": configs/<name>.toml, compiled in); nullopt
-// for an unknown name.
-std::optional<std::string_view> SweepPresetText(std::string_view name);
-std::vector<std::string> SweepPresetNames();
-
 }  // namespace fwuav
 
 #endif  // FWUAV_EXPERIMENTS_SWEEP_H_

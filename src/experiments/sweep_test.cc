@@ -257,17 +257,17 @@ TEST(LoadSweepConfigTest, TakesTheSweepTableOutAndKeepsLineNumbers) {
 }
 
 TEST(SweepPresetTest, PaperIsSpecSectionEightAndQuickIsSmaller) {
-  ASSERT_TRUE(SweepPresetText("paper"));
-  ASSERT_TRUE(SweepPresetText("quick"));
-  EXPECT_FALSE(SweepPresetText("fast"));
-  const SweepConfigFile paper = LoadSweepConfig(*SweepPresetText("paper"), "paper", {});
+  ASSERT_TRUE(PresetText("paper"));
+  ASSERT_TRUE(PresetText("quick"));
+  EXPECT_FALSE(PresetText("fast"));
+  const SweepConfigFile paper = LoadSweepConfig(*PresetText("paper"), "paper", {});
   EXPECT_EQ(*paper.sweep.uavs, (std::vector<int>{2, 4, 6, 8, 10, 12, 14, 16, 18, 20}));
   EXPECT_EQ(*paper.sweep.train_episodes, 500);
   EXPECT_EQ(*paper.sweep.eval_episodes, 400);
   EXPECT_EQ(ConfigToJson(paper.config), ConfigToJson(LoadConfig(std::nullopt, {})));
   EXPECT_EQ(paper.config.flight.steps, 250);
 
-  const SweepConfigFile quick = LoadSweepConfig(*SweepPresetText("quick"), "quick", {});
+  const SweepConfigFile quick = LoadSweepConfig(*PresetText("quick"), "quick", {});
   EXPECT_LT(*quick.sweep.train_episodes, 500);
   EXPECT_LT(*quick.sweep.train_episodes * quick.config.flight.steps, 500 * 250);
   EXPECT_TRUE(std::find(quick.sweep.uavs->begin(), quick.sweep.uavs->end(), 10) !=
