@@ -1,7 +1,7 @@
 # agents: the policy interface, the four heuristics and the multi-agent DDQN.
-add_library(fwuav_agents STATIC ddqn_params.cc ddqn_policy.cc heuristics.cc oracle.cc state_encoder.cc)
-target_include_directories(fwuav_agents PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fwuav_agents PUBLIC fwuav_sim fwuav_nn)
+fwuav_layer(agents
+  SOURCES ddqn_params.cc ddqn_policy.cc heuristics.cc oracle.cc state_encoder.cc
+  LINK fwuav_sim fwuav_nn)
 
 fwuav_test(agents_heuristics_test heuristics_test.cc LIBS fwuav_agents)
 fwuav_test(agents_state_encoder_test state_encoder_test.cc LIBS fwuav_agents)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/kinematics.h"
+#include "util/text.h"
 
 namespace fwuav {
 
@@ -35,14 +36,9 @@ double ParseHexDouble(const std::string& s, const std::string& key) {
 }
 
 std::int64_t ParseInt(const std::string& s, const std::string& key) {
-  try {
-    std::size_t pos = 0;
-    const long long v = std::stoll(s, &pos);
-    if (pos != s.size()) throw std::invalid_argument(s);
-    return v;
-  } catch (const std::exception&) {
-    throw FormatError("checkpoint: metadata " + key + " = '" + s + "' is not an integer");
-  }
+  const std::optional<std::int64_t> v = ParseInteger<std::int64_t>(s);
+  if (!v) throw FormatError("checkpoint: metadata " + key + " = '" + s + "' is not an integer");
+  return *v;
 }
 
 }  // namespace

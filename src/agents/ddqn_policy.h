@@ -52,11 +52,11 @@ class DdqnFleet {
 };
 
 // The multi-agent Dueling DQN policy (SPEC §7) over a fleet. Each timestep the agents decide one
-// after another in a random permutation (or index order with decision_order = DecisionOrder::kFixed); each
-// agent's state holds the actions its neighbours already chose at this timestep; then all actions
-// apply at once. In training mode it explores epsilon-greedily, stores each transition
-// (s_t, a_t, rho_{t+1}, s_{t+1}) when it builds s_{t+1}, and takes one gradient step per agent
-// per timestep; in greedy mode it takes argmax actions and learns nothing.
+// after another in a random permutation (or index order with decision_order =
+// DecisionOrder::kFixed); each agent's state holds the actions its neighbours already chose at this
+// timestep; then all actions apply at once. In training mode it explores epsilon-greedily, stores
+// each transition (s_t, a_t, rho_{t+1}, s_{t+1}) when it builds s_{t+1}, and takes one gradient
+// step per agent per timestep; in greedy mode it takes argmax actions and learns nothing.
 //
 // Reward: rho_i^{t+1} = (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 [decided scaling].
 // The state at the last measurement (t = T), used only as the final next state, has every

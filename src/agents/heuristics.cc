@@ -15,7 +15,9 @@ void KeepAll(std::span<int> actions) { std::fill(actions.begin(), actions.end(),
 EpisodeStart MinRadiusPolicy::Start(const Trial&, std::uint64_t) { return {}; }
 void MinRadiusPolicy::Act(const Environment&, std::span<int> actions) { KeepAll(actions); }
 
-EpisodeStart HoverPolicy::Start(const Trial&, std::uint64_t) { return {Airframe::kQuadcopter, {}}; }
+EpisodeStart HoverPolicy::Start(const Trial&, std::uint64_t) {
+  return {Airframe::kQuadcopter, {}, {}};
+}
 void HoverPolicy::Act(const Environment&, std::span<int> actions) { KeepAll(actions); }
 
 EpisodeStart RandomWalkPolicy::Start(const Trial&, std::uint64_t episode_seed) {
@@ -50,7 +52,8 @@ double EnergySavingRadiusM(const Trial& trial, const FlightParams& flight) {
 
 EpisodeStart EnergySavingPolicy::Start(const Trial& trial, std::uint64_t) {
   return {Airframe::kFixedWing,
-          std::vector<double>(trial.uavs(), EnergySavingRadiusM(trial, flight_))};
+          std::vector<double>(trial.uavs(), EnergySavingRadiusM(trial, flight_)),
+          {}};
 }
 void EnergySavingPolicy::Act(const Environment&, std::span<int> actions) { KeepAll(actions); }
 

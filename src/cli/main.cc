@@ -35,9 +35,9 @@ namespace fwuav {
 namespace {
 
 // Bad input found after parsing (exit 2).
-class UsageError : public std::invalid_argument {
+class UsageError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 // Options every run-producing command shares.
@@ -97,16 +97,6 @@ class Progress {
   bool enabled_;
   std::chrono::steady_clock::time_point start_;
 };
-
-nlohmann::json RunConfigJson(const Config& config, const std::string& command, std::uint64_t seed,
-                             nlohmann::json run) {
-  nlohmann::json j = ConfigToJson(config);
-  j["seed"] = seed;
-  j["version"] = FWUAV_VERSION;
-  j["command"] = command;
-  j["run"] = std::move(run);
-  return j;
-}
 
 // ---- simulate ----------------------------------------------------------------------------
 
@@ -415,9 +405,12 @@ int Main(int argc, char** argv) {
       return RunSimulateCommand(ev, *evaluate);
     }
     if (*config) return RunConfigCommand(cfg);
-  } catch (const std::invalid_argument& e) {  // ConfigError, ScenarioError, UsageError
+  } catch (const InputError& e) {  // ConfigError, ScenarioError, FormatError, UsageError
     std::cerr << "fwuav: " << e.what() << "\n";
     return 2;
+  } catch (const std::logic_error& e) {  // a broken invariant: a bug, not the user's input
+    std::cerr << "fwuav: internal error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "fwuav: error: " << e.what() << "\n";
     return 1;

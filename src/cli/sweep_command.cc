@@ -14,6 +14,8 @@
 #include "config/config.h"
 #include "experiments/distributed.h"
 #include "experiments/sweep.h"
+#include "util/errors.h"
+#include "util/files.h"
 
 #ifndef FWUAV_VERSION
 #define FWUAV_VERSION "unknown"
@@ -23,11 +25,11 @@ namespace fwuav {
 namespace {
 
 std::string ReadConfigFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("config: cannot read '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return ReadFile(path);
+  } catch (const ReadError& e) {
+    throw ConfigError(std::string("config: ") + e.what());
+  }
 }
 
 // The sweep.csv rows as the table printed at the end.
@@ -126,7 +128,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   std::string text, source;
   if (preset) {
     const std::optional<std::string_view> t = PresetText(*preset);
-    if (!t) throw std::invalid_argument("--preset = '" + *preset + "': expected paper or quick");
+    if (!t) throw InputError("--preset = '" + *preset + "': expected paper or quick");
     text = std::string(*t);
     source = "configs/" + *preset + ".toml";
   } else if (o.config_path) {

@@ -17,6 +17,8 @@
 #include <utility>
 
 #include "config/config_registry.h"
+#include "util/files.h"
+#include "util/text.h"
 
 #if !TOML_EXCEPTIONS
 #error "src/config expects toml++ to report parse errors by exception"
@@ -28,7 +30,6 @@ namespace {
 using config_internal::ConfigEntry;
 using config_internal::Entries;
 using config_internal::FindEntry;
-using config_internal::FormatDouble;
 using config_internal::FormatTomlValue;
 using config_internal::FormatValue;
 using config_internal::Sections;
@@ -218,16 +219,12 @@ nlohmann::json ToJson(const Value& value) {
 // ---------------------------------------------------------------------------------------
 // Sources.
 
-std::string ReadFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    Fail("cannot read config file " + Quoted(path) + ": is a directory");
+std::string ReadConfigFile(const std::string& path) {
+  try {
+    return ReadFile(path);
+  } catch (const ReadError& e) {
+    Fail(std::string(e.what()).replace(0, std::strlen("cannot read "), "cannot read config file "));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) Fail("cannot read config file " + Quoted(path) + ": " + std::strerror(errno));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) Fail("cannot read config file " + Quoted(path));
-  return text;
 }
 
 // Stores `value` in `config`; an enum option's unknown name is refused here, since the enum
@@ -324,7 +321,7 @@ Config LoadConfig(const std::optional<std::string>& toml_path,
                   const std::vector<std::string>& overrides,
                   const std::vector<std::string>& foreign_tables) {
   if (!toml_path) return ApplyOverrides(Config{}, overrides);
-  return LoadConfigText(ReadFile(*toml_path), *toml_path, overrides, foreign_tables);
+  return LoadConfigText(ReadConfigFile(*toml_path), *toml_path, overrides, foreign_tables);
 }
 
 Config LoadConfigText(std::string_view toml_text, const std::string& origin,
@@ -393,7 +390,7 @@ void ValidateConfig(const Config& config) {
   const TrialParams& t = config.trial;
   Require(t.user_density_per_km2 <= kMaxUsersPerUav * t.uav_density_per_km2,
           Show(config, "trial.user_density_per_km2") +
-              " must be <= " + FormatDouble(kMaxUsersPerUav) + " x " +
+              " must be <= " + ShortestDouble(kMaxUsersPerUav) + " x " +
               Show(config, "trial.uav_density_per_km2") + " (at most 1e5 expected users per UAV)");
 
   const DdqnParams& d = config.ddqn;

@@ -20,7 +20,7 @@
 #include "model/channel_params.h"
 #include "model/energy_params.h"
 #include "sim/sim_params.h"
-#include "util/one_line.h"
+#include "util/errors.h"
 
 namespace fwuav {
 
@@ -40,10 +40,9 @@ struct Config {
 // the offending key and value (and the file:line:col when it came from a TOML file), e.g.
 //   config: channel.pathloss_exponent = 'abc': expected a number
 //   config: unknown key 'channel.bandwith_hz' (did you mean 'channel.bandwidth_hz'?)
-class ConfigError : public std::invalid_argument {
+class ConfigError : public InputError {
  public:
-  // The message is made one line (control characters escaped).
-  explicit ConfigError(const std::string& message) : std::invalid_argument(OneLine(message)) {}
+  using InputError::InputError;
 };
 
 // Builds the configuration of a run: the defaults, then the TOML file at `toml_path` (if

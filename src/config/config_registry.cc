@@ -11,6 +11,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "util/text.h"
+
 namespace fwuav::config_internal {
 namespace {
 
@@ -21,7 +23,7 @@ std::string FormatBound(double x) {
   if (x == std::floor(x) && std::fabs(x) < 1e15) {
     return std::to_string(static_cast<long long>(x));
   }
-  return FormatDouble(x);
+  return ShortestDouble(x);
 }
 
 double AsNumber(const Value& value) {
@@ -340,32 +342,23 @@ std::string Closest(std::string_view word, const std::vector<std::string>& candi
   return best_candidate.empty() ? "" : " (did you mean '" + best_candidate + "'?)";
 }
 
-std::string_view Trim(std::string_view s) {
-  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return s;
-}
-
 // ---------------------------------------------------------------------------------------
 // Parsing.
 
-std::optional<int> ParseInt(std::string_view text) {
+// The number syntax of `--set` and config text: util's strict parsers, after trimming and an
+// optional leading '+'.
+std::string_view NumberText(std::string_view text) {
   text = Trim(text);
   if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
-  int value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
+  return text;
 }
 
-std::optional<double> ParseDouble(std::string_view text) {
-  text = Trim(text);
-  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
+std::optional<int> ParseConfigInt(std::string_view text) {
+  return ParseInteger<int>(NumberText(text));
+}
+
+std::optional<double> ParseConfigDouble(std::string_view text) {
+  return fwuav::ParseDouble(NumberText(text));
 }
 
 std::optional<std::vector<int>> ParseIntList(std::string_view text) {
@@ -378,7 +371,7 @@ std::optional<std::vector<int>> ParseIntList(std::string_view text) {
   if (text.empty()) return values;
   while (true) {
     const std::size_t comma = text.find(',');
-    const std::optional<int> value = ParseInt(text.substr(0, comma));
+    const std::optional<int> value = ParseConfigInt(text.substr(0, comma));
     if (!value) return std::nullopt;
     values.push_back(*value);
     if (comma == std::string_view::npos) return values;
@@ -482,7 +475,7 @@ std::string SuggestSection(std::string_view name) {
 std::optional<Value> ParseValue(ValueType type, std::string_view text, std::string& problem) {
   switch (type) {
     case ValueType::kDouble: {
-      const std::optional<double> x = ParseDouble(text);
+      const std::optional<double> x = ParseConfigDouble(text);
       if (!x) {
         problem = "expected a number";
         return std::nullopt;
@@ -494,9 +487,13 @@ std::optional<Value> ParseValue(ValueType type, std::string_view text, std::stri
       return Value(*x);
     }
     case ValueType::kInt: {
-      const std::optional<int> n = ParseInt(text);
+      const std::optional<int> n = ParseConfigInt(text);
       if (!n) {
-        problem = "expected an integer";
+        const std::string_view digits = NumberText(text);
+        const bool integral =
+            !digits.empty() && digits != "-" &&
+            digits.find_first_not_of("0123456789", digits[0] == '-') == std::string_view::npos;
+        problem = integral ? "integer out of range" : "expected an integer";
         return std::nullopt;
       }
       return Value(std::in_place_type<int>, *n);
@@ -523,32 +520,12 @@ std::optional<Value> ParseValue(ValueType type, std::string_view text, std::stri
   return std::nullopt;
 }
 
-std::string FormatDouble(double x) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  std::string s(buffer, result.ptr);
-  // "2e+07" -> "2e7", "5e-05" -> "5e-5".
-  const std::size_t e = s.find('e');
-  if (e != std::string::npos) {
-    std::string exponent = s.substr(e + 1);
-    std::string sign;
-    if (!exponent.empty() && (exponent[0] == '+' || exponent[0] == '-')) {
-      if (exponent[0] == '-') sign = "-";
-      exponent.erase(0, 1);
-    }
-    exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
-    s = s.substr(0, e) + "e" + sign + exponent;
-  }
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";  // 'n': nan, inf
-  return s;
-}
-
 std::string FormatValue(const Value& value) {
   return std::visit(
       [](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, double>) {
-          return FormatDouble(v);
+          return ShortestDouble(v);
         } else if constexpr (std::is_same_v<T, int>) {
           return std::to_string(v);
         } else if constexpr (std::is_same_v<T, bool>) {

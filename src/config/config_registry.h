@@ -77,10 +77,6 @@ std::string FormatValue(const Value& value);
 // The value as a TOML literal (strings quoted and escaped).
 std::string FormatTomlValue(const Value& value);
 
-// The shortest decimal that reads back as `x` exactly, always with a '.' or an exponent so
-// that TOML reads it as a float ("1.0", "2e7", "5e-5", "0.2").
-std::string FormatDouble(double x);
-
 }  // namespace fwuav::config_internal
 
 #endif  // FWUAV_CONFIG_CONFIG_REGISTRY_H_

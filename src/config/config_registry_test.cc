@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "util/text.h"
+
 namespace fwuav::config_internal {
 namespace {
 
@@ -68,9 +70,14 @@ TEST(ConfigRegistryTest, ParsesIntegers) {
   EXPECT_EQ(std::get<int>(*ParseValue(ValueType::kInt, "250", problem)), 250);
   EXPECT_EQ(std::get<int>(*ParseValue(ValueType::kInt, "-3", problem)), -3);
   EXPECT_EQ(std::get<int>(*ParseValue(ValueType::kInt, "+7", problem)), 7);
-  for (const char* bad : {"2.5", "1e3", "abc", "", "99999999999", "3 4"}) {
+  for (const char* bad : {"2.5", "1e3", "abc", "", "3 4", "-"}) {
     EXPECT_FALSE(ParseValue(ValueType::kInt, bad, problem)) << bad;
     EXPECT_EQ(problem, "expected an integer") << bad;
+  }
+  // INT_MAX = 2147483647: one more, or a number no integer type holds, is out of range.
+  for (const char* big : {"2147483648", "-2147483649", "99999999999999999999999"}) {
+    EXPECT_FALSE(ParseValue(ValueType::kInt, big, problem)) << big;
+    EXPECT_EQ(problem, "integer out of range") << big;
   }
 }
 
@@ -96,15 +103,15 @@ TEST(ConfigRegistryTest, ParsesBoolsStringsAndLists) {
 }
 
 TEST(ConfigRegistryTest, FormatsDoublesShortAndExact) {
-  EXPECT_EQ(FormatDouble(20e6), "2e7");
-  EXPECT_EQ(FormatDouble(5e-5), "5e-5");
-  EXPECT_EQ(FormatDouble(8e-13), "8e-13");
-  EXPECT_EQ(FormatDouble(0.2), "0.2");
-  EXPECT_EQ(FormatDouble(1.0), "1.0");
-  EXPECT_EQ(FormatDouble(2250.0), "2250.0");
-  EXPECT_EQ(FormatDouble(-38.4), "-38.4");
+  EXPECT_EQ(ShortestDouble(20e6), "2e7");
+  EXPECT_EQ(ShortestDouble(5e-5), "5e-5");
+  EXPECT_EQ(ShortestDouble(8e-13), "8e-13");
+  EXPECT_EQ(ShortestDouble(0.2), "0.2");
+  EXPECT_EQ(ShortestDouble(1.0), "1.0");
+  EXPECT_EQ(ShortestDouble(2250.0), "2250.0");
+  EXPECT_EQ(ShortestDouble(-38.4), "-38.4");
   for (const double x : {0.1 + 0.2, 1.0 / 3.0, 9.26e-4, 0.99995, 1e300, -1e-300, 123456789.0}) {
-    EXPECT_EQ(std::strtod(FormatDouble(x).c_str(), nullptr), x) << FormatDouble(x);
+    EXPECT_EQ(std::strtod(ShortestDouble(x).c_str(), nullptr), x) << ShortestDouble(x);
   }
 }
 

@@ -1,13 +1,12 @@
 # experiments: episodes, simulate/train/evaluate runs, statistics and output files.
-add_library(fwuav_experiments STATIC episode.cc output.cc simulate.cc stats.cc train.cc)
-target_include_directories(fwuav_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fwuav_experiments PUBLIC fwuav_agents fwuav_config OpenMP::OpenMP_CXX)
+fwuav_layer(experiments
+  SOURCES episode.cc output.cc simulate.cc stats.cc train.cc
+  LINK fwuav_config OpenMP::OpenMP_CXX)
 
 fwuav_test(experiments_stats_test stats_test.cc LIBS fwuav_experiments)
 fwuav_test(experiments_property_test property_test.cc LIBS fwuav_experiments)
 fwuav_test(experiments_numerical_guards_test numerical_guards_test.cc LIBS fwuav_experiments)
 
-# --- sweep (helper) ---
 # `fwuav sweep`: the fleet sweep and its MPI ranks.
 target_sources(fwuav_experiments PRIVATE sweep.cc distributed.cc)
 target_link_libraries(fwuav_experiments PRIVATE tomlplusplus::tomlplusplus)

@@ -9,6 +9,10 @@
 #include <cstring>
 #include <filesystem>
 
+#include "util/errors.h"
+#include "util/machine.h"
+#include "util/text.h"
+
 namespace fwuav {
 
 void EnsureDirectory(const std::string& dir) {
@@ -55,7 +59,7 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);
     fd_ = -1;
-    throw std::invalid_argument("--out = '" + dir + "': another fwuav run is using this folder");
+    throw InputError("--out = '" + dir + "': another fwuav run is using this folder");
   }
 }
 
@@ -63,20 +67,25 @@ DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);  // closing releases the flock
 }
 
-std::string FormatDouble(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", value);
-  return buf;
+nlohmann::json RunConfigJson(const Config& config, const std::string& command, std::uint64_t seed,
+                             nlohmann::json run) {
+  nlohmann::json j = ConfigToJson(config);
+  j["seed"] = seed;
+  j["version"] = FwuavVersion();
+  j["command"] = command;
+  if (!run.is_object()) run = nlohmann::json::object();
+  run["machine"] = {{"cpu", CpuModel()}, {"compile_flags", CompileFlags()}};
+  j["run"] = std::move(run);
+  return j;
 }
 
 std::string EpisodesCsv(std::span<const EpisodeResult> rows) {
   std::string out = std::string(kEpisodesHeader) + "\n";
   for (const EpisodeResult& r : rows) {
     out += std::to_string(r.episode) + "," + r.strategy + "," + std::to_string(r.uavs) + "," +
-           std::to_string(r.users) + "," + FormatDouble(r.throughput_bits) + "," +
-           FormatDouble(r.energy_j) + "," + FormatDouble(r.ee_bits_per_j) + "," +
-           FormatDouble(r.norm_ee) + "," + FormatDouble(r.norm_throughput) + "," +
-           FormatDouble(r.norm_energy) + "\n";
+           std::to_string(r.users) + "," + CsvDouble(r.throughput_bits) + "," +
+           CsvDouble(r.energy_j) + "," + CsvDouble(r.ee_bits_per_j) + "," + CsvDouble(r.norm_ee) +
+           "," + CsvDouble(r.norm_throughput) + "," + CsvDouble(r.norm_energy) + "\n";
   }
   return out;
 }
@@ -85,11 +94,10 @@ std::string StepsCsv(std::span<const StepRecord> rows) {
   std::string out = std::string(kStepsHeader) + "\n";
   for (const StepRecord& s : rows) {
     out += std::to_string(s.episode) + "," + s.strategy + "," + std::to_string(s.t) + "," +
-           std::to_string(s.uav) + "," + FormatDouble(s.x_m) + "," + FormatDouble(s.y_m) + "," +
-           FormatDouble(s.radius_m) + "," + FormatDouble(s.height_m) + "," +
-           FormatDouble(s.speed_mps) + "," + std::to_string(s.action) + "," +
-           std::to_string(s.users_served) + "," + FormatDouble(s.throughput_bits) + "," +
-           FormatDouble(s.energy_j) + "\n";
+           std::to_string(s.uav) + "," + CsvDouble(s.x_m) + "," + CsvDouble(s.y_m) + "," +
+           CsvDouble(s.radius_m) + "," + CsvDouble(s.height_m) + "," + CsvDouble(s.speed_mps) +
+           "," + std::to_string(s.action) + "," + std::to_string(s.users_served) + "," +
+           CsvDouble(s.throughput_bits) + "," + CsvDouble(s.energy_j) + "\n";
   }
   return out;
 }

@@ -1,11 +1,13 @@
 #ifndef FWUAV_EXPERIMENTS_OUTPUT_H_
 #define FWUAV_EXPERIMENTS_OUTPUT_H_
 
+#include <nlohmann/json.hpp>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "config/config.h"
 #include "experiments/episode.h"
 
 namespace fwuav {
@@ -40,8 +42,11 @@ class DirectoryLock {
   int fd_ = -1;
 };
 
-// A floating value for the CSV files: 17 significant digits (round-trips exactly).
-std::string FormatDouble(double value);
+// The config.json of a run (SPEC §10): every parameter (ConfigToJson), "seed", "version",
+// "command", and `run` (the command's own details) with "machine" added: the CPU model and the
+// compile flags, since with -march=native results are bit-identical per CPU, not across CPUs.
+nlohmann::json RunConfigJson(const Config& config, const std::string& command, std::uint64_t seed,
+                             nlohmann::json run);
 
 // The CSV files of SPEC §10.
 std::string EpisodesCsv(std::span<const EpisodeResult> rows);

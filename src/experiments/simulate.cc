@@ -12,6 +12,7 @@
 #include "agents/heuristics.h"
 #include "agents/oracle.h"
 #include "experiments/stats.h"
+#include "util/errors.h"
 
 namespace fwuav {
 
@@ -54,7 +55,7 @@ SimulateResult RunSimulate(const Config& config, const SimulateRequest& request)
     auto policy = [&](const std::string& name) -> Policy& {
       auto& p = policies[name];
       if (!p) p = request.make_policy(name);
-      if (!p) throw std::invalid_argument("unknown strategy '" + name + "'");
+      if (!p) throw InputError("unknown strategy '" + name + "'");
       return *p;
     };
 #pragma omp for schedule(dynamic, 1)

@@ -20,6 +20,9 @@
 #include "experiments/simulate.h"
 #include "experiments/stats.h"
 #include "experiments/train.h"
+#include "util/errors.h"
+#include "util/files.h"
+#include "util/text.h"
 
 namespace fwuav {
 namespace {
@@ -30,34 +33,7 @@ constexpr int kMaxUavs = 10000;
 constexpr int kMaxSeeds = 1000;
 
 [[noreturn]] void BadUavs(const std::string& label, std::string_view spec, const std::string& why) {
-  throw std::invalid_argument(label + " = '" + std::string(spec) + "': " + why);
-}
-
-// A decimal integer filling all of `text`, or nullopt.
-std::optional<long long> ParseInteger(std::string_view text) {
-  long long value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
-  return value;
-}
-
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> Split(std::string_view s, char sep) {
-  std::vector<std::string_view> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t at = s.find(sep, start);
-    parts.push_back(
-        s.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start));
-    if (at == std::string_view::npos) break;
-    start = at + 1;
-  }
-  return parts;
+  throw InputError(label + " = '" + std::string(spec) + "': " + why);
 }
 
 // Checks a list of fleet sizes (range, distinct) and sorts it.
@@ -83,7 +59,7 @@ std::vector<int> CheckedUavs(std::vector<long long> values, const std::string& l
 std::vector<int> ParseUavs(std::string_view spec, const std::string& label) {
   const std::string_view s = Trim(spec);
   const auto number = [&](std::string_view part, const char* what) -> long long {
-    const std::optional<long long> n = ParseInteger(Trim(part));
+    const std::optional<long long> n = ParseInteger<long long>(Trim(part));
     if (!n) {
       BadUavs(label, spec,
               std::string("expected START:STOP[:STEP] or a list like 2,4,6 (") + what + " '" +
@@ -122,30 +98,16 @@ std::string JobName(int uavs) {
   return name;
 }
 
-double ParseDouble(std::string_view text, const std::string& where) {
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) {
-    throw std::runtime_error(where + ": '" + std::string(text) + "' is not a number");
-  }
-  return value;
+double CsvNumber(std::string_view text, const std::string& where) {
+  const std::optional<double> value = ParseDouble(text);
+  if (!value) throw std::runtime_error(where + ": '" + std::string(text) + "' is not a number");
+  return *value;
 }
 
-int ParseInt(std::string_view text, const std::string& where) {
-  int value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) {
-    throw std::runtime_error(where + ": '" + std::string(text) + "' is not an integer");
-  }
-  return value;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+int CsvInt(std::string_view text, const std::string& where) {
+  const std::optional<int> value = ParseInteger<int>(text);
+  if (!value) throw std::runtime_error(where + ": '" + std::string(text) + "' is not an integer");
+  return *value;
 }
 
 double Seconds(std::chrono::steady_clock::time_point since) {
@@ -203,16 +165,16 @@ SweepFileParams ParseSweepTable(const toml::table& table, const std::string& sou
           std::vector<long long> values;
           for (const toml::node& e : *a) {
             if (!e.is_integer())
-              throw std::invalid_argument(full + " = " + TomlValueText(node) +
-                                          ": expected an array of integers");
+              throw InputError(full + " = " + TomlValueText(node) +
+                               ": expected an array of integers");
             values.push_back(e.as_integer()->get());
           }
           p.uavs = CheckedUavs(values, full, TomlValueText(node));
         } else {
-          throw std::invalid_argument(full + " = " + TomlValueText(node) +
-                                      ": expected an array of integers or a spec like \"2:20:2\"");
+          throw InputError(full + " = " + TomlValueText(node) +
+                           ": expected an array of integers or a spec like \"2:20:2\"");
         }
-      } catch (const std::invalid_argument& e) {
+      } catch (const InputError& e) {
         FailAt(source, node.source(), e.what());
       }
     } else if (key == "train_episodes") {
@@ -311,18 +273,15 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
                  const SweepRunOptions& options) {
   EnsureDirectory(job.dir);
   // The job's own config.json, as `fwuav train` writes it, plus how it was evaluated.
-  nlohmann::json j = ConfigToJson(config);
-  j["seed"] = job.train_seed;
-  j["version"] = options.version;
-  j["command"] = "sweep";
-  j["run"] = {{"uavs", job.uavs},
-              {"episodes", params.train_episodes},
-              {"eval_episodes", params.eval_episodes},
-              {"eval_seed", job.eval_seed},
-              {"sweep_seed", params.seed},
-              {"seed_index", job.seed_index},
-              {"checkpoint_every", options.checkpoint_every},
-              {"threads", options.threads}};
+  const nlohmann::json j = RunConfigJson(config, "sweep", job.train_seed,
+                                         {{"uavs", job.uavs},
+                                          {"episodes", params.train_episodes},
+                                          {"eval_episodes", params.eval_episodes},
+                                          {"eval_seed", job.eval_seed},
+                                          {"sweep_seed", params.seed},
+                                          {"seed_index", job.seed_index},
+                                          {"checkpoint_every", options.checkpoint_every},
+                                          {"threads", options.threads}});
   WriteFileAtomic((fs::path(job.dir) / "config.json").string(), j.dump(2) + "\n");
 
   TrainRequest train;
@@ -369,10 +328,11 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
 
 nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
                                const SweepRunOptions& options) {
-  nlohmann::json j = ConfigToJson(config);
-  j["seed"] = params.seed;
-  j["version"] = options.version;
-  j["command"] = "sweep";
+  nlohmann::json run = options.extra.is_object() ? options.extra : nlohmann::json::object();
+  run["threads"] = options.threads;
+  run["checkpoint_every"] = options.checkpoint_every;
+  if (!options.command.empty()) run["command_line"] = options.command;
+  nlohmann::json j = RunConfigJson(config, "sweep", params.seed, std::move(run));
   j["sweep"] = {{"uavs", params.uavs},
                 {"train_episodes", params.train_episodes},
                 {"eval_episodes", params.eval_episodes},
@@ -380,11 +340,6 @@ nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
                 {"log_steps_uavs", params.log_steps_uavs},
                 {"log_steps_episodes", params.log_steps_episodes},
                 {"oracle_trials", params.oracle_trials}};
-  nlohmann::json run = options.extra.is_object() ? options.extra : nlohmann::json::object();
-  run["threads"] = options.threads;
-  run["checkpoint_every"] = options.checkpoint_every;
-  if (!options.command.empty()) run["command_line"] = options.command;
-  j["run"] = run;
   return j;
 }
 
@@ -410,8 +365,8 @@ void CheckSameSweep(const nlohmann::json& existing, const nlohmann::json& wanted
     const std::string now = b.contains(ptr) ? b.at(ptr).dump() : "(absent)";
     what = key + " = " + now + " (the existing sweep has " + there + ")";
   }
-  throw std::invalid_argument("--out = '" + out + "' holds a different sweep: " + what +
-                              "; use another --out, or the same parameters to resume it");
+  throw InputError("--out = '" + out + "' holds a different sweep: " + what +
+                   "; use another --out, or the same parameters to resume it");
 }
 
 std::vector<EpisodeResult> ReadEpisodesCsv(const std::string& path) {
@@ -430,16 +385,16 @@ std::vector<EpisodeResult> ReadEpisodesCsv(const std::string& path) {
     const std::vector<std::string_view> f = Split(line, ',');
     if (f.size() != 10) throw std::runtime_error(where + ": expected 10 fields");
     EpisodeResult r;
-    r.episode = ParseInt(f[0], where);
+    r.episode = CsvInt(f[0], where);
     r.strategy = std::string(f[1]);
-    r.uavs = ParseInt(f[2], where);
-    r.users = ParseInt(f[3], where);
-    r.throughput_bits = ParseDouble(f[4], where);
-    r.energy_j = ParseDouble(f[5], where);
-    r.ee_bits_per_j = ParseDouble(f[6], where);
-    r.norm_ee = ParseDouble(f[7], where);
-    r.norm_throughput = ParseDouble(f[8], where);
-    r.norm_energy = ParseDouble(f[9], where);
+    r.uavs = CsvInt(f[2], where);
+    r.users = CsvInt(f[3], where);
+    r.throughput_bits = CsvNumber(f[4], where);
+    r.energy_j = CsvNumber(f[5], where);
+    r.ee_bits_per_j = CsvNumber(f[6], where);
+    r.norm_ee = CsvNumber(f[7], where);
+    r.norm_throughput = CsvNumber(f[8], where);
+    r.norm_energy = CsvNumber(f[9], where);
     rows.push_back(std::move(r));
   }
   return rows;
@@ -474,8 +429,8 @@ std::string SweepCsv(const SweepParams& params, const std::vector<SweepJob>& job
       }
       const MeanCi a = MeanCi95(ee), b = MeanCi95(tp), c = MeanCi95(en);
       out += std::to_string(u) + "," + name + "," + std::to_string(ee.size()) + "," +
-             FormatDouble(a.mean) + "," + FormatDouble(a.ci95) + "," + FormatDouble(b.mean) + "," +
-             FormatDouble(b.ci95) + "," + FormatDouble(c.mean) + "," + FormatDouble(c.ci95) + "\n";
+             CsvDouble(a.mean) + "," + CsvDouble(a.ci95) + "," + CsvDouble(b.mean) + "," +
+             CsvDouble(b.ci95) + "," + CsvDouble(c.mean) + "," + CsvDouble(c.ci95) + "\n";
     }
   }
   return out;
@@ -497,13 +452,13 @@ std::string RunSweep(const Config& config, const SweepParams& params,
   const std::string config_path = (fs::path(options.out) / "config.json").string();
 
   // Runs `step` on this rank, then agrees with every rank on the worst outcome: 0 ok, 2 bad
-  // input (std::invalid_argument), 1 other failure. Every rank throws if any rank failed.
+  // input (InputError), 1 other failure. Every rank throws if any rank failed.
   const auto collectively = [&](const std::function<void()>& step) {
     int status = 0;
     std::exception_ptr failure;
     try {
       step();
-    } catch (const std::invalid_argument&) {
+    } catch (const InputError&) {
       status = 2;
       failure = std::current_exception();
     } catch (...) {
@@ -512,8 +467,7 @@ std::string RunSweep(const Config& config, const SweepParams& params,
     }
     const int worst = comm.AllMax(status);
     if (failure) std::rethrow_exception(failure);
-    if (worst == 2)
-      throw std::invalid_argument("sweep: another rank refused the input (see its message)");
+    if (worst == 2) throw InputError("sweep: another rank refused the input (see its message)");
     if (worst != 0)
       throw std::runtime_error(
           "sweep: a job failed on another rank (see its message); rerun to resume");
@@ -527,8 +481,8 @@ std::string RunSweep(const Config& config, const SweepParams& params,
       try {
         existing = nlohmann::json::parse(ReadFile(config_path));
       } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument("--out = '" + options.out + "': " + config_path +
-                                    " is not a sweep's config.json: " + e.what());
+        throw InputError("--out = '" + options.out + "': " + config_path +
+                         " is not a sweep's config.json: " + e.what());
       }
       CheckSameSweep(existing, wanted, options.out);
     }

@@ -9,6 +9,8 @@
 #include "agents/heuristics.h"
 #include "experiments/output.h"
 #include "nn/safetensors.h"
+#include "util/errors.h"
+#include "util/text.h"
 
 namespace fwuav {
 
@@ -17,10 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string TrainingRow(const EpisodeResult& r, double epsilon) {
-  return std::to_string(r.episode) + "," + FormatDouble(epsilon) + "," + r.strategy + "," +
-         FormatDouble(r.ee_bits_per_j) + "," + FormatDouble(r.throughput_bits) + "," +
-         FormatDouble(r.energy_j) + "," + FormatDouble(r.norm_ee) + "," +
-         FormatDouble(r.norm_throughput) + "," + FormatDouble(r.norm_energy) + "\n";
+  return std::to_string(r.episode) + "," + CsvDouble(epsilon) + "," + r.strategy + "," +
+         CsvDouble(r.ee_bits_per_j) + "," + CsvDouble(r.throughput_bits) + "," +
+         CsvDouble(r.energy_j) + "," + CsvDouble(r.norm_ee) + "," + CsvDouble(r.norm_throughput) +
+         "," + CsvDouble(r.norm_energy) + "\n";
 }
 
 // The rows of an existing training.csv for episodes < `episodes`, header included.
@@ -36,7 +38,8 @@ std::string TruncatedTrainingCsv(const std::string& path, int episodes) {
     }
     const auto comma = line.find(',');
     if (comma == std::string::npos) continue;
-    if (std::stoi(line.substr(0, comma)) < episodes) out += line + "\n";
+    const std::optional<int> episode = ParseInteger<int>(line.substr(0, comma));
+    if (episode && *episode < episodes) out += line + "\n";
   }
   return out;
 }
@@ -86,9 +89,16 @@ Checkpoint LoadCheckpoint(const std::string& file_or_folder) {
   Checkpoint c;
   try {
     c.config = ConfigFromJson(nlohmann::json::parse(meta("config")), "checkpoint config");
-    c.uavs = std::stoi(meta("uavs"));
-    c.episodes_done = std::stoi(meta("episodes_done"));
-    c.seed = std::stoull(meta("seed"));
+    const auto integer = [&](const std::string& key, auto type) {
+      const auto value = ParseInteger<decltype(type)>(meta(key));
+      if (!value)
+        throw FormatError("checkpoint " + path + ": metadata " + key + " = '" + meta(key) +
+                          "' is not an integer in range");
+      return *value;
+    };
+    c.uavs = integer("uavs", int{});
+    c.episodes_done = integer("episodes_done", int{});
+    c.seed = integer("seed", std::uint64_t{});
   } catch (const FormatError&) {
     throw;
   } catch (const std::exception& e) {
@@ -114,18 +124,18 @@ std::string RunTrain(const Config& config, const TrainRequest& request) {
   fleet.threads = request.threads;
   int start = 0;
   if (!request.resume && fs::exists(ckpt_path)) {
-    throw std::invalid_argument("--out = '" + request.out +
-                                "' already holds a training run; pass --resume to continue it");
+    throw InputError("--out = '" + request.out +
+                     "' already holds a training run; pass --resume to continue it");
   }
   if (request.resume && fs::exists(ckpt_path)) {
     Checkpoint c = LoadCheckpoint(ckpt_path);
     if (c.uavs != request.uavs || c.seed != request.seed) {
-      throw std::invalid_argument("--resume: the checkpoint in " + request.out + " is for --uavs " +
-                                  std::to_string(c.uavs) + " --seed " + std::to_string(c.seed));
+      throw InputError("--resume: the checkpoint in " + request.out + " is for --uavs " +
+                       std::to_string(c.uavs) + " --seed " + std::to_string(c.seed));
     }
     if (ConfigToJson(c.config) != ConfigToJson(config)) {
-      throw std::invalid_argument("--resume: the configuration differs from the checkpoint's in " +
-                                  request.out + " (resume with the same --config/--set/--steps)");
+      throw InputError("--resume: the configuration differs from the checkpoint's in " +
+                       request.out + " (resume with the same --config/--set/--steps)");
     }
     c.fleet->threads = request.threads;
     fleet = std::move(*c.fleet);

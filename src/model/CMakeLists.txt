@@ -1,6 +1,5 @@
 # model: pure physics (SPEC §3-§4), no state, units in names.
-add_library(fwuav_model STATIC antenna.cc channel.cc channel_kernel.cc energy.cc)
-target_include_directories(fwuav_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
+fwuav_layer(model SOURCES antenna.cc channel.cc channel_kernel.cc energy.cc LINK fwuav_util)
 # Vector math for the channel kernel only; see the comment at the top of channel_kernel.cc.
 set_source_files_properties(channel_kernel.cc PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
 

@@ -1,18 +1,13 @@
 # nn layer: the numerical core of the dueling double-DQN (SPEC §7): network, Adam, replay buffer,
 # learner, safetensors checkpoints. Float32 on Eigen, with AVX-512 kernels for the 64-wide products.
-add_library(fwuav_nn STATIC
-  adam.cc
-  dqn_learner.cc
-  dueling_network.cc
-  gemm.cc
-  replay_buffer.cc
-  safetensors.cc)
+fwuav_layer(nn
+  SOURCES adam.cc dqn_learner.cc dueling_network.cc gemm.cc replay_buffer.cc safetensors.cc
+  LINK fwuav_util)
 # std::sqrt without errno, so that Adam's loop vectorises (no other math-semantics change).
 set_source_files_properties(adam.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 # GCC 12 flags the deliberately uninitialised `__Y = __Y` inside its own AVX-512 intrinsics
 # (_mm512_setzero_ps, _mm512_set1_ps) as -Wmaybe-uninitialized: a known false positive.
 set_source_files_properties(gemm.cc PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
-target_include_directories(fwuav_nn PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fwuav_nn PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 if(FWUAV_WITH_OPENBLAS)
   target_compile_definitions(fwuav_nn PUBLIC EIGEN_USE_BLAS FWUAV_WITH_OPENBLAS)

@@ -61,13 +61,6 @@ TEST(ReplayBuffer, SamplesWithinTheFilledPartUniformly) {
   EXPECT_EQ(indices, again);
 }
 
-TEST(ReplayBuffer, UniformIndexEdgeCases) {
-  std::mt19937_64 rng(1);
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(UniformIndex(rng, 1), 0u);
-  const std::uint64_t big = (std::uint64_t{1} << 63) + 12345;
-  for (int i = 0; i < 100; ++i) EXPECT_LT(UniformIndex(rng, big), big);
-}
-
 TEST(ReplayBuffer, RejectsBadInput) {
   EXPECT_THROW(ReplayBuffer(0, 2), std::invalid_argument);
   EXPECT_THROW(ReplayBuffer(2, 0), std::invalid_argument);

@@ -9,16 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "util/one_line.h"
+#include "util/errors.h"
 
 namespace fwuav {
 
 // A malformed, truncated or inconsistent safetensors file or tensor set; the message is one line
 // naming what is wrong.
-class FormatError : public std::runtime_error {
+class FormatError : public InputError {
  public:
-  // The message is made one line (control characters escaped).
-  explicit FormatError(const std::string& message) : std::runtime_error(OneLine(message)) {}
+  using InputError::InputError;
 };
 
 enum class DType { kF32, kF64, kI64, kI32, kU8 };

@@ -1,7 +1,7 @@
 # sim: trials (PPP users, K-means, neighbours), scenario files, the multi-agent environment.
-add_library(fwuav_sim STATIC environment.cc kinematics.cc mobility.cc scenario.cc trial.cc)
-target_include_directories(fwuav_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fwuav_sim PUBLIC fwuav_model PRIVATE nlohmann_json::nlohmann_json)
+fwuav_layer(sim
+  SOURCES environment.cc kinematics.cc mobility.cc scenario.cc trial.cc
+  LINK fwuav_model fwuav_util PRIVATE_LINK nlohmann_json::nlohmann_json)
 
 fwuav_test(sim_kinematics_test kinematics_test.cc LIBS fwuav_sim)
 fwuav_test(sim_trial_test trial_test.cc LIBS fwuav_sim)

@@ -48,7 +48,8 @@ struct WorldParams {
 //    reported by x_m(), y_m() etc. at that t.
 //  - Each user is served by exactly one UAV per timestep: sum of users_served() == users().
 //  - A quadcopter episode ignores actions: the UAVs stay above their center-points.
-//  - With mobility.model = MobilityModel::kRandomWaypoint, users move before each measurement after the first
+//  - With mobility.model = MobilityModel::kRandomWaypoint, users move before each measurement after
+//  the first
 //    (seeded by trial.mobility_seed) and re-associate; static users never move.
 //  - Step() allocates nothing.
 class Environment {

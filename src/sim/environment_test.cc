@@ -79,7 +79,7 @@ TEST(EnvironmentTest, EpisodeHasStepsMeasurementsAndThenIsDone) {
 
 TEST(EnvironmentTest, QuadcopterHoversAboveItsCenter) {
   Environment env(WorldParams{});
-  env.Reset(TwoUavTrial(), {Airframe::kQuadcopter, {}});
+  env.Reset(TwoUavTrial(), {Airframe::kQuadcopter, {}, {}});
   const int up[2] = {kRadiusUp, kHeightUp};
   env.Step(up);
   EXPECT_DOUBLE_EQ(env.x_m()[0], 500.0);

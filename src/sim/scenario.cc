@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "util/files.h"
+
 namespace fwuav {
 
 namespace {
@@ -160,11 +162,13 @@ Trial ParseScenario(const std::string& json_text, const std::string& source_name
 
 Trial LoadScenario(const std::string& path, const FlightParams& flight,
                    const TrialParams& trial_params) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError("scenario " + path + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScenario(text.str(), path, flight, trial_params);
+  std::string text;
+  try {
+    text = ReadFile(path);
+  } catch (const ReadError& e) {
+    throw ScenarioError(std::string("scenario: ") + e.what());
+  }
+  return ParseScenario(text, path, flight, trial_params);
 }
 
 }  // namespace fwuav

@@ -6,16 +6,15 @@
 
 #include "sim/sim_params.h"
 #include "sim/trial.h"
-#include "util/one_line.h"
+#include "util/errors.h"
 
 namespace fwuav {
 
 // A malformed or invalid scenario file; the message is one line naming the file, the JSON path
 // of the offending entry and its value.
-class ScenarioError : public std::invalid_argument {
+class ScenarioError : public InputError {
  public:
-  // The message is made one line (control characters escaped).
-  explicit ScenarioError(const std::string& message) : std::invalid_argument(OneLine(message)) {}
+  using InputError::InputError;
 };
 
 // Parses a scenario (SPEC §10), units metres and radians:

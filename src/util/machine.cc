@@ -1,0 +1,24 @@
+#include "util/machine.h"
+
+#include <fstream>
+
+#include "util/text.h"
+
+namespace fwuav {
+
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) != 0) continue;
+    const std::size_t colon = line.find(':');
+    if (colon != std::string::npos) return std::string(Trim(line.substr(colon + 1)));
+  }
+  return "unknown";
+}
+
+const char* FwuavVersion() { return FWUAV_VERSION; }
+
+const char* CompileFlags() { return FWUAV_COMPILE_FLAGS; }
+
+}  // namespace fwuav

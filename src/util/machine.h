@@ -1,0 +1,21 @@
+#ifndef FWUAV_UTIL_MACHINE_H_
+#define FWUAV_UTIL_MACHINE_H_
+
+#include <string>
+
+namespace fwuav {
+
+// The CPU model of this machine ("model name" of /proc/cpuinfo, e.g. "AMD EPYC"), or "unknown".
+// Recorded in every run's config.json: with -march=native, bit-identity holds per CPU.
+std::string CpuModel();
+
+// fwuav's version (CMake's PROJECT_VERSION), as `fwuav --version` prints it.
+const char* FwuavVersion();
+
+// The compiler, build type and every flag this build compiled with (e.g. "GNU 12.2.0 Release:
+// -O3 -DNDEBUG -Wall ... -march=native -ffp-contract=off"), for config.json.
+const char* CompileFlags();
+
+}  // namespace fwuav
+
+#endif  // FWUAV_UTIL_MACHINE_H_
