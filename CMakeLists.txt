@@ -16,8 +16,15 @@ option(FWUAV_WITH_OPENBLAS "Let Eigen hand its matrix products to OpenBLAS" OFF)
 option(FWUAV_WITH_MPI "Distribute sweeps over MPI ranks (OpenMPI)" OFF)
 option(FWUAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FWUAV_BUILD_FUZZERS "Build the libFuzzer harnesses under fuzz/ (needs clang)" OFF)
+option(FWUAV_WERROR "Treat compiler warnings as errors (CI)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-adds the source does not spell out: a * b + c rounds twice in every build
+# type, so Debug, Release and sanitizer builds compute the same bits (scripts/test.sh checks).
+add_compile_options(-ffp-contract=off)
+if(FWUAV_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(FWUAV_NATIVE)
   add_compile_options(-march=native)
 endif()
