@@ -1,0 +1,238 @@
+"""The paper's claims check (SPEC §8): our numbers against the paper's, one row per claim.
+
+Each claim's threshold is a named constant below and is stated in the report's table. The
+numbers come from the sweep table (means over evaluation episodes) and, for claim 7, from the
+training curve of Fig. 3.
+"""
+
+from typing import List, Optional, Tuple, Union
+
+import numpy as np
+
+from fwuav.runs import SweepStats, Training
+from fwuav.strategies import ENERGY_SAVING, HOVER, LEARNED, ORACLE
+
+# Thresholds (the paper's wording in the comment).
+TH_GAIN = (60.0, 80.0)        # (2) max EE gain over min-radius, % ("up to ~+70 %")
+TH_DROP = 20.0                # (3) gain drop smallest -> largest U, points ("~10")
+TH_ENERGY = (-50.0, -30.0)    # (4a) mean ddqn norm_energy - 1, % ("~-40 %")
+TH_THR = -5.0                 # (4b) mean ddqn norm_throughput - 1 >= this, % ("a couple")
+TH_HOVER = 0.5                # (5) hover EE < this x the weakest fixed-wing EE at every U
+TH_OVERTAKE = 150             # (7) overtaking episode <= this ("~100 episodes")
+
+# (number, claim, our number, threshold, holds: yes / no / exceeds / partly / n/a)
+ClaimRow = Tuple[Union[int, str], str, str, str, str]
+
+
+def pct(x: Optional[float], signed: bool = True) -> str:
+    """A percentage with one decimal (signed by default), or n/a."""
+    if x is None or not np.isfinite(x):
+        return "n/a"
+    return ("%+.1f %%" if signed else "%.1f %%") % x
+
+
+def f3(x: Optional[float]) -> str:
+    """Three decimals, or n/a."""
+    return "n/a" if x is None or not np.isfinite(x) else "%.3f" % x
+
+
+def _has_ddqn(stats: SweepStats) -> bool:
+    return bool(stats.has(LEARNED) and stats.fleets())
+
+
+def _gains(stats: SweepStats) -> List[Tuple[float, int]]:
+    """[(100 (ddqn normalised EE - 1), U)] for the fleets with a ddqn mean."""
+    if not _has_ddqn(stats):
+        return []
+    return [(100.0 * (stats.mean(u, LEARNED) - 1.0), u) for u in stats.fleets()
+            if np.isfinite(stats.mean(u, LEARNED))]
+
+
+def claim_best_everywhere(stats: SweepStats) -> ClaimRow:
+    """(1) DDQN has the best normalised EE at every U (oracle excluded)."""
+    c = "DDQN has the best normalised EE of all strategies at every U"
+    th = "DDQN mean > every other strategy's mean (oracle excluded)"
+    fleets = stats.fleets()
+    others = [s for s in stats.strategies() if s not in (LEARNED, ORACLE)]
+    if not (_has_ddqn(stats) and others):
+        return (1, c, "n/a (no sweep data with ddqn)", th, "n/a")
+    bad, weak = [], []
+    for u in fleets:
+        d = stats.get(u, LEARNED, "norm_ee")
+        if not np.isfinite(d[0]):
+            continue
+        rivals = [(stats.mean(u, s), s) for s in others if np.isfinite(stats.mean(u, s))]
+        if not rivals:
+            continue
+        best_v, best_s = max(rivals)
+        if d[0] <= best_v:
+            bad.append("U = %d (%s %s vs %s)" % (u, best_s, f3(best_v), f3(d[0])))
+        elif d[0] - d[1] <= best_v + stats.get(u, best_s, "norm_ee")[1]:
+            weak.append(u)
+    num = "best at %d of %d U" % (len(fleets) - len(bad), len(fleets))
+    if bad:
+        num += "; not at " + ", ".join(bad)
+    if weak:
+        num += "; CIs overlap the runner-up at U = " + ", ".join(map(str, weak))
+    return (1, c, num, th, "yes" if not bad else "no")
+
+
+def claim_max_gain(stats: SweepStats) -> ClaimRow:
+    """(2) The EE gain over min-radius reaches ~+70 %."""
+    c = "DDQN EE gain over min-radius up to ~+70 %"
+    th = "max gain within %g..%g %% (above: exceeds)" % TH_GAIN
+    gains = _gains(stats)
+    if not gains:
+        return (2, c, "n/a", th, "n/a")
+    g, gu = max(gains)
+    holds = "yes" if TH_GAIN[0] <= g <= TH_GAIN[1] else ("exceeds" if g > TH_GAIN[1] else "no")
+    return (2, c, "max %s at U = %d" % (pct(g), gu), th, holds)
+
+
+def claim_gain_drop(stats: SweepStats) -> ClaimRow:
+    """(3) The gain falls by ~10 points from the smallest to the largest fleet."""
+    c = "the gain falls by only ~10 points from the smallest to the largest fleet"
+    th = "drop <= %g points" % TH_DROP
+    gmap = {u: g for g, u in _gains(stats)}
+    if len(gmap) < 2:
+        return (3, c, "n/a (needs ddqn at >= 2 fleet sizes)", th, "n/a")
+    u0, u1 = min(gmap), max(gmap)
+    drop = gmap[u0] - gmap[u1]
+    num = "%s at U = %d -> %s at U = %d: drop %.1f points" % (
+        pct(gmap[u0]), u0, pct(gmap[u1]), u1, drop)
+    return (3, c, num, th, "yes" if drop <= TH_DROP else "no")
+
+
+def _ddqn_changes(stats: SweepStats, metric: str) -> List[Tuple[int, float]]:
+    """[(U, 100 (ddqn mean of metric - 1))] where finite."""
+    if not _has_ddqn(stats):
+        return []
+    out = [(u, 100.0 * (stats.mean(u, LEARNED, metric) - 1.0)) for u in stats.fleets()]
+    return [ue for ue in out if np.isfinite(ue[1])]
+
+
+def claim_energy(stats: SweepStats) -> ClaimRow:
+    """(4a) DDQN uses ~40 % less energy than min-radius."""
+    c = "DDQN energy ~-40 % vs min-radius"
+    th = "mean over U within %g..%g %%" % TH_ENERGY
+    en = _ddqn_changes(stats, "norm_energy")
+    if not en:
+        return ("4a", c, "n/a", th, "n/a")
+    m = float(np.mean([e for _, e in en]))
+    num = "mean norm energy - 1 = %s (per U: %s)" % (
+        pct(m), ", ".join("%d: %+.1f" % ue for ue in en))
+    return ("4a", c, num, th, "yes" if TH_ENERGY[0] <= m <= TH_ENERGY[1] else "no")
+
+
+def claim_throughput(stats: SweepStats) -> ClaimRow:
+    """(4b) ... with a throughput only a couple of percent lower."""
+    c = "... with throughput only a couple of percent lower"
+    th = "mean over U >= %g %%" % TH_THR
+    tp = _ddqn_changes(stats, "norm_throughput")
+    if not tp:
+        return ("4b", c, "n/a", th, "n/a")
+    m = float(np.mean([e for _, e in tp]))
+    num = "mean norm throughput - 1 = %s (per U: %s)" % (
+        pct(m), ", ".join("%d: %+.1f" % ue for ue in tp))
+    return ("4b", c, num, th, "yes" if m >= TH_THR else "no")
+
+
+def claim_hover_far_below(stats: SweepStats) -> ClaimRow:
+    """(5) The hovering quadcopter has far lower EE than every fixed-wing strategy."""
+    c = "the hovering quadcopter has far lower EE than every fixed-wing strategy at every U"
+    th = "hover EE < %g x the weakest fixed-wing EE at every U" % TH_HOVER
+    fixed = [s for s in stats.strategies() if s not in (HOVER, ORACLE)]
+    if not (stats.has(HOVER) and fixed):
+        return (5, c, "n/a (no hover data)", th, "n/a")
+    ratios, hov, bad = [], [], []
+    for u in stats.fleets():
+        h = stats.mean(u, HOVER)
+        fw = [stats.mean(u, s) for s in fixed if np.isfinite(stats.mean(u, s))]
+        if not np.isfinite(h) or not fw:
+            continue
+        r = h / min(fw)
+        ratios.append(r)
+        hov.append(h)
+        if not r < TH_HOVER:
+            bad.append(u)
+    if not ratios:
+        return (5, c, "n/a", th, "n/a")
+    num = "hover EE %s..%s; at most %.2f x the weakest fixed-wing" % (
+        f3(min(hov)), f3(max(hov)), max(ratios))
+    if bad:
+        num += "; not far lower at U = " + ", ".join(map(str, bad))
+    return (5, c, num, th, "yes" if not bad else "no")
+
+
+def claim_energy_saving_small_fleets(stats: SweepStats) -> ClaimRow:
+    """(6) The energy-saving orbit is good only for small fleets."""
+    c = "the energy-saving orbit is good only for small fleets"
+    th = "beats min-radius (EE > 1) at the smallest U but not at the largest"
+    fleets = stats.fleets()
+    if not (stats.has(ENERGY_SAVING) and len(fleets) >= 2):
+        return (6, c, "n/a (needs energy-saving at >= 2 fleet sizes)", th, "n/a")
+    es = {u: stats.mean(u, ENERGY_SAVING) for u in fleets
+          if np.isfinite(stats.mean(u, ENERGY_SAVING))}
+    if len(es) < 2:
+        return (6, c, "n/a", th, "n/a")
+    u0, u1 = min(es), max(es)
+    b0, b1 = es[u0] > 1.0, es[u1] > 1.0
+    num = "EE %s at U = %d, %s at U = %d; beats min-radius at U = %d: %s, at U = %d: %s" \
+        % (f3(es[u0]), u0, f3(es[u1]), u1, u0, "yes" if b0 else "no",
+           u1, "yes" if b1 else "no")
+    holds = "yes" if b0 and not b1 else ("partly" if es[u0] > es[u1] and b0 else "no")
+    return (6, c, num, th, holds)
+
+
+def claim_overtaking(tr: Optional[Training]) -> ClaimRow:
+    """(7) DDQN overtakes all heuristics after ~100 training episodes."""
+    c = "DDQN overtakes all heuristics after ~100 training episodes"
+    th = "overtaking episode <= %d" % TH_OVERTAKE
+    if tr is None or LEARNED not in tr.series or not tr.heuristics():
+        return (7, c, "n/a (no training.csv with ddqn)", th, "n/a")
+    ov = tr.overtake_episode()
+    uu = "U = %d" % tr.uavs if tr.uavs is not None else "U = ?"
+    if len(tr.files) > 1:
+        uu += ", mean of %d seeds" % len(tr.files)
+    if ov is None:
+        num = "never stays ahead (%s, %d episodes, rolling window %d)" % (
+            uu, len(tr.episodes), tr.window)
+        return (7, c, num, th, "no")
+    num = "ahead of all heuristics from episode %d of %d (%s, rolling window %d)" % (
+        ov, len(tr.episodes), uu, tr.window)
+    return (7, c, num, th, "yes" if ov <= TH_OVERTAKE else "no")
+
+
+def claim_oracle_share(stats: SweepStats) -> Optional[ClaimRow]:
+    """(8, beyond the paper) DDQN's share of the oracle's EE; None without oracle data.
+
+    Per trial EE_ddqn / EE_oracle on the trials that have both, where the episodes.csv files
+    are at hand; else the ratio of the sweep's means (whose ddqn mean also covers trials
+    without an oracle run)."""
+    if not (stats.has(ORACLE) and _has_ddqn(stats)):
+        return None
+    parts = []
+    if stats.oracle_ratio:
+        for u in sorted(stats.oracle_ratio):
+            m, ci, n = stats.oracle_ratio[u]
+            parts.append("U = %d: %.1f %% ± %.1f" % (u, 100.0 * m, 100.0 * ci))
+        n = sum(v[2] for v in stats.oracle_ratio.values())
+        how = ("mean over trials of EE_ddqn / EE_oracle on the %d trials with an oracle "
+               "run, ± 95 %% CI" % n)
+    else:
+        for u in stats.fleets():
+            o, d = stats.mean(u, ORACLE), stats.mean(u, LEARNED)
+            if np.isfinite(o) and np.isfinite(d) and o > 0:
+                parts.append("U = %d: %.1f %%" % (u, 100.0 * d / o))
+        how = "ratio of the sweep's mean normalised EEs"
+    return (8, "DDQN reaches X % of the oracle's EE (beyond the paper)",
+            "; ".join(parts) if parts else "n/a", how, "n/a")
+
+
+def claims(stats: SweepStats, tr: Optional[Training]) -> List[ClaimRow]:
+    """One ClaimRow per claim of SPEC §8 (claim 8, the oracle, only with oracle data)."""
+    rows = [claim_best_everywhere(stats), claim_max_gain(stats), claim_gain_drop(stats),
+            claim_energy(stats), claim_throughput(stats), claim_hover_far_below(stats),
+            claim_energy_saving_small_fleets(stats), claim_overtaking(tr)]
+    oracle = claim_oracle_share(stats)
+    return rows + ([oracle] if oracle else [])

@@ -1,0 +1,103 @@
+"""Reading the CSV and JSON files of fwuav runs, with validation (standard library only).
+
+Every failure raises ``InputError`` with a one-line message naming the path (and the line or
+column): an unreadable file, an empty file, a missing column, a short row, malformed CSV or
+JSON.
+"""
+
+import csv
+import json
+import math
+from typing import Any, Callable, Dict, List, Optional, Sequence
+
+from fwuav.errors import InputError
+
+RowFilter = Callable[[Dict[str, str]], bool]
+
+
+def read_columns(path: str, required: Sequence[str],
+                 keep: Optional[RowFilter] = None) -> Dict[str, List[str]]:
+    """Read a CSV with a header row into {column: [text values]} for the ``required`` columns.
+
+    Blank lines are skipped; a row with fewer fields than the header is an error. ``keep(row)``
+    (row: {required column: text}) filters rows while streaming.
+    """
+    try:
+        f = open(path, newline="")
+    except OSError as exc:
+        raise InputError("cannot read %s: %s" % (path, exc.strerror or exc))
+    with f:
+        reader = csv.reader(f)
+        try:
+            header = next(reader)
+        except StopIteration:
+            raise InputError("%s: empty file (no header row)" % path)
+        except (csv.Error, UnicodeDecodeError) as exc:
+            raise InputError("%s: malformed CSV: %s" % (path, exc))
+        header = [h.strip() for h in header]
+        missing = [c for c in required if c not in header]
+        if missing:
+            raise InputError("%s: missing column '%s'" % (path, missing[0]))
+        idx = {c: header.index(c) for c in required}
+        cols: Dict[str, List[str]] = {c: [] for c in required}
+        try:
+            for lineno, row in enumerate(reader, start=2):
+                if not row or (len(row) == 1 and not row[0].strip()):
+                    continue
+                if len(row) < len(header):
+                    raise InputError("%s:%d: expected %d fields, got %d"
+                                     % (path, lineno, len(header), len(row)))
+                rec = {c: row[i].strip() for c, i in idx.items()}
+                if keep is not None and not keep(rec):
+                    continue
+                for c in required:
+                    cols[c].append(rec[c])
+        except (csv.Error, UnicodeDecodeError) as exc:
+            raise InputError("%s: malformed CSV: %s" % (path, exc))
+    return cols
+
+
+def to_float(s: str) -> float:
+    """float(s), or nan if s is not a number."""
+    try:
+        return float(s)
+    except ValueError:
+        return math.nan
+
+
+def numeric_column(path: str, name: str, values: Sequence[str]) -> List[float]:
+    """Lenient conversion of a column: unparsable cells become nan, but a column in which
+    every cell is unparsable (and not literally nan or empty) is an error."""
+    out = [to_float(v) for v in values]
+    if out and all(math.isnan(v) for v in out) and any(v not in ("nan", "NaN", "")
+                                                       for v in values):
+        raise InputError("%s: column '%s' is not numeric" % (path, name))
+    return out
+
+
+def read_records(path: str, required: Sequence[str],
+                 numeric: Sequence[str] = ()) -> List[Dict[str, Any]]:
+    """Rows of a CSV as dicts of the ``required`` columns; the ``numeric`` ones as floats,
+    strictly (a cell that is not a number is an error naming the line and column)."""
+    cols = read_columns(path, required)
+    n = len(cols[required[0]]) if required else 0
+    rows: List[Dict[str, Any]] = [{c: cols[c][i] for c in required} for i in range(n)]
+    for c in numeric:
+        for i, r in enumerate(rows):
+            try:
+                r[c] = float(r[c])
+            except ValueError:
+                raise InputError("%s: data row %d: column '%s' is not a number: '%s'"
+                                 % (path, i + 1, c, r[c]))
+    return rows
+
+
+def read_json(path: str) -> Any:
+    """The parsed JSON of ``path``."""
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except OSError as exc:
+        raise InputError("cannot read %s: %s" % (path, exc.strerror or exc))
+    except ValueError as exc:
+        raise InputError("%s: malformed JSON: %s" % (path, exc))

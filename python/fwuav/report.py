@@ -1,0 +1,118 @@
+"""``fwuav plot`` / ``fwuav report``: figures and report of a fwuav run folder.
+
+Usage: python3 -m fwuav.report DIR [--out OUTDIR] [--report]
+       (or scripts/fwuav_plot.py, or the fwuav binary's ``plot`` and ``report`` commands)
+
+DIR is a train folder (training.csv), an evaluation folder (episodes.csv, steps.csv) or a
+sweep folder (sweep.csv plus u02/, u04/, ... subfolders, optionally with seed*/ below).
+Figures go to OUTDIR (default DIR/figures) as PNG (200 dpi) and PDF:
+  fig2_orbits      3D orbits of 6 UAVs over one episode (ddqn) from steps.csv
+  fig3_training    normalised EE per training episode (U = 10 or nearest)
+  fig4_ee, fig5_throughput, fig6_energy
+                   normalised EE / throughput / energy vs fleet size, mean +- 95 % CI
+--report writes DIR/report.md: configuration, figures, sweep table, claims check.
+
+A figure whose input is absent is skipped with a warning on stderr. Exit status: 0 success;
+2 bad input (DIR has none of the known files, or a file is unreadable or malformed), with a
+one-line message naming the path; 1 other failure.
+
+Importing this module needs neither numpy nor matplotlib: ``main`` first makes sure they
+import (``fwuav.bootstrap``, re-running under /usr/bin/python3 if needed), then loads the
+modules that use them.
+"""
+
+import argparse
+import os
+import sys
+from typing import List, Optional
+
+from fwuav.bootstrap import ensure_plotting_python
+from fwuav.errors import PROG, InputError, error_line, warn
+
+
+def parse_args(argv: List[str]) -> argparse.Namespace:
+    """The command line (argparse exits 2 on a usage error)."""
+    ap = argparse.ArgumentParser(prog=PROG, description="Figures and report for fwuav runs.")
+    ap.add_argument("dir", metavar="DIR", help="train, evaluation or sweep folder")
+    ap.add_argument("--out", metavar="OUTDIR", help="figure folder (default DIR/figures)")
+    ap.add_argument("--report", action="store_true", help="also write DIR/report.md")
+    return ap.parse_args(argv)
+
+
+def run(argv: List[str]) -> int:
+    """Read DIR, write the figures (and report.md); raises InputError on bad input."""
+    from fwuav import figures as fg
+    from fwuav import runs
+    from fwuav.report_md import write_report
+    from fwuav.strategies import LEARNED
+
+    a = parse_args(argv)
+    root = a.dir
+    if not os.path.isdir(root):
+        raise InputError("%s: not a directory" % root)
+    layout = runs.Layout(root)
+    if layout.empty():
+        raise InputError("%s: no training.csv, episodes.csv, steps.csv or sweep.csv found"
+                         % root)
+    outdir = a.out or os.path.join(root, "figures")
+    fg.setup_matplotlib()
+    figures = {}
+
+    # Read everything first, so that bad input fails before any file is written.
+    tracks, orbit_info = runs.load_orbits(layout)
+    tr = runs.load_training(layout)
+    if tr is not None and not len(tr.episodes):
+        tr = None
+    stats = runs.load_sweep(layout)
+
+    if tracks and orbit_info:
+        if orbit_info["strategy"] != LEARNED:
+            warn("fig2_orbits: no ddqn rows in any steps.csv; showing strategy '%s' from %s"
+                 % (orbit_info["strategy"], orbit_info["path"]))
+        if orbit_info["total_uavs"] < runs.ORBIT_U:
+            warn("fig2_orbits: only %d UAVs in %s"
+                 % (orbit_info["total_uavs"], orbit_info["path"]))
+        figures["fig2_orbits"] = fg.fig_orbits(tracks, orbit_info, outdir)
+    else:
+        warn("fig2_orbits skipped: no steps.csv with rows under %s" % root)
+
+    if tr is not None:
+        if tr.uavs is not None and tr.uavs != runs.TRAIN_U:
+            warn("fig3_training: no U = %d training run; using U = %d"
+                 % (runs.TRAIN_U, tr.uavs))
+        figures["fig3_training"] = fg.fig_training(tr, outdir)
+    else:
+        warn("fig3_training skipped: no training.csv with rows under %s" % root)
+
+    if stats.stats:
+        if "sweep.csv" not in layout.top:
+            warn("no sweep.csv in %s; figs 4-6 aggregate episodes.csv" % root)
+        for metric, name in (("norm_ee", "fig4_ee"), ("norm_throughput", "fig5_throughput"),
+                             ("norm_energy", "fig6_energy")):
+            figures[name] = fg.fig_sweep(stats, metric, outdir, name)
+    else:
+        warn("fig4_ee, fig5_throughput, fig6_energy skipped: no sweep.csv or episodes.csv "
+             "under %s" % root)
+
+    for name in figures:
+        print(os.path.join(outdir, name + ".png"))
+    if a.report:
+        print(write_report(root, layout, stats, tr, orbit_info, figures, outdir))
+    return 0
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """Entry point: exit status 0, 1 (other failure) or 2 (bad input, one line on stderr)."""
+    args = sys.argv[1:] if argv is None else argv
+    ensure_plotting_python(args)
+    try:
+        return run(args)
+    except InputError as exc:
+        sys.stderr.write(error_line(exc))
+        return 2
+    except KeyboardInterrupt:
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,365 @@
+"""Reading fwuav run folders: train (training.csv), evaluation (episodes.csv, steps.csv) and
+sweep folders (sweep.csv plus u02/, u04/, ... subfolders, optionally with seed*/ below).
+
+Needs numpy. Bad input raises ``InputError`` (see ``fwuav.csvio``).
+"""
+
+import glob
+import math
+import os
+import re
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from fwuav.csvio import RowFilter, numeric_column, read_columns, read_json
+from fwuav.errors import InputError, warn
+from fwuav.stats import MeanCi, finite_mean_ci95
+from fwuav.strategies import (BASELINE, ENERGY_SAVING, HOVER, LEARNED, ORACLE, RANDOM_WALK,
+                              order_strategies)
+
+# Columns read (the files may hold more; see SPEC §10 for the full headers).
+TRAIN_COLS = ["episode", "strategy", "norm_ee"]
+EP_COLS = ["strategy", "uavs", "norm_ee", "norm_throughput", "norm_energy"]
+STEPS_COLS = ["episode", "strategy", "t", "uav", "x_m", "y_m", "height_m"]
+SWEEP_COLS = ["uavs", "strategy", "episodes", "norm_ee_mean", "norm_ee_ci95",
+              "norm_throughput_mean", "norm_throughput_ci95", "norm_energy_mean",
+              "norm_energy_ci95"]
+METRICS = ["norm_ee", "norm_throughput", "norm_energy"]
+METRIC_LABEL = {"norm_ee": "Normalised EE",
+                "norm_throughput": "Normalised throughput",
+                "norm_energy": "Normalised energy"}
+KNOWN_FILES = ("training.csv", "episodes.csv", "steps.csv", "sweep.csv")
+
+TRAIN_U = 10          # Fig. 3 is for U = 10 (or the nearest fleet size available)
+ORBIT_U = 6           # Fig. 2 shows 6 UAVs
+ROLL_FRAC = 0.10      # rolling-mean window = 10 % of the training episodes (min 1)
+
+Columns = Dict[str, np.ndarray]
+NO_STATS = MeanCi(math.nan, math.nan, 0)
+
+
+def read_csv(path: str, required: Sequence[str], text_cols: Sequence[str] = ("strategy",),
+             keep: Optional[RowFilter] = None) -> Columns:
+    """Read a CSV with a header into {column: np.array}; text columns stay strings, the others
+    become floats (unparsable cells nan; see ``csvio.numeric_column``)."""
+    cols = read_columns(path, required, keep)
+    out: Columns = {}
+    for c in required:
+        if c in text_cols:
+            out[c] = np.array(cols[c], dtype=object)
+        else:
+            out[c] = np.array(numeric_column(path, c, cols[c]), dtype=float)
+    return out
+
+
+def _natural_key(s: str) -> List[Any]:
+    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", s)]
+
+
+class Layout:
+    """What a run folder contains: its own known files and its fleet subfolders."""
+
+    def __init__(self, root: str) -> None:
+        self.root = root
+        self.top = {f: os.path.join(root, f) for f in KNOWN_FILES + ("config.json",)
+                    if os.path.isfile(os.path.join(root, f))}
+        # Fleet subfolders u%02d -> list of leaf dirs (the folder itself or seed*/ below).
+        self.fleets: Dict[int, List[str]] = {}
+        for d in sorted(glob.glob(os.path.join(root, "u[0-9]*"))):
+            m = re.fullmatch(r"u(\d+)", os.path.basename(d))
+            if not m or not os.path.isdir(d):
+                continue
+            leaves = set()
+            for f in ("training.csv", "episodes.csv", "steps.csv"):
+                for p in glob.glob(os.path.join(d, "**", f), recursive=True):
+                    leaves.add(os.path.dirname(p))
+            if leaves:
+                self.fleets[int(m.group(1))] = sorted(leaves, key=_natural_key)
+
+    def empty(self) -> bool:
+        """True if the folder holds none of the known files, itself or in fleet folders."""
+        return not any(f in self.top for f in KNOWN_FILES) and not self.fleets
+
+    def leaves_with(self, fname: str, uavs: Optional[int] = None) -> List[Tuple[int, str]]:
+        """(U, path) of every fleet leaf folder's ``fname`` (of fleet size ``uavs`` only)."""
+        fl = self.fleets if uavs is None else {uavs: self.fleets.get(uavs, [])}
+        out = []
+        for u in sorted(fl):
+            out += [(u, os.path.join(d, fname)) for d in fl[u]
+                    if os.path.isfile(os.path.join(d, fname))]
+        return out
+
+    def config(self) -> Tuple[Optional[str], Any]:
+        """(path, parsed) of the folder's config.json, else the first fleet folder's."""
+        if "config.json" in self.top:
+            return self.top["config.json"], read_json(self.top["config.json"])
+        for u in sorted(self.fleets):
+            for d in self.fleets[u]:
+                p = os.path.join(d, "config.json")
+                if os.path.isfile(p):
+                    return p, read_json(p)
+        return None, None
+
+
+def flatten(obj: Any, prefix: str = "") -> List[Tuple[str, Any]]:
+    """[(dotted key, leaf value)] of a parsed JSON value."""
+    out: List[Tuple[str, Any]] = []
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            out += flatten(v, "%s.%s" % (prefix, k) if prefix else str(k))
+    else:
+        out.append((prefix, obj))
+    return out
+
+
+def config_uavs(cfg: Any) -> Optional[int]:
+    """U from a config.json, if it holds a single integer 'uavs' (or 'U') anywhere."""
+    if not isinstance(cfg, dict):
+        return None
+    for key, val in flatten(cfg):
+        leaf = key.split(".")[-1]
+        if leaf in ("uavs", "U", "num_uavs", "n_uavs") and isinstance(val, int) \
+                and not isinstance(val, bool):
+            return val
+    return None
+
+
+def rel(path: str, root: str) -> str:
+    """``path`` relative to ``root`` where possible."""
+    try:
+        return os.path.relpath(path, root)
+    except ValueError:
+        return path
+
+
+def rolling_centered(y: Sequence[float], w: int) -> np.ndarray:
+    """Centered moving average, window w, truncated at the ends; NaNs ignored.
+    Element i averages y[i - (w-1)//2 .. i + w//2]."""
+    y = np.asarray(y, dtype=float)
+    n = len(y)
+    ok = np.isfinite(y)
+    c = np.concatenate([[0.0], np.cumsum(np.where(ok, y, 0.0))])
+    k = np.concatenate([[0], np.cumsum(ok)])
+    i = np.arange(n)
+    lo = np.clip(i - (w - 1) // 2, 0, n)
+    hi = np.clip(i + w // 2 + 1, 0, n)
+    cnt = k[hi] - k[lo]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(cnt > 0, (c[hi] - c[lo]) / np.maximum(cnt, 1), np.nan)
+
+
+class SweepStats:
+    """stats[(U, strategy)][metric] = MeanCi(mean, ci95, n) per fleet size and strategy."""
+
+    def __init__(self) -> None:
+        self.stats: Dict[Tuple[int, str], Dict[str, MeanCi]] = {}
+        self.source: Optional[str] = None
+        # oracle_ratio[U] = MeanCi of EE_ddqn / EE_oracle over the trials that have both (from
+        # the episodes.csv files; empty without them).
+        self.oracle_ratio: Dict[int, MeanCi] = {}
+
+    def fleets(self) -> List[int]:
+        return sorted({u for u, _ in self.stats})
+
+    def strategies(self) -> List[str]:
+        return order_strategies([s for _, s in self.stats])
+
+    def get(self, u: int, s: str, metric: str) -> MeanCi:
+        return self.stats.get((u, s), {}).get(metric, NO_STATS)
+
+    def mean(self, u: int, s: str, metric: str = "norm_ee") -> float:
+        return self.get(u, s, metric)[0]
+
+    def has(self, s: str) -> bool:
+        return any(k[1] == s for k in self.stats)
+
+
+def oracle_ratios(files: Sequence[str]) -> Dict[int, MeanCi]:
+    """{U: MeanCi} of EE_ddqn / EE_oracle per trial, pairing the two strategies' rows of the
+    same episode in the same file (the oracle runs on the first K trials only)."""
+    ratios: Dict[int, List[float]] = {}
+    for p in files:
+        t = read_csv(p, ["episode", "strategy", "uavs", "ee_bits_per_j"])
+        ee = {}
+        for i in range(len(t["strategy"])):
+            if t["strategy"][i] in (LEARNED, ORACLE) and np.isfinite(t["uavs"][i]):
+                ee[(int(t["uavs"][i]), t["episode"][i], t["strategy"][i])] = t["ee_bits_per_j"][i]
+        for (u, e, s), v in ee.items():
+            o = ee.get((u, e, ORACLE))
+            if s == LEARNED and o is not None and o > 0:
+                ratios.setdefault(u, []).append(v / o)
+    return {u: finite_mean_ci95(r) for u, r in ratios.items()}
+
+
+def load_sweep(layout: Layout) -> SweepStats:
+    """Figs. 4-6 data: sweep.csv if present, else the episodes.csv files aggregated."""
+    st = SweepStats()
+    episode_files = ([layout.top["episodes.csv"]] if "episodes.csv" in layout.top else []) + \
+        [p for _, p in layout.leaves_with("episodes.csv")]
+    st.oracle_ratio = oracle_ratios(episode_files)
+    if "sweep.csv" in layout.top:
+        p = layout.top["sweep.csv"]
+        t = read_csv(p, SWEEP_COLS)
+        for i in range(len(t["uavs"])):
+            u = int(t["uavs"][i])
+            s = t["strategy"][i]
+            n = int(t["episodes"][i]) if np.isfinite(t["episodes"][i]) else 0
+            st.stats[(u, s)] = {m: MeanCi(t[m + "_mean"][i], t[m + "_ci95"][i], n)
+                                for m in METRICS}
+        st.source = p
+        return st
+    # Fallback: aggregate episodes.csv files (top level and/or fleet subfolders).
+    if not episode_files:
+        return st
+    pooled: Dict[Tuple[int, str], Dict[str, List[float]]] = {}
+    for p in episode_files:
+        t = read_csv(p, EP_COLS)
+        for i in range(len(t["uavs"])):
+            if not np.isfinite(t["uavs"][i]):
+                continue
+            key = (int(t["uavs"][i]), t["strategy"][i])
+            d = pooled.setdefault(key, {m: [] for m in METRICS})
+            for m in METRICS:
+                d[m].append(t[m][i])
+    for key, d in pooled.items():
+        st.stats[key] = {m: finite_mean_ci95(d[m]) for m in METRICS}
+    st.source = ", ".join(episode_files)
+    return st
+
+
+class Training:
+    """Per-episode normalised EE per strategy (averaged over seeds if several)."""
+
+    def __init__(self, episodes: np.ndarray, series: Dict[str, np.ndarray],
+                 uavs: Optional[int], files: List[str]) -> None:
+        self.episodes = episodes          # episode numbers
+        self.series = series              # {strategy: values aligned with episodes}
+        self.uavs = uavs
+        self.files = files
+        self.window = max(1, int(round(ROLL_FRAC * len(episodes))))
+        self.rolling = {s: rolling_centered(y, self.window) for s, y in series.items()}
+
+    def heuristics(self) -> List[str]:
+        return [s for s in order_strategies(self.series) if s not in (LEARNED, ORACLE)]
+
+    def overtake_episode(self) -> Optional[int]:
+        """First episode from which the ddqn rolling mean stays above every heuristic's
+        rolling mean up to the end of training; None if it never does."""
+        if LEARNED not in self.rolling or not self.heuristics():
+            return None
+        best = np.max(np.vstack([np.where(np.isfinite(self.rolling[h]), self.rolling[h],
+                                          -np.inf) for h in self.heuristics()]), axis=0)
+        ahead = self.rolling[LEARNED] > best
+        if not len(ahead) or not ahead[-1]:
+            return None
+        behind = np.nonzero(~ahead)[0]
+        k = 0 if len(behind) == 0 else behind[-1] + 1
+        return int(self.episodes[k])
+
+
+def _training_files(layout: Layout) -> Tuple[List[str], Optional[int]]:
+    """(training.csv files, U) for Fig. 3: DIR's own, else the fleet nearest U = 10."""
+    if "training.csv" in layout.top:
+        cfg = None
+        if "config.json" in layout.top:
+            try:
+                cfg = read_json(layout.top["config.json"])
+            except InputError as exc:
+                warn(str(exc))
+        return [layout.top["training.csv"]], config_uavs(cfg)
+    cands = sorted({u for u, _ in layout.leaves_with("training.csv")},
+                   key=lambda u: (abs(u - TRAIN_U), -u))
+    if not cands:
+        return [], None
+    return [p for _, p in layout.leaves_with("training.csv", cands[0])], cands[0]
+
+
+def load_training(layout: Layout) -> Optional[Training]:
+    """The Fig. 3 training curves (mean over the seeds' files), or None."""
+    files, uavs = _training_files(layout)
+    per_file = []
+    for p in files:
+        t = read_csv(p, TRAIN_COLS)
+        if len(t["episode"]) == 0:
+            warn("%s has no rows" % p)
+            continue
+        d = {}
+        for s in set(t["strategy"]):
+            m = t["strategy"] == s
+            ep, y = t["episode"][m], t["norm_ee"][m]
+            uniq, inv = np.unique(ep, return_inverse=True)
+            sums = np.bincount(inv, weights=np.nan_to_num(y, nan=0.0))
+            cnts = np.bincount(inv, weights=np.isfinite(y).astype(float))
+            with np.errstate(invalid="ignore", divide="ignore"):
+                d[s] = dict(zip(uniq.tolist(), (sums / cnts).tolist()))
+        per_file.append(d)
+    if not per_file:
+        return None
+    # Episodes present for ddqn (or any strategy) in every file.
+    strategies = set.intersection(*[set(d) for d in per_file])
+    ref = LEARNED if LEARNED in strategies else sorted(strategies)[0] if strategies else None
+    if ref is None:
+        return None
+    eps = sorted(set.intersection(*[set(d[ref]) for d in per_file]))
+    series = {}
+    for s in strategies:
+        mat = np.array([[d[s].get(e, math.nan) for e in eps] for d in per_file], dtype=float)
+        with np.errstate(invalid="ignore"):
+            series[s] = np.nanmean(mat, axis=0) if len(per_file) > 1 else mat[0]
+    return Training(np.array(eps, dtype=float), series, uavs, files)
+
+
+Tracks = Dict[int, Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]
+# Fig. 2 preference after ddqn: these first, then unknown names, the hovering quadcopter last.
+_ORBIT_NEXT = [BASELINE, ENERGY_SAVING, RANDOM_WALK, ORACLE]
+
+
+def _orbit_preference(strategies: List[str]) -> List[str]:
+    return [LEARNED] + [s for s in _ORBIT_NEXT if s in strategies] + \
+        [s for s in strategies if s not in [LEARNED, HOVER] + _ORBIT_NEXT] + \
+        ([HOVER] if HOVER in strategies else [])
+
+
+def load_orbits(layout: Layout) -> Tuple[Optional[Tracks], Optional[Dict[str, Any]]]:
+    """(tracks, info) for Fig. 2: tracks {uav: (t, x, y, h)} of the first episode of up to 6
+    UAVs, from DIR's steps.csv or the fleet folders' (U = 6 first); ddqn preferred."""
+    files: List[Tuple[Optional[int], str]] = []
+    if "steps.csv" in layout.top:
+        files.append((None, layout.top["steps.csv"]))
+    files += layout.leaves_with("steps.csv", ORBIT_U)
+    files += [x for x in layout.leaves_with("steps.csv") if x[0] != ORBIT_U]
+    if not files:
+        return None, None
+    fallback = None
+    for u, p in files:
+        first_ep: Dict[str, str] = {}
+
+        def keep(rec: Dict[str, str], first_ep: Dict[str, str] = first_ep) -> bool:
+            s = rec["strategy"]
+            e = rec["episode"]
+            if s not in first_ep:
+                first_ep[s] = e
+            return first_ep[s] == e
+
+        t = read_csv(p, STEPS_COLS, keep=keep)
+        if len(t["t"]) == 0:
+            continue
+        for s in _orbit_preference(order_strategies(first_ep)):
+            m = t["strategy"] == s
+            if not m.any():
+                continue
+            uavs = sorted(set(t["uav"][m].astype(int).tolist()))[:ORBIT_U]
+            tracks = {}
+            for i in uavs:
+                mi = m & (t["uav"] == i)
+                o = np.argsort(t["t"][mi], kind="stable")
+                tracks[i] = tuple(t[c][mi][o] for c in ("t", "x_m", "y_m", "height_m"))
+            info = dict(path=p, strategy=s, episode=first_ep[s], uavs=u,
+                        total_uavs=len(set(t["uav"][m].astype(int).tolist())))
+            if s == LEARNED:
+                return tracks, info
+            if fallback is None:
+                fallback = (tracks, info)
+            break
+    return fallback if fallback else (None, None)

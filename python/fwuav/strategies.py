@@ -1,0 +1,28 @@
+"""Strategy names as written by the fwuav binary, and their order in figures and tables."""
+
+from typing import Iterable, List, Set
+
+BASELINE = "min-radius"       # the normalisation reference (SPEC §5)
+LEARNED = "ddqn"
+ORACLE = "oracle"             # beyond the paper: best static orbits, on a few trials
+HOVER = "hover"
+ENERGY_SAVING = "energy-saving"
+RANDOM_WALK = "random-walk"
+STRATEGY_ORDER = [LEARNED, BASELINE, HOVER, RANDOM_WALK, ENERGY_SAVING, ORACLE]
+
+# Every strategy name passed to order_strategies so far; the figures give the names not in
+# STRATEGY_ORDER their colours from this set.
+_seen: Set[str] = set()
+
+
+def order_strategies(names: Iterable[str]) -> List[str]:
+    """Distinct names, the known ones in STRATEGY_ORDER, then the others sorted."""
+    uniq = list(dict.fromkeys(names))
+    _seen.update(uniq)
+    known = [s for s in STRATEGY_ORDER if s in uniq]
+    return known + sorted(s for s in uniq if s not in STRATEGY_ORDER)
+
+
+def seen_strategies() -> Set[str]:
+    """The names order_strategies has seen (a copy)."""
+    return set(_seen)
