@@ -3,183 +3,262 @@
 
 Usage: beyond_summary.py OUT_DIR [QUICK_DIR] > summary.md   (standard library only)
 QUICK_DIR: a sweep run with --oracle-trials, for the oracle table at every fleet size.
+
+Confidence intervals come from fwuav.stats (python/fwuav; the same Student t as the C++). The
+oracle and mobility CIs are over evaluation episodes (trials) of the training seed(s) named in
+their captions, so they do not cover training randomness; the ablation CIs are over seeds.
+Exit status 2 with a one-line message naming the path on bad input; nothing is printed then.
 """
-import csv
-import math
 import os
 import sys
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+
+from fwuav.csvio import read_records  # noqa: E402
+from fwuav.errors import InputError, error_line  # noqa: E402
+from fwuav.stats import mean_ci95, sample_mean, welch_diff_ci95  # noqa: E402
+
+PROG = "beyond_summary"
+EP_COLS = ["episode", "strategy", "users", "ee_bits_per_j", "norm_ee", "norm_throughput",
+           "norm_energy"]
+EP_NUMERIC = ["users", "ee_bits_per_j", "norm_ee", "norm_throughput", "norm_energy"]
+MOBILITY_STRATEGIES = ("ddqn", "min-radius", "hover", "random-walk", "energy-saving")
+MOBILITY_CASES = (("static", "static"), ("pedestrian", "pedestrian, 1-2 m/s"),
+                  ("vehicle", "vehicle, 10-20 m/s"),
+                  ("vehicle-trained", "vehicle, 10-20 m/s, ddqn trained on them"))
+ABLATIONS = ("paper", "no-communication", "fixed-order", "shared-parameters", "stack-1",
+             "relu-heads")
+SCALE_FLEETS = (10, 20, 50, 100)
+
+Row = Dict[str, Any]
 
 
-def mean_ci(values):
-    n = len(values)
-    if n == 0:
-        return float("nan"), float("nan")
-    m = sum(values) / n
-    if n < 2:
-        return m, 0.0
-    s = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1))
-    return m, t975(n - 1) * s / math.sqrt(n)
+def episodes(path: str) -> List[Row]:
+    """The rows of an episodes.csv (numeric columns as floats)."""
+    return read_records(path, EP_COLS, EP_NUMERIC)
 
 
-def episodes(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
-def by_strategy(rows, key="norm_ee"):
-    out = {}
+def by_strategy(rows: Sequence[Row], path: str, names: Sequence[str],
+                key: str = "norm_ee") -> Dict[str, List[float]]:
+    """{strategy: [key values]} for ``names``; each must have rows."""
+    out: Dict[str, List[float]] = {}
     for r in rows:
-        out.setdefault(r["strategy"], []).append(float(r[key]))
+        out.setdefault(str(r["strategy"]), []).append(float(r[key]))
+    for name in names:
+        if name not in out:
+            raise InputError("%s: no '%s' rows" % (path, name))
     return out
 
 
-def fmt(m, ci):
+def fmt(m: float, ci: float) -> str:
     return f"{m:.3f} ± {ci:.3f}"
 
 
-def t975(df):
-    """Two-sided 95 % Student-t quantile (df >= 1; 1.96 beyond 30)."""
-    if df in T975:
-        return T975[df]
-    return 2.04 if df <= 30 else 1.96
-
-
-def job_episodes(job_dir):
-    """Every episodes.csv row of a sweep job folder (uNN, or its seedK subfolders)."""
-    rows = []
-    for dirpath, _, files in sorted(os.walk(job_dir)):
-        if "episodes.csv" in files:
+def job_episodes(job_dir: str) -> Tuple[List[Row], int]:
+    """Every episodes.csv row of a sweep job folder (uNN, or its seedK subfolders) and the
+    number of episodes.csv files (training seeds) they come from."""
+    rows: List[Row] = []
+    files = 0
+    for dirpath, _, names in sorted(os.walk(job_dir)):
+        if "episodes.csv" in names:
             rows += episodes(os.path.join(dirpath, "episodes.csv"))
-    return rows
+            files += 1
+    return rows, files
 
 
-def oracle_sources(out, quick):
-    """(U, rows) per fleet size with oracle rows: the quick sweep's jobs, else OUT/oracle/uNN."""
-    found = []
+OracleSource = Tuple[int, List[Row], str, int]   # (U, rows, "sweep" / "evaluate", seeds)
+
+
+def oracle_sources(out: str, quick: Optional[str]) -> List[OracleSource]:
+    """Per fleet size with oracle rows: the quick sweep's jobs, else OUT/oracle/uNN."""
+    found: List[OracleSource] = []
     if quick and os.path.isdir(quick):
         for d in sorted(os.listdir(quick)):
             if d.startswith("u") and d[1:].isdigit() and os.path.isdir(os.path.join(quick, d)):
-                rows = job_episodes(os.path.join(quick, d))
+                rows, seeds = job_episodes(os.path.join(quick, d))
                 if any(r["strategy"] == "oracle" for r in rows):
-                    found.append((int(d[1:]), rows, "sweep"))
+                    found.append((int(d[1:]), rows, "sweep", seeds))
     if not found and os.path.isdir(os.path.join(out, "oracle")):
         for d in sorted(os.listdir(os.path.join(out, "oracle"))):
             found.append((int(d[1:]), episodes(os.path.join(out, "oracle", d, "episodes.csv")),
-                          "evaluate"))
+                          "evaluate", 1))
     return sorted(found, key=lambda x: x[0])
 
 
-def main(out, quick=None):
-    print("## Oracle: how far the ddqn is from the best static orbits\n")
+def ci_over_trials(seed_counts: Sequence[int]) -> str:
+    """What the oracle table's CIs are over, given the training seeds per fleet size."""
+    n = sorted(set(seed_counts)) or [1]
+    if n == [1]:
+        return ("over those trials, i.e. over evaluation episodes of one training seed "
+                "(training randomness not covered)")
+    return ("over those trials, i.e. over the evaluation episodes of %s training seeds pooled "
+            "per fleet size (not a CI over seeds)" % " or ".join(map(str, n)))
+
+
+def oracle_table(out: str, quick: Optional[str]) -> List[str]:
+    lines = ["## Oracle: how far the ddqn is from the best static orbits\n"]
     sources = oracle_sources(out, quick)
+    over = "± 95 % CI " + ci_over_trials([s[3] for s in sources])
     if sources and sources[0][2] == "sweep":
-        print(f"From the sweep in `{quick}` (run with `--oracle-trials K`): the oracle on the "
-              "first K evaluation trials of each fleet size; every column below is over those "
-              "same trials. `ddqn / oracle` is the mean over trials of EE_ddqn / EE_oracle.\n")
+        lines.append(f"From the sweep in `{quick}` (run with `--oracle-trials K`): the oracle on "
+                     "the first K evaluation trials of each fleet size; every column below is "
+                     "over those same trials. `ddqn / oracle` is the mean over trials of "
+                     f"EE_ddqn / EE_oracle. Normalised EE, mean {over}.\n")
     else:
-        print("Same fresh trials for every strategy (evaluation seed 4242); the ddqn is the quick "
-              "sweep's checkpoint of that fleet size. `ddqn / oracle` is the mean over trials of "
-              "EE_ddqn / EE_oracle.\n")
-    print("| U | trials | ddqn | energy-saving | random-walk | oracle | ddqn / oracle |")
-    print("|---|---|---|---|---|---|---|")
-    for u, rows, _ in sources:
-        raw = {}
+        lines.append("Same fresh trials for every strategy (evaluation seed 4242); the ddqn is "
+                     "the quick sweep's checkpoint of that fleet size. `ddqn / oracle` is the "
+                     f"mean over trials of EE_ddqn / EE_oracle. Normalised EE, mean {over}.\n")
+    lines.append("| U | trials | ddqn | energy-saving | random-walk | oracle | "
+                 "ddqn / oracle (± CI over trials) |")
+    lines.append("|---|---|---|---|---|---|---|")
+    for u, rows, _, _ in sources:
+        raw: Dict[Any, Dict[str, Row]] = {}
         for r in rows:
-            raw.setdefault(r["episode"], {})[r["strategy"]] = r
+            raw.setdefault(r["episode"], {})[str(r["strategy"])] = r
         trials = [v for v in raw.values() if "oracle" in v]
-        col = lambda name: mean_ci([float(v[name]["norm_ee"]) for v in trials])
+        for v in trials:
+            for name in ("ddqn", "energy-saving", "random-walk"):
+                if name not in v:
+                    raise InputError("fleet size %d: trial %s has an oracle row but no '%s' row"
+                                     % (u, v["oracle"]["episode"], name))
+
+        def col(name: str) -> str:
+            return fmt(*mean_ci95(float(v[name]["norm_ee"]) for v in trials)[:2])
+
         ratios = [float(v["ddqn"]["ee_bits_per_j"]) / float(v["oracle"]["ee_bits_per_j"])
                   for v in trials]
-        m, ci = mean_ci(ratios)
-        print(f"| {u} | {len(trials)} | {fmt(*col('ddqn'))} | {fmt(*col('energy-saving'))} | "
-              f"{fmt(*col('random-walk'))} | {fmt(*col('oracle'))} | "
-              f"{100 * m:.1f} % ± {100 * ci:.1f} |")
+        m, ci, _ = mean_ci95(ratios)
+        lines.append(f"| {u} | {len(trials)} | {col('ddqn')} | {col('energy-saving')} | "
+                     f"{col('random-walk')} | {col('oracle')} | "
+                     f"{100 * m:.1f} % ± {100 * ci:.1f} |")
+    return lines
 
-    print("\n## Mobile users (random waypoint), U = 10\n")
-    print("The U = 10 ddqn trained on static users (last row: trained with vehicle-speed "
-          "users, quick preset), evaluated on the same 40 fresh trials with users moving at the "
-          "given speeds (no pause); normalised EE, mean ± 95 % CI.\n")
-    print("| users | ddqn | min-radius | hover | random-walk | energy-saving |")
-    print("|---|---|---|---|---|---|")
-    for case, label in (("static", "static"), ("pedestrian", "pedestrian, 1-2 m/s"),
-                        ("vehicle", "vehicle, 10-20 m/s"),
-                        ("vehicle-trained", "vehicle, 10-20 m/s, ddqn trained on them")):
+
+def mobility_table(out: str) -> List[str]:
+    lines = ["\n## Mobile users (random waypoint), U = 10\n",
+             "The U = 10 ddqn trained on static users (last row: trained with vehicle-speed "
+             "users, quick preset), evaluated on the same 40 fresh trials with users moving at "
+             "the given speeds (no pause); normalised EE, mean ± 95 % CI over the 40 evaluation "
+             "episodes of one training seed (training randomness not covered: see the ablation "
+             "table for the spread over seeds).\n",
+             "| users (CI over episodes, one seed) | ddqn | min-radius | hover | random-walk | "
+             "energy-saving |",
+             "|---|---|---|---|---|---|"]
+    for case, label in MOBILITY_CASES:
         p = os.path.join(out, "mobility", case, "episodes.csv")
         if not os.path.exists(p):
             continue
-        s = by_strategy(episodes(p))
-        cells = " | ".join(fmt(*mean_ci(s[k])) for k in
-                           ("ddqn", "min-radius", "hover", "random-walk", "energy-saving"))
-        print(f"| {label} | {cells} |")
+        s = by_strategy(episodes(p), p, MOBILITY_STRATEGIES)
+        cells = " | ".join(fmt(*mean_ci95(s[k])[:2]) for k in MOBILITY_STRATEGIES)
+        lines.append(f"| {label} | {cells} |")
+    return lines
 
-    print("\n## Ablations at U = 10 (quick preset)\n")
-    print("Each variant trained with several seeds (150 episodes each) and evaluated greedily on "
-          "40 fresh trials per seed. `ddqn norm EE`: mean of the per-seed means ± 95 % CI over "
-          "seeds (Student t), which covers training randomness; `Δ vs paper`: difference of "
-          "those means ± its 95 % CI (Welch); `beyond CI`: whether that CI excludes 0.\n")
-    print("| variant | seeds | ddqn norm EE | per-seed means | Δ vs paper | beyond CI | "
-          "norm energy | norm throughput |")
-    print("|---|---|---|---|---|---|---|---|")
+
+def ablation_variant(root: str) -> Tuple[List[float], float, float]:
+    """(per-seed ddqn mean norm EE, pooled mean norm energy, pooled mean norm throughput)."""
+    per_seed: List[float] = []
+    energy: List[float] = []
+    throughput: List[float] = []
+    for dirpath, _, files in sorted(os.walk(root)):
+        if "episodes.csv" in files:
+            p = os.path.join(dirpath, "episodes.csv")
+            rows = [r for r in episodes(p) if r["strategy"] == "ddqn"]
+            if not rows:
+                raise InputError("%s: no 'ddqn' rows" % p)
+            per_seed.append(sample_mean([float(r["norm_ee"]) for r in rows]))
+            energy += [float(r["norm_energy"]) for r in rows]
+            throughput += [float(r["norm_throughput"]) for r in rows]
+    if not per_seed:
+        raise InputError("%s: no episodes.csv below it" % root)
+    return per_seed, sample_mean(energy), sample_mean(throughput)
+
+
+def ablation_table(out: str) -> List[str]:
+    lines = ["\n## Ablations at U = 10 (quick preset)\n",
+             "Each variant trained with several seeds (150 episodes each) and evaluated greedily "
+             "on 40 fresh trials per seed. `ddqn norm EE`: mean of the per-seed means ± 95 % CI "
+             "over seeds (Student t), which covers training randomness; `Δ vs paper`: "
+             "difference of those means ± its 95 % CI (Welch); `beyond CI`: whether that CI "
+             "excludes 0.\n",
+             "| variant | seeds | ddqn norm EE | per-seed means | Δ vs paper | beyond CI | "
+             "norm energy | norm throughput |",
+             "|---|---|---|---|---|---|---|---|"]
     variants = {}
-    for name in ("paper", "no-communication", "fixed-order", "shared-parameters", "stack-1",
-                 "relu-heads"):
+    for name in ABLATIONS:
         root = os.path.join(out, "ablation", name)
-        if not os.path.exists(os.path.join(root, "sweep.csv")):
-            continue
-        per_seed, energy, throughput = [], [], []
-        for dirpath, _, files in sorted(os.walk(root)):
-            if "episodes.csv" in files:
-                rows = [r for r in episodes(os.path.join(dirpath, "episodes.csv"))
-                        if r["strategy"] == "ddqn"]
-                per_seed.append(sum(float(r["norm_ee"]) for r in rows) / len(rows))
-                energy += [float(r["norm_energy"]) for r in rows]
-                throughput += [float(r["norm_throughput"]) for r in rows]
-        variants[name] = (per_seed, sum(energy) / len(energy),
-                          sum(throughput) / len(throughput))
+        if os.path.exists(os.path.join(root, "sweep.csv")):
+            variants[name] = ablation_variant(root)
     base = variants.get("paper")
     for name, (per_seed, energy, throughput) in variants.items():
-        m, ci = mean_ci(per_seed)
+        m, ci, _ = mean_ci95(per_seed)
         delta, verdict = "", ""
         if base and name != "paper" and len(per_seed) > 1 and len(base[0]) > 1:
-            mb, _ = mean_ci(base[0])
-            va = sum((v - m) ** 2 for v in per_seed) / (len(per_seed) - 1) / len(per_seed)
-            vb = sum((v - mb) ** 2 for v in base[0]) / (len(base[0]) - 1) / len(base[0])
-            se = math.sqrt(va + vb)
-            df = (va + vb) ** 2 / ((va ** 2 / (len(per_seed) - 1) if va else 0) +
-                                   (vb ** 2 / (len(base[0]) - 1) if vb else 0) or 1e-300)
-            half = t975(max(1, int(df))) * se
-            delta = f"{m - mb:+.3f} ± {half:.3f}"
-            verdict = ("**higher**" if m - mb - half > 0 else
-                       "**lower**" if m - mb + half < 0 else "no")
-        print(f"| {name} | {len(per_seed)} | {fmt(m, ci)} | "
-              f"{', '.join(f'{v:.3f}' for v in per_seed)} | {delta} | {verdict} | "
-              f"{energy:.3f} | {throughput:.3f} |")
+            d, half, _ = welch_diff_ci95(per_seed, base[0])
+            delta = f"{d:+.3f} ± {half:.3f}"
+            verdict = ("**higher**" if d - half > 0 else "**lower**" if d + half < 0 else "no")
+        lines.append(f"| {name} | {len(per_seed)} | {fmt(m, ci)} | "
+                     f"{', '.join(f'{v:.3f}' for v in per_seed)} | {delta} | {verdict} | "
+                     f"{energy:.3f} | {throughput:.3f} |")
+    return lines
 
-    print("\n## Cost against fleet size\n")
-    print("Wall time of one command on this 2-core machine (T = 250), divided by its 2 "
-          "episodes: `simulate --strategy all` (min-radius, hover, random walk, energy-saving; "
-          "1 thread) and `train` (ddqn and the heuristics; batch 64, 2 threads).\n")
+
+def read_timings(path: str) -> Dict[str, float]:
+    """{name: seconds} of beyond_paper.sh's timings.txt ("NAME milliseconds" lines)."""
     timings = {}
-    with open(os.path.join(out, "timings.txt")) as f:
-        for line in f:
-            name, ms = line.split()
+    try:
+        with open(path) as f:
+            text = f.read()
+    except OSError as exc:
+        raise InputError("cannot read %s: %s" % (path, exc.strerror or exc))
+    for lineno, line in enumerate(text.splitlines(), start=1):
+        parts = line.split()
+        try:
+            name, ms = parts
             timings[name] = float(ms) / 1000.0
-    users = {}
-    print("| U | users | simulate s / episode | train s / episode |")
-    print("|---|---|---|---|")
-    for u in (10, 20, 50, 100):
+        except ValueError:
+            raise InputError("%s:%d: expected 'NAME milliseconds', got '%s'"
+                             % (path, lineno, line))
+    return timings
+
+
+def scale_table(out: str) -> List[str]:
+    lines = ["\n## Cost against fleet size\n",
+             "Wall time of one command on this 2-core machine (T = 250), divided by its 2 "
+             "episodes: `simulate --strategy all` (min-radius, hover, random walk, energy-saving; "
+             "1 thread) and `train` (ddqn and the heuristics; batch 64, 2 threads).\n"]
+    timings = read_timings(os.path.join(out, "timings.txt"))
+    lines += ["| U | users | simulate s / episode | train s / episode |", "|---|---|---|---|"]
+    for u in SCALE_FLEETS:
         sim = timings.get(f"scale_simulate_{u}")
         tr = timings.get(f"scale_train_{u}")
         if sim is None or tr is None:
             continue
         rows = episodes(os.path.join(out, "scale", f"sim{u}", "episodes.csv"))
-        n = sum(int(r["users"]) for r in rows if r["strategy"] == "min-radius") / 2
-        print(f"| {u} | {n:.0f} | {sim / 2:.2f} | {tr / 2:.2f} |")
+        n = sum(float(r["users"]) for r in rows if r["strategy"] == "min-radius") / 2
+        lines.append(f"| {u} | {n:.0f} | {sim / 2:.2f} | {tr / 2:.2f} |")
+    return lines
+
+
+def summary(out: str, quick: Optional[str] = None) -> str:
+    """The whole summary.md text."""
+    lines = oracle_table(out, quick) + mobility_table(out) + ablation_table(out) + \
+        scale_table(out)
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: Sequence[str]) -> int:
+    if len(argv) not in (1, 2):
+        sys.stderr.write("usage: beyond_summary.py OUT_DIR [QUICK_DIR]\n")
+        return 2
+    try:
+        text = summary(*argv)
+    except InputError as exc:
+        sys.stderr.write(error_line(exc, PROG))
+        return 2
+    sys.stdout.write(text)
+    return 0
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (2, 3):
-        sys.exit("usage: beyond_summary.py OUT_DIR [QUICK_DIR]")
-    main(*sys.argv[1:])
+    sys.exit(main(sys.argv[1:]))
