@@ -57,12 +57,14 @@ def fmt(m: float, ci: float) -> str:
 
 def job_episodes(job_dir: str) -> Tuple[List[Row], int]:
     """Every episodes.csv row of a sweep job folder (uNN, or its seedK subfolders) and the
-    number of episodes.csv files (training seeds) they come from."""
+    number of episodes.csv files (training seeds) they come from. Each row gets "trial":
+    (file, episode), since every seed numbers its own fresh trials from 0."""
     rows: List[Row] = []
     files = 0
     for dirpath, _, names in sorted(os.walk(job_dir)):
         if "episodes.csv" in names:
-            rows += episodes(os.path.join(dirpath, "episodes.csv"))
+            p = os.path.join(dirpath, "episodes.csv")
+            rows += [dict(r, trial=(p, r["episode"])) for r in episodes(p)]
             files += 1
     return rows, files
 
@@ -81,8 +83,9 @@ def oracle_sources(out: str, quick: Optional[str]) -> List[OracleSource]:
                     found.append((int(d[1:]), rows, "sweep", seeds))
     if not found and os.path.isdir(os.path.join(out, "oracle")):
         for d in sorted(os.listdir(os.path.join(out, "oracle"))):
-            found.append((int(d[1:]), episodes(os.path.join(out, "oracle", d, "episodes.csv")),
-                          "evaluate", 1))
+            p = os.path.join(out, "oracle", d, "episodes.csv")
+            rows = [dict(r, trial=(p, r["episode"])) for r in episodes(p)]
+            found.append((int(d[1:]), rows, "evaluate", 1))
     return sorted(found, key=lambda x: x[0])
 
 
@@ -115,7 +118,7 @@ def oracle_table(out: str, quick: Optional[str]) -> List[str]:
     for u, rows, _, _ in sources:
         raw: Dict[Any, Dict[str, Row]] = {}
         for r in rows:
-            raw.setdefault(r["episode"], {})[str(r["strategy"])] = r
+            raw.setdefault(r["trial"], {})[str(r["strategy"])] = r
         trials = [v for v in raw.values() if "oracle" in v]
         for v in trials:
             for name in ("ddqn", "energy-saving", "random-walk"):
