@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Write synthetic fwuav run folders for testing scripts/fwuav_plot.py.
+"""Write synthetic fwuav run folders for testing fwuav report (scripts/fwuav_plot.py).
 
-Usage: python3 tests/plot/make_fake_runs.py OUTDIR [--seeds N]
+Usage: python3 tests/python/make_fake_runs.py OUTDIR [--seeds N]
 
 Creates
   OUTDIR/sweep/      a sweep folder: sweep.csv, config.json, u02/ u04/ u06/ (each with
@@ -12,8 +12,9 @@ Creates
   OUTDIR/eval06/     an evaluation folder without steps.csv: episodes.csv, config.json.
 
 The numbers are designed so that the claims check has round, hand-computable answers
-(see DESIGN below and tests/plot/test_plot.py). Only the Python standard library is used,
-so the data do not depend on numpy's random streams.
+(see DESIGN below and tests/python/test_report.py). Only the Python standard library and
+fwuav.stats (python/, standard library only) are used, so the data do not depend on numpy's
+random streams; sweep.csv's CIs are fwuav.stats.mean_ci95's, as the C++ would write them.
 """
 
 import argparse
@@ -22,6 +23,11 @@ import json
 import math
 import os
 import random
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "python"))
+from fwuav.stats import mean_ci95  # noqa: E402
 
 STRATEGIES = ["ddqn", "min-radius", "hover", "random-walk", "energy-saving"]
 FLEETS = [2, 4, 6]
@@ -121,15 +127,6 @@ def eval_rows(rng, uavs, n_episodes, first_episode=1):
                          ne[k], nt[k], nn[k]])
     rows.sort(key=lambda r: (r[0], STRATEGIES.index(r[1])))
     return rows, values
-
-
-def mean_ci(xs):
-    n = len(xs)
-    m = sum(xs) / n
-    if n < 2:
-        return m, 0.0
-    var = sum((x - m) ** 2 for x in xs) / (n - 1)
-    return m, 1.96 * math.sqrt(var / n)
 
 
 def training_rows(rng, uavs, n_episodes, crossover):
@@ -268,7 +265,7 @@ def make_sweep(root, seeds=1):
         for s in STRATEGIES:
             row = [u, s, EVAL_EPISODES * seeds]
             for k in ("norm_ee", "norm_throughput", "norm_energy"):
-                m, ci = mean_ci(pooled[(u, s, k)])
+                m, ci, _ = mean_ci95(pooled[(u, s, k)])
                 row += [m, ci]
             out.append(row)
     write_csv(os.path.join(root, "sweep.csv"), SWEEP_HEADER, out)

@@ -1,0 +1,297 @@
+"""fwuav report (scripts/fwuav_plot.py -> fwuav.report) on synthetic runs (make_fake_runs.py):
+figures, report.md sections, claims-check numbers, folder kinds and bad input.
+
+Ported from tests/plot/test_plot.py (unittest); every assertion kept.
+"""
+
+import csv
+import os
+import re
+import struct
+from typing import Dict, List, Optional, Tuple
+
+import pytest
+
+from conftest import Result, run_plot
+
+FIGURES = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy"]
+
+
+def claims_table(report_text: str) -> Dict[str, Tuple[str, str, str, str]]:
+    """{'1': (claim, ours, threshold, holds), ...} from the claims-check table."""
+    sec = report_text.split("## Claims check", 1)[1]
+    rows = {}
+    for line in sec.splitlines():
+        m = re.match(r"^\| (\w+) \| (.*) \| (.*) \| (.*) \| (\S+) \|$", line)
+        if m and m.group(1) != "#":
+            rows[m.group(1)] = (m.group(2), m.group(3), m.group(4), m.group(5))
+    return rows
+
+
+def png_size(path: str) -> Tuple[int, int]:
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n", path
+    return struct.unpack(">II", head[16:24])
+
+
+def overtake_by_hand(training_csv: str) -> Tuple[Optional[int], int, int]:
+    """Independent re-computation of claim 7: centred rolling mean (window 10 % of the
+    episodes, truncated at the ends), first episode from which ddqn stays above every
+    heuristic (every strategy except ddqn and oracle)."""
+    series: Dict[str, Dict[int, float]] = {}
+    with open(training_csv) as f:
+        for r in csv.DictReader(f):
+            series.setdefault(r["strategy"], {})[int(r["episode"])] = float(r["norm_ee"])
+    eps = sorted(series["ddqn"])
+    n = len(eps)
+    w = max(1, int(round(0.1 * n)))
+
+    def roll(s: str) -> List[float]:
+        y = [series[s][e] for e in eps]
+        out = []
+        for i in range(n):
+            lo, hi = max(0, i - (w - 1) // 2), min(n, i + w // 2 + 1)
+            out.append(sum(y[lo:hi]) / (hi - lo))
+        return out
+    dd = roll("ddqn")
+    heur = [roll(s) for s in series if s not in ("ddqn", "oracle")]
+    ahead = [dd[i] > max(h[i] for h in heur) for i in range(n)]
+    if not ahead[-1]:
+        return None, n, w
+    k = n - 1
+    while k > 0 and ahead[k - 1]:
+        k -= 1
+    return eps[k], n, w
+
+
+def assert_figures(outdir: str, names: List[str]) -> None:
+    for name in names:
+        for ext in ("png", "pdf"):
+            p = os.path.join(outdir, "%s.%s" % (name, ext))
+            assert os.path.isfile(p), p
+            assert os.path.getsize(p) > 1000, p
+        with open(os.path.join(outdir, name + ".pdf"), "rb") as f:
+            assert f.read(5) == b"%PDF-"
+        w, h = png_size(os.path.join(outdir, name + ".png"))
+        assert w == 700, name                 # 3.5 in at 200 dpi
+        assert 500 <= h <= 600, (name, h)     # 2.5 .. 3 in high
+    leftovers = [f for f in os.listdir(outdir) if ".tmp" in f]
+    assert leftovers == []
+
+
+def read_report(root: str) -> str:
+    with open(os.path.join(root, "report.md")) as f:
+        return f.read()
+
+
+@pytest.fixture(scope="module")
+def sweep(fake_runs: str) -> Tuple[str, Result]:
+    """The one-seed sweep folder and the result of `fwuav_plot.py SWEEP --report`."""
+    root = os.path.join(fake_runs, "one", "sweep")
+    return root, run_plot(root, "--report")
+
+
+# -- full sweep ------------------------------------------------------------------------
+def test_sweep_all_figures(sweep: Tuple[str, Result]) -> None:
+    root, (rc, out, err) = sweep
+    assert rc == 0, err
+    assert_figures(os.path.join(root, "figures"), FIGURES)
+    assert os.path.isfile(os.path.join(root, "report.md"))
+    # Only the expected warning: no U = 10 training run in this sweep.
+    assert "using U = 6" in err
+    assert "skipped" not in err
+    # stdout: one line per figure (its PNG), then report.md.
+    assert out.splitlines() == [os.path.join(root, "figures", f + ".png") for f in FIGURES] + \
+        [os.path.join(root, "report.md")]
+
+
+def test_report_sections(sweep: Tuple[str, Result]) -> None:
+    text = read_report(sweep[0])
+    assert "seed **7**" in text
+    assert "version **0.0.0-fake**" in text
+    for name in FIGURES:
+        assert "](figures/%s.png)" % name in text
+    # Sweep table: mean +- CI per strategy per U (design values of make_fake_runs).
+    assert re.search(r"\| 2 \| 1\.700 ± 0\.0\d\d \| 1\.000 ± 0\.000 \| 0\.270 ± ", text)
+    assert re.search(r"\| 6 \| 0\.620 ± 0\.00\d \| 1\.000 ± 0\.000 \| 3\.830 ± ", text)
+
+
+def test_claims_numbers(sweep: Tuple[str, Result]) -> None:
+    root = sweep[0]
+    c = claims_table(read_report(root))
+    # (1) energy-saving 1.75 > ddqn 1.70 at U = 2.
+    assert "best at 2 of 3 U" in c["1"][1]
+    assert "not at U = 2 (energy-saving 1.750 vs 1.700)" in c["1"][1]
+    assert c["1"][3] == "no"
+    # (2) gains 70, 62, 56 % -> max +70 % at U = 2.
+    assert "max +70.0 % at U = 2" in c["2"][1]
+    assert c["2"][3] == "yes"
+    # (3) 70 - 56 = 14 points.
+    assert "drop 14.0 points" in c["3"][1]
+    assert c["3"][3] == "yes"
+    # (4a) energies 0.58, 0.60, 0.62 -> -40 %; (4b) 0.98, 0.975, 0.97 -> -2.5 %.
+    assert "= -40.0 %" in c["4a"][1]
+    assert c["4a"][3] == "yes"
+    assert "= -2.5 %" in c["4b"][1]
+    assert c["4b"][3] == "yes"
+    # (5) hover 0.26..0.27; worst ratio 0.26 / 0.93 (energy-saving at U = 6) = 0.28.
+    assert "hover EE 0.260..0.270" in c["5"][1]
+    assert "at most 0.28 x" in c["5"][1]
+    assert c["5"][3] == "yes"
+    # (6) energy-saving 1.75 at U = 2 (beats), 0.93 at U = 6 (does not).
+    assert "EE 1.750 at U = 2, 0.930 at U = 6" in c["6"][1]
+    assert c["6"][3] == "yes"
+    # (7) from u06/training.csv (nearest to U = 10).
+    ep, n, w = overtake_by_hand(os.path.join(root, "u06", "training.csv"))
+    assert ep is not None
+    assert "from episode %d of %d (U = 6, rolling window %d)" % (ep, n, w) in c["7"][1]
+    assert c["7"][3] == ("yes" if ep <= 150 else "no")
+    assert "8" not in c  # no oracle in the data
+
+
+# -- oracle: claim 8 pairs ddqn and oracle on the same trials ----------------------------
+def test_oracle_ratio_is_per_trial_on_the_oracle_trials(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "oracle_sweep")
+    os.makedirs(os.path.join(root, "u02"), exist_ok=True)
+    header = ("episode,strategy,uavs,users,throughput_bits,energy_j,ee_bits_per_j,norm_ee,"
+              "norm_throughput,norm_energy\n")
+    # EE [bits/J] per trial: min-radius 1, ddqn 3 / 4 / 9, oracle 4 / 5 on trials 0 and 1
+    # only. Per trial ddqn / oracle = 0.75 and 0.8: mean 77.5 %, CI half-width
+    # t(1) * s / sqrt(2) = 12.706 * 0.035355 / 1.41421 = 0.31765 (31.8 points). The ratio of
+    # the mean normalised EEs would be (16 / 3) / 4.5 = 118.5 %, trial 2 included.
+    rows = []
+    for e, (d, o) in enumerate([(3, 4), (4, 5), (9, None)]):
+        rows.append("%d,ddqn,2,10,1,1,%g,%g,1,1" % (e, d, d))
+        rows.append("%d,min-radius,2,10,1,1,1,1,1,1" % e)
+        if o is not None:
+            rows.append("%d,oracle,2,10,1,1,%g,%g,1,1" % (e, o, o))
+    with open(os.path.join(root, "u02", "episodes.csv"), "w") as f:
+        f.write(header + "\n".join(rows) + "\n")
+    rc, out, err = run_plot(root, "--report")
+    assert rc == 0, err
+    c = claims_table(read_report(root))
+    assert "U = 2: 77.5 % ± 31.8" in c["8"][1]
+    assert "on the 2 trials with an oracle run" in c["8"][2]
+    assert "Evaluation episodes per cell: 3 (oracle: 2)." in read_report(root)
+
+
+# -- train folder only -------------------------------------------------------------------
+def test_train_folder(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "one", "train10")
+    rc, out, err = run_plot(root, "--report")
+    assert rc == 0, err
+    assert_figures(os.path.join(root, "figures"), ["fig3_training"])
+    for name in ["fig2_orbits", "fig4_ee"]:
+        assert not os.path.exists(os.path.join(root, "figures", name + ".png"))
+    assert "warning: fig2_orbits skipped" in err
+    assert "warning: fig4_ee, fig5_throughput, fig6_energy skipped" in err
+    c = claims_table(read_report(root))
+    ep, n, w = overtake_by_hand(os.path.join(root, "training.csv"))
+    assert (n, w) == (500, 50)
+    # Designed to cross at about episode 100 (logistic learning curve).
+    assert ep is not None and 60 <= ep <= 110, ep
+    assert "from episode %d of 500 (U = 10, rolling window 50)" % ep in c["7"][1]
+    assert c["7"][3] == "yes"
+    for k in ("1", "2", "3", "4a", "4b", "5", "6"):
+        assert c[k][3] == "n/a", k
+
+
+# -- evaluation folder without steps.csv / training.csv -----------------------------------
+def test_eval_folder(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "one", "eval06")
+    out_dir = os.path.join(fake_runs, "eval06_figs")
+    rc, out, err = run_plot(root, "--out", out_dir)
+    assert rc == 0, err
+    assert_figures(out_dir, ["fig4_ee", "fig5_throughput", "fig6_energy"])
+    assert "warning: fig2_orbits skipped" in err
+    assert "warning: fig3_training skipped" in err
+    assert not os.path.exists(os.path.join(root, "figures"))
+    assert not os.path.exists(os.path.join(root, "report.md"))
+
+
+# -- sweep with seed subfolders ------------------------------------------------------------
+def test_multi_seed_sweep(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "two", "sweep")
+    rc, out, err = run_plot(root, "--report")
+    assert rc == 0, err
+    assert_figures(os.path.join(root, "figures"), FIGURES)
+    c = claims_table(read_report(root))
+    assert "U = 6, mean of 2 seeds" in c["7"][1]
+    assert "max +70.0 % at U = 2" in c["2"][1]
+
+
+# -- fig2 fallback when steps.csv has no ddqn rows ------------------------------------------
+def test_orbits_fallback_strategy(fake_runs: str, sweep: Tuple[str, Result]) -> None:
+    root = os.path.join(fake_runs, "nodqn")
+    os.makedirs(root, exist_ok=True)
+    src = os.path.join(sweep[0], "u06", "steps.csv")
+    with open(src) as f, open(os.path.join(root, "steps.csv"), "w") as g:
+        for i, line in enumerate(f):
+            if i == 0 or ",min-radius," in line:
+                g.write(line)
+    rc, out, err = run_plot(root)
+    assert rc == 0, err
+    assert_figures(os.path.join(root, "figures"), ["fig2_orbits"])
+    assert "showing strategy 'min-radius'" in err
+
+
+# -- bad input -------------------------------------------------------------------------------
+def test_empty_dir_exits_2(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "empty")
+    os.makedirs(root, exist_ok=True)
+    rc, out, err = run_plot(root)
+    assert rc == 2
+    assert len(err.strip().splitlines()) == 1, err
+    assert root in err
+    assert not os.path.exists(os.path.join(root, "figures"))
+
+
+def test_missing_dir_exits_2(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "does-not-exist")
+    rc, out, err = run_plot(root)
+    assert rc == 2
+    assert root in err
+
+
+def test_malformed_csv_exits_2(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "bad")
+    os.makedirs(root, exist_ok=True)
+    with open(os.path.join(root, "training.csv"), "w") as f:
+        f.write("episode,strategy,foo\n1,ddqn,2\n")
+    rc, out, err = run_plot(root)
+    assert rc == 2
+    assert len(err.strip().splitlines()) == 1, err
+    assert os.path.join(root, "training.csv") in err
+    assert "missing column 'norm_ee'" in err
+
+
+def test_short_row_exits_2_before_any_figure(fake_runs: str, sweep: Tuple[str, Result]) -> None:
+    # A good steps.csv (Fig. 2 could be drawn) but a truncated sweep.csv: everything is read
+    # before anything is written, so no figures/ folder appears.
+    root = os.path.join(fake_runs, "short_row")
+    os.makedirs(root, exist_ok=True)
+    with open(os.path.join(sweep[0], "u06", "steps.csv")) as f, \
+            open(os.path.join(root, "steps.csv"), "w") as g:
+        g.write(f.read())
+    with open(os.path.join(sweep[0], "sweep.csv")) as f:
+        lines = f.read().splitlines()
+    with open(os.path.join(root, "sweep.csv"), "w") as f:
+        f.write("\n".join(lines[:2] + ["2,ddqn"]) + "\n")
+    rc, out, err = run_plot(root, "--report")
+    assert rc == 2 and out == ""
+    assert err == "fwuav plot: error: %s:3: expected 9 fields, got 2\n" % os.path.join(
+        root, "sweep.csv")
+    assert not os.path.exists(os.path.join(root, "figures"))
+    assert not os.path.exists(os.path.join(root, "report.md"))
+
+
+def test_non_numeric_column_exits_2(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "text_column")
+    os.makedirs(root, exist_ok=True)
+    with open(os.path.join(root, "training.csv"), "w") as f:
+        f.write("episode,strategy,norm_ee\n1,ddqn,high\n2,ddqn,low\n")
+    rc, out, err = run_plot(root)
+    assert rc == 2
+    assert err == "fwuav plot: error: %s: column 'norm_ee' is not numeric\n" % os.path.join(
+        root, "training.csv")
