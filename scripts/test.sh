@@ -19,8 +19,9 @@ cmake --build --preset release -j"$jobs"
 stage "tests (release)"
 ctest --preset release
 
-stage "figure script tests"
-/usr/bin/python3 tests/plot/test_plot.py
+stage "Python: flake8 and pytest (fwuav package, scripts, figures)"
+/usr/bin/python3 -m flake8 python scripts/*.py tests/python
+FWUAV_BIN=build/release/src/cli/fwuav PYTHONPATH=python /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 
 if [ -x fuzz/run_fuzzers.sh ]; then
   stage "fuzzing (${FWUAV_FUZZ_SECONDS:-20} s per target)"
