@@ -43,6 +43,7 @@ STYLE: Dict[str, Style] = {
     "oracle": dict(color="#7b3fa0", marker="*", ls=(0, (1, 1)), lw=1.0, ms=5.5, mfc=None,
                    label="Oracle", z=8),
 }
+_BUILTIN_STYLES = frozenset(STYLE)
 _EXTRA_COLORS = ["#e08a00", "#8c564b", "#17becf", "#bcbd22", "#e377c2"]
 _EXTRA_MARKERS = ["P", "X", "h", "p", "<"]
 
@@ -55,8 +56,8 @@ def style_for(strategy: str) -> Style:
     """Line style of a strategy; names without one get the next extra colour and marker."""
     if strategy in STYLE:
         return STYLE[strategy]
-    extras = sorted(s for s in seen_strategies() if s not in STYLE)
-    k = extras.index(strategy) if strategy in extras else 0
+    extras = sorted(s for s in seen_strategies() | {strategy} if s not in _BUILTIN_STYLES)
+    k = extras.index(strategy)
     st = dict(color=_EXTRA_COLORS[k % len(_EXTRA_COLORS)],
               marker=_EXTRA_MARKERS[k % len(_EXTRA_MARKERS)], ls="-", lw=1.0, ms=4.0,
               mfc="white", label=strategy, z=3)

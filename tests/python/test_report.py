@@ -295,3 +295,16 @@ def test_non_numeric_column_exits_2(fake_runs: str) -> None:
     assert rc == 2
     assert err == "fwuav plot: error: %s: column 'norm_ee' is not numeric\n" % os.path.join(
         root, "training.csv")
+
+
+def test_unknown_strategies_get_distinct_styles() -> None:
+    # Names beyond STRATEGY_ORDER get the extra colours in sorted order, whatever order
+    # they are styled in ("alpha" first, then "beta").
+    from fwuav import figures
+    from fwuav.strategies import order_strategies
+    order_strategies(["ddqn", "zeta-test", "beta-test", "alpha-test"])
+    b, a = figures.style_for("beta-test"), figures.style_for("alpha-test")
+    assert (a["color"], a["marker"]) == ("#e08a00", "P")
+    assert (b["color"], b["marker"]) == ("#8c564b", "X")
+    assert figures.style_for("zeta-test")["color"] == "#17becf"
+    assert figures.style_for("ddqn")["label"] == "DDQN (ours)"
