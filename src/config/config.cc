@@ -392,6 +392,12 @@ void ValidateConfig(const Config& config) {
           Show(config, "trial.user_density_per_km2") +
               " must be <= " + ShortestDouble(kMaxUsersPerUav) + " x " +
               Show(config, "trial.uav_density_per_km2") + " (at most 1e5 expected users per UAV)");
+  // A trial of U UAVs covers U / lambda_uav km^2 and so expects U lambda_user / lambda_uav
+  // users; fewer than U would leave UAVs without a user (DrawTrial redraws, and would fail).
+  Require(t.user_density_per_km2 >= t.uav_density_per_km2,
+          Show(config, "trial.user_density_per_km2") + " must be >= " +
+              Show(config, "trial.uav_density_per_km2") +
+              " (a trial of U UAVs expects U x user/UAV density users, and needs at least U)");
 
   const DdqnParams& d = config.ddqn;
   Require(d.replay_capacity >= d.batch_size,

@@ -112,7 +112,9 @@ TEST(NumericalGuardsTest, KMeansWithMoreClustersThanDistinctPoints) {
 
 TEST(NumericalGuardsTest, TinyDensityRedrawsUntilEnoughUsers) {
   Config c;
-  c.trial.user_density_per_km2 = 0.05;  // lambda A = 0.5 users for U = 2: most draws have N < U
+  // lambda A = 0.5 users for U = 2: most draws have N < U. ValidateConfig refuses such a density
+  // (user < UAV density); DrawTrial itself still redraws.
+  c.trial.user_density_per_km2 = 0.05;
   c.flight.steps = 5;
   const Trial t = EpisodeTrial(c, 2, 1, 0);
   EXPECT_GE(t.users(), 2);

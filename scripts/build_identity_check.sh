@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The same configuration and seed give the same bytes in every build type: runs a small
+# simulate (every heuristic, a random trial), a simulate of a scenario file, and a short
+# train + greedy evaluation with each given binary, and compares episodes.csv, steps.csv and
+# training.csv byte for byte against the first binary's.
+#   scripts/build_identity_check.sh BIN_A BIN_B [BIN_C ...]
+# Identity holds per CPU (-march=native); config.json records the CPU model and flags.
+set -euo pipefail
+if (($# < 2)); then
+  echo "usage: $0 BIN_A BIN_B [BIN_C ...]" >&2
+  exit 2
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cat >"$work/scenario.json" <<'JSON'
+{"area_m": 1000.0,
+ "users": [[100, 120], [180, 900], [450, 470], [520, 530], [800, 150], [830, 880], [60, 610]],
+ "uavs": [{"center": [150, 300], "phase_rad": 0.3, "radius_m": 80, "height_m": 60},
+          {"center": [700, 600], "phase_rad": 2.0}]}
+JSON
+run() {  # run BIN DIR
+  local bin=$1 dir=$2
+  "$bin" simulate --strategy all --uavs 4 --episodes 3 --steps 20 --seed 7 --threads 2 \
+    --out "$dir/sim" >/dev/null
+  "$bin" simulate --strategy all --scenario "$work/scenario.json" --steps 30 --seed 3 \
+    --out "$dir/scenario" >/dev/null
+  "$bin" train --uavs 3 --episodes 3 --steps 40 --seed 5 --threads 2 \
+    --set ddqn.batch_size=32 --set ddqn.warmup_transitions=32 --out "$dir/train" >/dev/null
+  "$bin" evaluate --checkpoint "$dir/train" --episodes 2 --seed 9 --log-steps \
+    --out "$dir/eval" >/dev/null
+}
+files=(sim/episodes.csv scenario/episodes.csv scenario/steps.csv train/training.csv
+       eval/episodes.csv eval/steps.csv)
+i=0
+for bin in "$@"; do
+  run "$bin" "$work/$i"
+  if ((i > 0)); then
+    for f in "${files[@]}"; do
+      if ! cmp -s "$work/0/$f" "$work/$i/$f"; then
+        echo "build identity: $f differs between $1 and $bin" >&2
+        diff <(head -3 "$work/0/$f") <(head -3 "$work/$i/$f") >&2 || true
+        exit 1
+      fi
+    done
+  fi
+  i=$((i + 1))
+done
+echo "build identity: ${#files[@]} files byte-identical across $# builds ($*)"
