@@ -1,6 +1,6 @@
 # agents: the policy interface, the four heuristics and the multi-agent DDQN.
 fwuav_layer(agents
-  SOURCES ddqn_params.cc ddqn_policy.cc heuristics.cc oracle.cc state_encoder.cc
+  SOURCES ddqn_params.cc ddqn_policy.cc heuristics.cc oracle.cc oracle_transit.cc state_encoder.cc
   LINK fwuav_sim fwuav_nn)
 
 fwuav_test(agents_heuristics_test heuristics_test.cc LIBS fwuav_agents)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "agents/heuristics.h"
+#include "agents/oracle_transit.h"
+#include "sim/kinematics.h"
 #include "sim/trial.h"
 
 namespace fwuav {
@@ -63,6 +65,51 @@ TEST(OracleTest, BeatsEveryHeuristicOnTheSameTrials) {
       Fly(env, *h, trial, ee);
       EXPECT_GE(oracle_ee, ee) << name << " trial " << e;
     }
+  }
+}
+
+TEST(OracleTransitTest, FliesRadiusThenHeightToTheOraclesOrbitsOneIncrementAStep) {
+  WorldParams w;
+  w.flight.steps = 120;  // long enough to reach any target: (r_max - r_min) / r_inc = 45 steps
+  Rng rng(DeriveSeed(5, RngStream::kTrial, 0));
+  const Trial trial = DrawTrial(3, TrialParams{}, w.flight, rng);
+  OraclePolicy oracle(w);
+  const EpisodeStart orbits = oracle.Start(trial, 1);
+  OracleTransitPolicy transit(w);
+  const EpisodeStart start = transit.Start(trial, 1);
+  EXPECT_TRUE(start.radius_m.empty() && start.height_m.empty());  // the trial's own start
+  ASSERT_EQ(transit.target_radius_m(), orbits.radius_m);
+  ASSERT_EQ(transit.target_height_m(), orbits.height_m);
+
+  Environment env(w);
+  env.Reset(trial, start);
+  std::vector<int> a(3);
+  // UAV i needs |dr| / r_inc radius steps, then |dh| / h_inc height steps, then keeps.
+  std::vector<int> radius_steps(3), height_steps(3);
+  for (int i = 0; i < 3; ++i) {
+    radius_steps[i] = static_cast<int>(
+        std::lround(std::abs(orbits.radius_m[i] - trial.radius_m[i]) / w.flight.radius_step_m));
+    height_steps[i] = static_cast<int>(
+        std::lround(std::abs(orbits.height_m[i] - trial.height_m[i]) / w.flight.height_step_m));
+  }
+  for (int t = 0; !env.done(); ++t) {
+    transit.Act(env, a);
+    for (int i = 0; i < 3; ++i) {
+      const bool moving_r = t < radius_steps[i];
+      const bool moving_h = !moving_r && t < radius_steps[i] + height_steps[i];
+      if (moving_r) {
+        EXPECT_TRUE(a[i] == kRadiusUp || a[i] == kRadiusDown) << "t " << t << " uav " << i;
+      } else if (moving_h) {
+        EXPECT_TRUE(a[i] == kHeightUp || a[i] == kHeightDown) << "t " << t << " uav " << i;
+      } else {
+        EXPECT_EQ(a[i], kKeep) << "t " << t << " uav " << i;
+      }
+    }
+    env.Step(a);
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(env.radius_m()[i], orbits.radius_m[i]);
+    EXPECT_DOUBLE_EQ(env.height_m()[i], orbits.height_m[i]);
   }
 }
 

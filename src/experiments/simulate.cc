@@ -11,6 +11,7 @@
 
 #include "agents/heuristics.h"
 #include "agents/oracle.h"
+#include "agents/oracle_transit.h"
 #include "experiments/stats.h"
 #include "util/errors.h"
 
@@ -20,6 +21,7 @@ PolicyFactory BaselineFactory(const Config& config) {
   const WorldParams world = WorldOf(config);
   return [world](const std::string& name) -> std::unique_ptr<Policy> {
     if (name == "oracle") return std::make_unique<OraclePolicy>(world);
+    if (name == "oracle-transit") return std::make_unique<OracleTransitPolicy>(world);
     return MakeHeuristic(name, world.flight);
   };
 }
@@ -67,8 +69,7 @@ SimulateResult RunSimulate(const Config& config, const SimulateRequest& request)
         const EpisodeResult baseline =
             RunEpisode(env, policy("min-radius"), trial, episode_seed, e);
         for (const std::string& name : names) {
-          if (name == "oracle" && request.oracle_trials >= 0 && e >= request.oracle_trials)
-            continue;
+          if (IsOracle(name) && request.oracle_trials >= 0 && e >= request.oracle_trials) continue;
           EpisodeResult r = name == "min-radius" && !request.log_steps
                                 ? baseline
                                 : RunEpisode(env, policy(name), trial, episode_seed, e,
