@@ -10,7 +10,7 @@ from typing import List, Optional, Tuple, Union
 import numpy as np
 
 from fwuav.runs import SweepStats, Training
-from fwuav.strategies import ENERGY_SAVING, HOVER, LEARNED, ORACLE
+from fwuav.strategies import ENERGY_SAVING, HOVER, LEARNED, ORACLE, ORACLES
 
 # Thresholds (the paper's wording in the comment).
 TH_GAIN = (60.0, 80.0)        # (2) max EE gain over min-radius, % ("up to ~+70 %")
@@ -49,11 +49,11 @@ def _gains(stats: SweepStats) -> List[Tuple[float, int]]:
 
 
 def claim_best_everywhere(stats: SweepStats) -> ClaimRow:
-    """(1) DDQN has the best normalised EE at every U (oracle excluded)."""
+    """(1) DDQN has the best normalised EE at every U (the oracles excluded)."""
     c = "DDQN has the best normalised EE of all strategies at every U"
-    th = "DDQN mean > every other strategy's mean (oracle excluded)"
+    th = "DDQN mean > every other strategy's mean (oracles excluded)"
     fleets = stats.fleets()
-    others = [s for s in stats.strategies() if s not in (LEARNED, ORACLE)]
+    others = [s for s in stats.strategies() if s != LEARNED and s not in ORACLES]
     if not (_has_ddqn(stats) and others):
         return (1, c, "n/a (no sweep data with ddqn)", th, "n/a")
     bad, weak = [], []
@@ -141,7 +141,7 @@ def claim_hover_far_below(stats: SweepStats) -> ClaimRow:
     """(5) The hovering quadcopter has far lower EE than every fixed-wing strategy."""
     c = "the hovering quadcopter has far lower EE than every fixed-wing strategy at every U"
     th = "hover EE < %g x the weakest fixed-wing EE at every U" % TH_HOVER
-    fixed = [s for s in stats.strategies() if s not in (HOVER, ORACLE)]
+    fixed = [s for s in stats.strategies() if s != HOVER and s not in ORACLES]
     if not (stats.has(HOVER) and fixed):
         return (5, c, "n/a (no hover data)", th, "n/a")
     ratios, hov, bad = [], [], []
@@ -203,30 +203,46 @@ def claim_overtaking(tr: Optional[Training]) -> ClaimRow:
     return (7, c, num, th, "yes" if ov <= TH_OVERTAKE else "no")
 
 
-def claim_oracle_share(stats: SweepStats) -> Optional[ClaimRow]:
-    """(8, beyond the paper) DDQN's share of the oracle's EE; None without oracle data.
-
-    Per trial EE_ddqn / EE_oracle on the trials that have both, where the episodes.csv files
-    are at hand; else the ratio of the sweep's means (whose ddqn mean also covers trials
-    without an oracle run)."""
-    if not (stats.has(ORACLE) and _has_ddqn(stats)):
-        return None
+def _share_of(stats: SweepStats, reference: str) -> Tuple[List[str], str]:
+    """The per-U parts and the method of DDQN's share of `reference`'s EE."""
     parts = []
-    if stats.oracle_ratio:
-        for u in sorted(stats.oracle_ratio):
-            m, ci, n = stats.oracle_ratio[u]
+    ratio = stats.oracle_ratio.get(reference, {})
+    if ratio:
+        for u in sorted(ratio):
+            m, ci, n = ratio[u]
             parts.append("U = %d: %.1f %% ± %.1f" % (u, 100.0 * m, 100.0 * ci))
-        n = sum(v[2] for v in stats.oracle_ratio.values())
-        how = ("mean over trials of EE_ddqn / EE_oracle on the %d trials with an oracle "
-               "run, ± 95 %% CI" % n)
+        n = sum(v[2] for v in ratio.values())
+        how = ("mean over trials of EE_ddqn / EE_%s on the %d trials with an %s run, "
+               "± 95 %% CI" % (reference, n, reference))
     else:
         for u in stats.fleets():
-            o, d = stats.mean(u, ORACLE), stats.mean(u, LEARNED)
+            o, d = stats.mean(u, reference), stats.mean(u, LEARNED)
             if np.isfinite(o) and np.isfinite(d) and o > 0:
                 parts.append("U = %d: %.1f %%" % (u, 100.0 * d / o))
         how = "ratio of the sweep's mean normalised EEs"
-    return (8, "DDQN reaches X % of the oracle's EE (beyond the paper)",
-            "; ".join(parts) if parts else "n/a", how, "n/a")
+    return parts, how
+
+
+def claim_oracle_share(stats: SweepStats) -> Optional[ClaimRow]:
+    """(8, beyond the paper) DDQN's share of the oracles' EE; None without oracle data.
+
+    The headline is the reachable reference, oracle-transit (the oracle's orbits flown from
+    r_min), when the data has it; the oracle's (its orbits from t = 1) follows. Per trial
+    EE_ddqn / EE_reference on the trials that have both, where the episodes.csv files are at
+    hand; else the ratio of the sweep's means (whose ddqn mean also covers trials without an
+    oracle run)."""
+    present = [r for r in ORACLES if stats.has(r)]
+    if not (present and _has_ddqn(stats)):
+        return None
+    texts, hows = [], []
+    for reference in present:
+        parts, how = _share_of(stats, reference)
+        label = "vs %s: " % reference if len(present) > 1 else ""
+        texts.append(label + ("; ".join(parts) if parts else "n/a"))
+        hows.append(how)
+    claim = ("DDQN reaches X % of the reachable oracle's EE (oracle-transit; beyond the paper)"
+             if present[0] != ORACLE else "DDQN reaches X % of the oracle's EE (beyond the paper)")
+    return (8, claim, " — ".join(texts), "; ".join(dict.fromkeys(hows)), "n/a")
 
 
 def claims(stats: SweepStats, tr: Optional[Training]) -> List[ClaimRow]:

@@ -24,7 +24,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 from fwuav.runs import METRIC_LABEL, SweepStats, Tracks, Training  # noqa: E402
-from fwuav.strategies import BASELINE, LEARNED, ORACLE, STRATEGY_ORDER  # noqa: E402
+from fwuav.strategies import BASELINE, LEARNED, ORACLES, STRATEGY_ORDER  # noqa: E402
 from fwuav.strategies import seen_strategies  # noqa: E402
 
 Style = Dict[str, Any]
@@ -42,6 +42,8 @@ STYLE: Dict[str, Style] = {
                           lw=1.0, ms=3.5, mfc="white", label="Energy-saving", z=7),
     "oracle": dict(color="#7b3fa0", marker="*", ls=(0, (1, 1)), lw=1.0, ms=5.5, mfc=None,
                    label="Oracle", z=8),
+    "oracle-transit": dict(color="#c04f9a", marker="s", ls=(0, (3, 1)), lw=1.0, ms=3.5,
+                           mfc="white", label="Oracle, from r_min", z=8),
 }
 _BUILTIN_STYLES = frozenset(STYLE)
 _EXTRA_COLORS = ["#e08a00", "#8c564b", "#17becf", "#bcbd22", "#e377c2"]
@@ -187,7 +189,7 @@ def fig_training(tr: Training, outdir: str) -> List[str]:
             continue
         kw = _plot_kw(s)
         ax.plot(ep, tr.rolling[s], markevery=(mark_every // 2, mark_every), **kw)
-    for s in (ORACLE,):
+    for s in ORACLES:
         if s in tr.rolling:
             ax.plot(ep, tr.rolling[s], markevery=(mark_every // 2, mark_every), **_plot_kw(s))
     if LEARNED in tr.series:

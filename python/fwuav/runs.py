@@ -15,7 +15,8 @@ import numpy as np
 from fwuav.csvio import RowFilter, numeric_column, read_columns, read_json
 from fwuav.errors import InputError, warn
 from fwuav.stats import MeanCi, finite_mean_ci95
-from fwuav.strategies import (BASELINE, ENERGY_SAVING, HOVER, LEARNED, ORACLE, RANDOM_WALK,
+from fwuav.strategies import (BASELINE, ENERGY_SAVING, HOVER, LEARNED, ORACLE, ORACLES,
+                              RANDOM_WALK,
                               order_strategies)
 
 # Columns read (the files may hold more; see SPEC §10 for the full headers).
@@ -155,9 +156,10 @@ class SweepStats:
     def __init__(self) -> None:
         self.stats: Dict[Tuple[int, str], Dict[str, MeanCi]] = {}
         self.source: Optional[str] = None
-        # oracle_ratio[U] = MeanCi of EE_ddqn / EE_oracle over the trials that have both (from
-        # the episodes.csv files; empty without them).
-        self.oracle_ratio: Dict[int, MeanCi] = {}
+        # oracle_ratio[reference][U] = MeanCi of EE_ddqn / EE_reference over the trials that
+        # have both, for each oracle strategy in the data (from the episodes.csv files; empty
+        # without them).
+        self.oracle_ratio: Dict[str, Dict[int, MeanCi]] = {}
 
     def fleets(self) -> List[int]:
         return sorted({u for u, _ in self.stats})
@@ -175,18 +177,18 @@ class SweepStats:
         return any(k[1] == s for k in self.stats)
 
 
-def oracle_ratios(files: Sequence[str]) -> Dict[int, MeanCi]:
-    """{U: MeanCi} of EE_ddqn / EE_oracle per trial, pairing the two strategies' rows of the
-    same episode in the same file (the oracle runs on the first K trials only)."""
+def oracle_ratios(files: Sequence[str], reference: str = ORACLE) -> Dict[int, MeanCi]:
+    """{U: MeanCi} of EE_ddqn / EE_reference per trial, pairing the two strategies' rows of
+    the same episode in the same file (the oracles run on the first K trials only)."""
     ratios: Dict[int, List[float]] = {}
     for p in files:
         t = read_csv(p, ["episode", "strategy", "uavs", "ee_bits_per_j"])
         ee = {}
         for i in range(len(t["strategy"])):
-            if t["strategy"][i] in (LEARNED, ORACLE) and np.isfinite(t["uavs"][i]):
+            if t["strategy"][i] in (LEARNED, reference) and np.isfinite(t["uavs"][i]):
                 ee[(int(t["uavs"][i]), t["episode"][i], t["strategy"][i])] = t["ee_bits_per_j"][i]
         for (u, e, s), v in ee.items():
-            o = ee.get((u, e, ORACLE))
+            o = ee.get((u, e, reference))
             if s == LEARNED and o is not None and o > 0:
                 ratios.setdefault(u, []).append(v / o)
     return {u: finite_mean_ci95(r) for u, r in ratios.items()}
@@ -197,7 +199,10 @@ def load_sweep(layout: Layout) -> SweepStats:
     st = SweepStats()
     episode_files = ([layout.top["episodes.csv"]] if "episodes.csv" in layout.top else []) + \
         [p for _, p in layout.leaves_with("episodes.csv")]
-    st.oracle_ratio = oracle_ratios(episode_files)
+    for reference in ORACLES:
+        ratio = oracle_ratios(episode_files, reference)
+        if ratio:
+            st.oracle_ratio[reference] = ratio
     if "sweep.csv" in layout.top:
         p = layout.top["sweep.csv"]
         t = read_csv(p, SWEEP_COLS)
@@ -241,7 +246,7 @@ class Training:
         self.rolling = {s: rolling_centered(y, self.window) for s, y in series.items()}
 
     def heuristics(self) -> List[str]:
-        return [s for s in order_strategies(self.series) if s not in (LEARNED, ORACLE)]
+        return [s for s in order_strategies(self.series) if s != LEARNED and s not in ORACLES]
 
     def overtake_episode(self) -> Optional[int]:
         """First episode from which the ddqn rolling mean stays above every heuristic's

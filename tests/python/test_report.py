@@ -176,6 +176,32 @@ def test_oracle_ratio_is_per_trial_on_the_oracle_trials(fake_runs: str) -> None:
     assert "Evaluation episodes per cell: 3 (oracle: 2)." in read_report(root)
 
 
+def test_claim_8_headline_is_oracle_transit_and_shows_both(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "transit_sweep")
+    os.makedirs(os.path.join(root, "u04"), exist_ok=True)
+    header = ("episode,strategy,uavs,users,throughput_bits,energy_j,ee_bits_per_j,norm_ee,"
+              "norm_throughput,norm_energy\n")
+    # EE per trial: ddqn 9 / 8, oracle-transit 10 / 10, oracle 12 / 10. Per trial ddqn /
+    # oracle-transit = 0.9, 0.8: mean 85 %, half-width 12.706 * 0.070711 / 1.41421 = 0.6353
+    # (63.5 points); ddqn / oracle = 0.75, 0.8: mean 77.5 %, half-width 31.8 points.
+    rows = []
+    for e, (d, t, o) in enumerate([(9, 10, 12), (8, 10, 10)]):
+        rows.append("%d,ddqn,4,10,1,1,%g,%g,1,1" % (e, d, d))
+        rows.append("%d,min-radius,4,10,1,1,1,1,1,1" % e)
+        rows.append("%d,oracle-transit,4,10,1,1,%g,%g,1,1" % (e, t, t))
+        rows.append("%d,oracle,4,10,1,1,%g,%g,1,1" % (e, o, o))
+    with open(os.path.join(root, "u04", "episodes.csv"), "w") as f:
+        f.write(header + "\n".join(rows) + "\n")
+    rc, out, err = run_plot(root, "--report")
+    assert rc == 0, err
+    c = claims_table(read_report(root))
+    assert "reachable oracle" in c["8"][0]
+    assert c["8"][1] == ("vs oracle-transit: U = 4: 85.0 % ± 63.5 — "
+                         "vs oracle: U = 4: 77.5 % ± 31.8")
+    # The oracles are references, not rivals: claim 1 compares ddqn with the heuristics only.
+    assert "oracle" not in c["1"][1]
+
+
 # -- train folder only -------------------------------------------------------------------
 def test_train_folder(fake_runs: str) -> None:
     root = os.path.join(fake_runs, "one", "train10")
