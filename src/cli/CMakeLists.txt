@@ -4,7 +4,7 @@ file(MAKE_DIRECTORY ${root})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/cli SYMBOLIC)
 add_executable(fwuav main.cc sweep_command.cc)
 target_include_directories(fwuav PRIVATE ${root})
-target_link_libraries(fwuav PRIVATE fwuav_experiments CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(fwuav PRIVATE fwuav_sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(fwuav PRIVATE FWUAV_VERSION="${PROJECT_VERSION}"
                                         FWUAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -17,10 +17,6 @@
 #include "util/errors.h"
 #include "util/files.h"
 
-#ifndef FWUAV_VERSION
-#define FWUAV_VERSION "unknown"
-#endif
-
 namespace fwuav {
 namespace {
 
@@ -166,7 +162,6 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run.threads = o.threads > 0 ? o.threads : std::max(1, cores / std::max(1, comm->local_size()));
   run.checkpoint_every = o.checkpoint_every;
-  run.version = FWUAV_VERSION;
   run.extra = {{"preset", preset ? *preset : ""},
                {"config_file", o.config_path ? *o.config_path : ""},
                {"overrides", overrides},

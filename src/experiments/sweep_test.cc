@@ -51,7 +51,6 @@ std::string Sweep(const Config& config, const SweepParams& params, const fs::pat
   options.out = out.string();
   options.threads = threads;
   options.checkpoint_every = 2;
-  options.version = "test";
   SerialCommunicator comm;
   return RunSweep(config, params, options, comm);
 }

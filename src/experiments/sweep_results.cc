@@ -1,0 +1,146 @@
+#include "experiments/sweep_results.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+
+#include "experiments/output.h"
+#include "experiments/stats.h"
+#include "util/errors.h"
+#include "util/text.h"
+
+namespace fwuav {
+namespace {
+
+namespace fs = std::filesystem;
+
+double CsvNumber(std::string_view text, const std::string& where) {
+  const std::optional<double> value = ParseDouble(text);
+  if (!value) throw std::runtime_error(where + ": '" + std::string(text) + "' is not a number");
+  return *value;
+}
+
+int CsvInt(std::string_view text, const std::string& where) {
+  const std::optional<int> value = ParseInteger<int>(text);
+  if (!value) throw std::runtime_error(where + ": '" + std::string(text) + "' is not an integer");
+  return *value;
+}
+
+}  // namespace
+
+bool SweepJobDone(const SweepJob& job) { return fs::exists(fs::path(job.dir) / "episodes.csv"); }
+
+nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
+                               const SweepRunOptions& options) {
+  nlohmann::json run = options.extra.is_object() ? options.extra : nlohmann::json::object();
+  run["threads"] = options.threads;
+  run["checkpoint_every"] = options.checkpoint_every;
+  if (!options.command.empty()) run["command_line"] = options.command;
+  nlohmann::json j = RunConfigJson(config, "sweep", params.seed, std::move(run));
+  j["sweep"] = {{"uavs", params.uavs},
+                {"train_episodes", params.train_episodes},
+                {"eval_episodes", params.eval_episodes},
+                {"seeds", params.seeds},
+                {"log_steps_uavs", params.log_steps_uavs},
+                {"log_steps_episodes", params.log_steps_episodes},
+                {"oracle_trials", params.oracle_trials}};
+  return j;
+}
+
+void CheckSameSweep(const nlohmann::json& existing, const nlohmann::json& wanted,
+                    const std::string& out) {
+  const auto results_part = [](nlohmann::json j) {
+    if (j.is_object()) {
+      j.erase("version");
+      j.erase("run");
+    }
+    return j;
+  };
+  const nlohmann::json a = results_part(existing), b = results_part(wanted);
+  if (a == b) return;
+  const nlohmann::json patch = nlohmann::json::diff(a, b);
+  std::string what = "the configuration";
+  if (!patch.empty()) {
+    const std::string path = patch[0].value("path", "");
+    const nlohmann::json::json_pointer ptr(path);
+    std::string key = path.substr(path.empty() ? 0 : 1);
+    std::replace(key.begin(), key.end(), '/', '.');
+    const std::string there = a.contains(ptr) ? a.at(ptr).dump() : "(absent)";
+    const std::string now = b.contains(ptr) ? b.at(ptr).dump() : "(absent)";
+    what = key + " = " + now + " (the existing sweep has " + there + ")";
+  }
+  throw InputError("--out = '" + out + "' holds a different sweep: " + what +
+                   "; use another --out, or the same parameters to resume it");
+}
+
+std::vector<EpisodeResult> ReadEpisodesCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  if (!std::getline(in, line) || line != kEpisodesHeader) {
+    throw std::runtime_error(path + ":1: not an episodes.csv header");
+  }
+  std::vector<EpisodeResult> rows;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    const std::vector<std::string_view> f = Split(line, ',');
+    if (f.size() != 10) throw std::runtime_error(where + ": expected 10 fields");
+    EpisodeResult r;
+    r.episode = CsvInt(f[0], where);
+    r.strategy = std::string(f[1]);
+    r.uavs = CsvInt(f[2], where);
+    r.users = CsvInt(f[3], where);
+    r.throughput_bits = CsvNumber(f[4], where);
+    r.energy_j = CsvNumber(f[5], where);
+    r.ee_bits_per_j = CsvNumber(f[6], where);
+    r.norm_ee = CsvNumber(f[7], where);
+    r.norm_throughput = CsvNumber(f[8], where);
+    r.norm_energy = CsvNumber(f[9], where);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::string SweepCsv(const SweepParams& params, const std::vector<SweepJob>& jobs) {
+  std::string out = std::string(kSweepHeader) + "\n";
+  std::vector<int> uavs = params.uavs;
+  std::sort(uavs.begin(), uavs.end());
+  for (int u : uavs) {
+    std::vector<const SweepJob*> of_u;
+    for (const SweepJob& job : jobs) {
+      if (job.uavs == u) of_u.push_back(&job);
+    }
+    std::sort(of_u.begin(), of_u.end(),
+              [](const SweepJob* a, const SweepJob* b) { return a->seed_index < b->seed_index; });
+    std::vector<EpisodeResult> rows;
+    for (const SweepJob* job : of_u) {
+      std::vector<EpisodeResult> r =
+          ReadEpisodesCsv((fs::path(job->dir) / "episodes.csv").string());
+      rows.insert(rows.end(), r.begin(), r.end());
+    }
+    std::vector<std::string> names = SweepStrategies();
+    if (params.oracle_trials > 0) names.push_back("oracle");
+    for (const std::string& name : names) {
+      std::vector<double> ee, tp, en;
+      for (const EpisodeResult& r : rows) {
+        if (r.strategy != name) continue;
+        ee.push_back(r.norm_ee);
+        tp.push_back(r.norm_throughput);
+        en.push_back(r.norm_energy);
+      }
+      const MeanCi a = MeanCi95(ee), b = MeanCi95(tp), c = MeanCi95(en);
+      out += std::to_string(u) + "," + name + "," + std::to_string(ee.size()) + "," +
+             CsvDouble(a.mean) + "," + CsvDouble(a.ci95) + "," + CsvDouble(b.mean) + "," +
+             CsvDouble(b.ci95) + "," + CsvDouble(c.mean) + "," + CsvDouble(c.ci95) + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace fwuav
