@@ -117,7 +117,7 @@ Checkpoint LoadCheckpoint(const std::string& file_or_folder) {
 }
 
 std::string RunTrain(const Config& config, const TrainRequest& request) {
-  const std::string ckpt_path = (fs::path(request.out) / kCheckpointFile).string();
+  std::string ckpt_path = (fs::path(request.out) / kCheckpointFile).string();
   const std::string csv_path = (fs::path(request.out) / "training.csv").string();
   const DirectoryLock lock(request.out);
   DdqnFleet fleet(config.ddqn, request.uavs, request.seed);

@@ -77,7 +77,8 @@ class Parser {
     y = Number(v[1], path + "[1]", 0.0, area);
   }
 
-  void OnlyKeys(const json& obj, const std::string& path, std::set<std::string> allowed) const {
+  void OnlyKeys(const json& obj, const std::string& path,
+                const std::set<std::string>& allowed) const {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       if (!allowed.count(it.key())) Fail(path, "unknown key '" + it.key() + "'");
     }
