@@ -1,12 +1,12 @@
-# cli: the fwuav program; every option is declared in main.cc.
+# cli: the fwuav program; main.cc sets it up, each command is declared in its *_command.cc.
 set(root ${PROJECT_BINARY_DIR}/include/cli)
 file(MAKE_DIRECTORY ${root})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/cli SYMBOLIC)
-add_executable(fwuav main.cc sweep_command.cc)
+add_executable(fwuav main.cc common_options.cc config_command.cc report_command.cc
+                     simulate_command.cc sweep_command.cc train_command.cc)
 target_include_directories(fwuav PRIVATE ${root})
 target_link_libraries(fwuav PRIVATE fwuav_sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(fwuav PRIVATE FWUAV_VERSION="${PROJECT_VERSION}"
-                                        FWUAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fwuav PRIVATE FWUAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The end-to-end tests run the binary; they share cli/test_util.h and link no layer.
 fwuav_test(cli_e2e_test e2e_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -18,6 +18,11 @@ class ProgressLine {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
 
+  // Seconds still to go at the pace so far, `done` of `total` being done (0 before the first).
+  double EtaSeconds(int done, int total) const {
+    return done > 0 ? ElapsedSeconds() / done * (total - done) : 0.0;
+  }
+
   // Prints the printf-formatted line for `done` of `total` if it is due (see above).
   void Report(int done, int total, const char* format, ...) const
       __attribute__((format(printf, 4, 5))) {

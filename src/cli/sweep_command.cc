@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "cli/common_options.h"
 #include "cli/progress_line.h"
 #include "config/config.h"
 #include "experiments/distributed.h"
@@ -79,39 +81,37 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
   cmd->add_option("--uavs", o.uavs,
                   "Fleet sizes: START:STOP[:STEP] (STOP included) or a list, e.g. 2:20:2 or 2,4,6 "
                   "[preset's, else 2:20:2]");
-  cmd->add_option("--train-episodes", o.train_episodes,
-                  "Training episodes per fleet size and seed [preset's, else 500]")
-      ->check(CLI::Range(1, 100000000));
-  cmd->add_option("--eval-episodes", o.eval_episodes,
-                  "Fresh evaluation trials per fleet size and seed [preset's, else 400]")
-      ->check(CLI::Range(1, 100000000));
-  cmd->add_option("--seed", o.seed,
-                  "Sweep seed S; seed k of a fleet size trains with S for k = 0, "
-                  "DeriveSeed(S, sweep, k) otherwise [preset's, else 1]");
-  cmd->add_option("--seeds", o.seeds,
-                  "Training seeds per fleet size K; the CIs then cover training randomness "
-                  "(folders uNN/seedK) [preset's, else 1]")
-      ->check(CLI::Range(1, 1000));
-  cmd->add_option("--steps", o.steps, "Timesteps T per episode (flight.steps)")
-      ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--log-steps-uavs", o.log_steps_uavs,
-                  "Also write steps.csv (Fig. 2) for this fleet size's evaluation; 0: none [6]")
-      ->check(CLI::Range(0, 10000));
-  cmd->add_option("--log-steps-episodes", o.log_steps_episodes,
-                  "Evaluation episodes logged in steps.csv [1]")
-      ->check(CLI::Range(0, 100000000));
-  cmd->add_option("--oracle-trials", o.oracle_trials,
-                  "Also evaluate the oracle (upper reference for static orbits; slow) on the first "
-                  "K evaluation trials of each job [preset's, else 0]")
-      ->check(CLI::Range(0, 100000000));
-  cmd->add_option("--threads", o.threads,
-                  "Worker threads per job (results do not depend on it); 0: the node's cores "
-                  "divided by its MPI ranks")
-      ->check(CLI::Range(0, 256))
+  AddIntegerOption(*cmd, "--train-episodes", o.train_episodes,
+                   "Training episodes per fleet size and seed [preset's, else 500]", 1, 100000000);
+  AddIntegerOption(*cmd, "--eval-episodes", o.eval_episodes,
+                   "Fresh evaluation trials per fleet size and seed [preset's, else 400]", 1,
+                   100000000);
+  AddIntegerOption<std::uint64_t>(*cmd, "--seed", o.seed,
+                                  "Sweep seed S; seed k of a fleet size trains with S for k = 0, "
+                                  "DeriveSeed(S, sweep, k) otherwise [preset's, else 1]",
+                                  0, std::numeric_limits<std::uint64_t>::max());
+  AddIntegerOption(*cmd, "--seeds", o.seeds,
+                   "Training seeds per fleet size K; the CIs then cover training randomness "
+                   "(folders uNN/seedK) [preset's, else 1]",
+                   1, 1000);
+  AddIntegerOption(*cmd, "--steps", o.steps, "Timesteps T per episode (flight.steps)", 1, 1000000);
+  AddIntegerOption(*cmd, "--log-steps-uavs", o.log_steps_uavs,
+                   "Also write steps.csv (Fig. 2) for this fleet size's evaluation; 0: none [6]", 0,
+                   10000);
+  AddIntegerOption(*cmd, "--log-steps-episodes", o.log_steps_episodes,
+                   "Evaluation episodes logged in steps.csv [1]", 0, 100000000);
+  AddIntegerOption(*cmd, "--oracle-trials", o.oracle_trials,
+                   "Also evaluate the oracle (upper reference for static orbits; slow) on the "
+                   "first K evaluation trials of each job [preset's, else 0]",
+                   0, 100000000);
+  AddIntegerOption(*cmd, "--threads", o.threads,
+                   "Worker threads per job (results do not depend on it); 0: the node's cores "
+                   "divided by its MPI ranks",
+                   0, 256)
       ->capture_default_str();
-  cmd->add_option("--checkpoint-every", o.checkpoint_every,
-                  "Training episodes between checkpoints (how much an interruption loses)")
-      ->check(CLI::Range(1, 100000000))
+  AddIntegerOption(*cmd, "--checkpoint-every", o.checkpoint_every,
+                   "Training episodes between checkpoints (how much an interruption loses)", 1,
+                   100000000)
       ->capture_default_str();
   cmd->add_option("--out", o.out, "Output folder of the sweep (created if missing)")->required();
   return cmd;

@@ -27,7 +27,7 @@ struct SweepCommandOptions {
 // Declares the `sweep` subcommand and its options on `app`.
 CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o);
 
-// Runs it. Throws std::invalid_argument for bad input (exit 2), anything else for exit 1.
+// Runs it. Throws InputError for bad input (exit 2), anything else for exit 1.
 int RunSweepCommand(const SweepCommandOptions& o);
 
 }  // namespace fwuav

@@ -1,0 +1,32 @@
+#include "cli/common_options.h"
+
+#include <limits>
+
+namespace fwuav {
+
+void AddCommonOptions(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--config", o.config_path, "TOML configuration file (see `fwuav config --list`)")
+      ->check(CLI::ExistingFile);
+  cmd.add_option(
+         "--set", o.overrides,
+         "Override one parameter, KEY=VALUE (repeatable), e.g. --set channel.bandwidth_hz=10e6")
+      ->allow_extra_args(false);
+  AddIntegerOption<std::uint64_t>(cmd, "--seed", o.seed, "Seed of every random draw of the run", 0,
+                                  std::numeric_limits<std::uint64_t>::max())
+      ->capture_default_str();
+  AddIntegerOption(cmd, "--steps", o.steps, "Timesteps T per episode (flight.steps)", 1, 1000000);
+  cmd.add_option("--out", o.out, "Output folder (created if missing)")->required();
+  AddIntegerOption(cmd, "--threads", o.threads, "Worker threads (results do not depend on it)", 1,
+                   256)
+      ->capture_default_str();
+}
+
+std::vector<std::string> Overrides(const CommonOptions& o) {
+  std::vector<std::string> overrides = o.overrides;
+  if (o.steps) overrides.push_back("flight.steps=" + std::to_string(*o.steps));
+  return overrides;
+}
+
+Config BuildConfig(const CommonOptions& o) { return LoadConfig(o.config_path, Overrides(o)); }
+
+}  // namespace fwuav
