@@ -117,6 +117,58 @@ TEST_F(E2eTest, BadInputsExitTwoNamingTheCulpritAndWriteNothing) {
   }
 }
 
+TEST_F(E2eTest, OutOfRangeIntegerOptionsExitTwoNamingTheOptionAndValue) {
+  // CLI11 alone would wrap "-1" and saturate the others to 2^64 - 1 for --seed, and run.
+  struct Case {
+    std::string args, message;
+  };
+  const std::string u64 = "expected an integer in [0, 18446744073709551615]";
+  const std::vector<Case> cases = {
+      {"simulate --strategy min-radius --seed -1", "--seed = '-1': " + u64},
+      {"simulate --strategy min-radius --seed 18446744073709551616",
+       "--seed = '18446744073709551616': " + u64},
+      {"simulate --strategy min-radius --seed 99999999999999999999999",
+       "--seed = '99999999999999999999999': " + u64},
+      {"simulate --strategy min-radius --uavs -1",
+       "--uavs = '-1': expected an integer in [1, 10000]"},
+      {"simulate --strategy min-radius --episodes 4294967297",
+       "--episodes = '4294967297': expected an integer in [1, 100000000]"},
+      {"simulate --strategy min-radius --steps 2.5",
+       "--steps = '2.5': expected an integer in [1, 1000000]"},
+      {"simulate --strategy min-radius --threads 0",
+       "--threads = '0': expected an integer in [1, 256]"},
+      {"simulate --strategy all --oracle-trials -3",
+       "--oracle-trials = '-3': expected an integer in [0, 100000000]"},
+      {"train --uavs 2 --seed -1", "--seed = '-1': " + u64},
+      {"train --checkpoint-every 0",
+       "--checkpoint-every = '0': expected an integer in [1, 100000000]"},
+      {"evaluate --checkpoint nowhere --uavs 10001",
+       "--uavs = '10001': expected an integer in [1, 10000]"},
+      {"sweep --seed -1", "--seed = '-1': " + u64},
+      {"sweep --seed 18446744073709551616", "--seed = '18446744073709551616': " + u64},
+      {"sweep --seeds 1001", "--seeds = '1001': expected an integer in [1, 1000]"},
+      {"sweep --train-episodes 99999999999999999999",
+       "--train-episodes = '99999999999999999999': expected an integer in [1, 100000000]"},
+      {"sweep --threads -1", "--threads = '-1': expected an integer in [0, 256]"},
+      {"sweep --log-steps-uavs x", "--log-steps-uavs = 'x': expected an integer in [0, 10000]"},
+      {"sweep --uavs -1", "--uavs = '-1': fleet size -1 is outside [1, 10000]"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = dir_ / "out";
+    const RunResult r = Run(c.args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err, "fwuav: " + c.message + "\n") << c.args;
+    EXPECT_EQ(r.out, "") << c.args;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+  // The range's ends are accepted.
+  const RunResult top =
+      Run("simulate --strategy min-radius --uavs 1 --steps 1 --seed 18446744073709551615 --out " +
+          (dir_ / "top").string());
+  ASSERT_EQ(top.status, 0) << top.err;
+  EXPECT_THAT(Slurp(dir_ / "top" / "config.json"), HasSubstr("\"seed\": 18446744073709551615"));
+}
+
 TEST_F(E2eTest, UnwritableOutputExitsOne) {
   Write("file", "x");
   const RunResult r = Run("simulate --strategy min-radius --uavs 2 --steps 2 --out " +
