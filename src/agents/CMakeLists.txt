@@ -1,5 +1,6 @@
 # agents: the policy interface, the four heuristics and the multi-agent DDQN.
-add_library(fwuav_agents STATIC ddqn_params.cc ddqn_policy.cc heuristics.cc oracle.cc state_encoder.cc)
+add_library(fwuav_agents STATIC ddqn_params.cc ddqn_policy.cc heuristics.cc observer.cc oracle.cc
+                                state_encoder.cc)
 target_include_directories(fwuav_agents PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fwuav_agents PUBLIC fwuav_sim fwuav_nn)
 

@@ -10,6 +10,14 @@ namespace fwuav {
 // Order in which the agents decide within a timestep (config names "random", "fixed").
 enum class DecisionOrder { kRandom, kFixed };
 
+// What the neighbour-action slots of a state hold (config names "chosen", "none", "previous";
+// TOML/JSON `true` and `false` are aliases of "chosen" and "none").
+enum class Communication {
+  kChosen,    // the actions neighbours already chose at this timestep (SPEC §7); -1 if not yet
+  kNone,      // always -1
+  kPrevious,  // the neighbours' actions of the previous timestep (-1 at t = 1): simultaneous moves
+};
+
 // Multi-agent Dueling DQN settings (SPEC §7). Defaults are the paper's / SPEC's.
 struct DdqnParams {
   // Network.
@@ -18,8 +26,8 @@ struct DdqnParams {
   std::vector<int> advantage_layers = {64, 64};      // hidden sizes of the advantage stream
   bool relu_stream_outputs = false;  // paper's literal reading: ReLU on V and A outputs too
   // State.
-  int state_stack = 4;        // state vectors stacked into one input
-  bool communication = true;  // neighbours' already-chosen actions visible
+  int state_stack = 4;                                    // state vectors stacked into one input
+  Communication communication = Communication::kChosen;   // neighbour-action slots
   DecisionOrder decision_order = DecisionOrder::kRandom;  // random permutation per timestep
   bool shared_parameters = false;                         // one network for all agents
   // Learning.

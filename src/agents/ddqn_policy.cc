@@ -100,20 +100,15 @@ void DdqnFleet::Load(const TensorMap& in) {
   timesteps_ = timesteps;
 }
 
-DdqnPolicy::DdqnPolicy(DdqnFleet& fleet, Mode mode) : fleet_(fleet), mode_(mode) {
-  uavs_ = fleet.uavs();
-  const auto u = static_cast<std::size_t>(uavs_);
-  exploration_.resize(u);
-  order_.resize(u);
-  chosen_.resize(u);
-  previous_action_.resize(u);
-  for (auto* v : {&ee_, &previous_ee_, &local_ee_, &previous_local_ee_, &first_local_ee_,
-                  &ee_change_, &reward_}) {
-    v->assign(u, 0.0);
-  }
-  stacks_.assign(u, StateStack(fleet.params().state_stack));
-  previous_stacked_.assign(u, std::vector<float>(fleet.params().state_stack * kStateFeatures));
-  features_.resize(kStateFeatures);
+DdqnPolicy::DdqnPolicy(DdqnFleet& fleet, Mode mode)
+    : fleet_(fleet),
+      mode_(mode),
+      uavs_(fleet.uavs()),
+      observer_(fleet.uavs(), fleet.params().state_stack, fleet.params().communication,
+                fleet.params().decision_order) {
+  exploration_.resize(static_cast<std::size_t>(uavs_));
+  previous_stacked_.assign(static_cast<std::size_t>(uavs_),
+                           std::vector<float>(observer_.observation_size()));
 }
 
 EpisodeStart DdqnPolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
@@ -127,28 +122,8 @@ EpisodeStart DdqnPolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
     exploration_[i].seed(
         DeriveSeed(episode_seed, RngStream::kAgents, static_cast<std::uint64_t>(i)));
   }
-  order_rng_.seed(DeriveSeed(episode_seed, RngStream::kDecisionOrder, 0));
-  for (StateStack& s : stacks_) s.Clear();
-  std::fill(previous_action_.begin(), previous_action_.end(), -1);
+  observer_.Start(episode_seed);
   return {};
-}
-
-void DdqnPolicy::MeasureTimestep(const Environment& env) {
-  const bool first = env.t() == 1;
-  for (int i = 0; i < uavs_; ++i) {
-    ee_[i] = UavEeBitsPerJ(env, i);
-    local_ee_[i] = LocalEeBitsPerJ(env, i);
-    if (first) {
-      first_local_ee_[i] = local_ee_[i];
-      ee_change_[i] = 0.0;
-      reward_[i] = 0.0;
-    } else {
-      ee_change_[i] = previous_ee_[i] > 0.0 ? (ee_[i] - previous_ee_[i]) / previous_ee_[i] : 0.0;
-      reward_[i] = first_local_ee_[i] > 0.0
-                       ? (local_ee_[i] - previous_local_ee_[i]) / first_local_ee_[i]
-                       : 0.0;
-    }
-  }
 }
 
 int DdqnPolicy::ChooseAction(int uav, std::span<const float> stacked) {
@@ -159,34 +134,24 @@ int DdqnPolicy::ChooseAction(int uav, std::span<const float> stacked) {
 }
 
 void DdqnPolicy::StoreAndLearn(int uav) {
-  fleet_.learner(uav).Store(previous_stacked_[uav], previous_action_[uav],
-                            static_cast<float>(reward_[uav]), stacks_[uav].data());
+  fleet_.learner(uav).Store(previous_stacked_[uav], observer_.previous_action(uav),
+                            static_cast<float>(observer_.rewards()[uav]), observer_.stack(uav));
 }
 
 void DdqnPolicy::Act(const Environment& env, std::span<int> actions) {
-  MeasureTimestep(env);
+  observer_.Measure(env);
   const bool learning = mode_ == Mode::kTrain && env.t() > 1;
-  std::iota(order_.begin(), order_.end(), 0);
-  if (fleet_.params().decision_order == DecisionOrder::kRandom) {
-    // Fisher-Yates with our own uniform draws (reproducible across standard libraries).
-    for (int k = uavs_ - 1; k > 0; --k) {
-      std::swap(order_[k], order_[UniformIndex(order_rng_, static_cast<std::uint64_t>(k) + 1)]);
-    }
-  }
-  std::fill(chosen_.begin(), chosen_.end(), -1);
-  for (int i : order_) {
-    EncodeState(env, i, ee_change_[i], previous_action_[i], chosen_, fleet_.params().communication,
-                features_);
-    stacks_[i].Push(features_);
+  observer_.BeginDecisions();
+  for (int i : observer_.order()) {
+    const std::span<const float> stacked = observer_.Observe(env, i);
     if (learning) StoreAndLearn(i);
-    chosen_[i] = ChooseAction(i, stacks_[i].data());
+    observer_.Choose(i, ChooseAction(i, stacked));
   }
+  observer_.EndDecisions();
   for (int i = 0; i < uavs_; ++i) {
-    actions[i] = chosen_[i];
-    previous_action_[i] = chosen_[i];
-    previous_ee_[i] = ee_[i];
-    previous_local_ee_[i] = local_ee_[i];
-    std::copy(stacks_[i].data().begin(), stacks_[i].data().end(), previous_stacked_[i].begin());
+    actions[i] = observer_.chosen()[i];
+    const std::span<const float> stacked = observer_.stack(i);
+    std::copy(stacked.begin(), stacked.end(), previous_stacked_[i].begin());
   }
   if (mode_ == Mode::kTrain) {
     if (learning) LearnAll(fleet_.learners(), fleet_.threads);
@@ -196,13 +161,11 @@ void DdqnPolicy::Act(const Environment& env, std::span<int> actions) {
 }
 
 void DdqnPolicy::Finish(const Environment& env) {
-  MeasureTimestep(env);
+  observer_.Measure(env);
   if (mode_ != Mode::kTrain || env.t() < 2) return;
-  std::fill(chosen_.begin(), chosen_.end(), -1);
+  observer_.BeginFinal();
   for (int i = 0; i < uavs_; ++i) {
-    EncodeState(env, i, ee_change_[i], previous_action_[i], chosen_, fleet_.params().communication,
-                features_);
-    stacks_[i].Push(features_);
+    observer_.Observe(env, i);
     StoreAndLearn(i);
   }
   LearnAll(fleet_.learners(), fleet_.threads);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "agents/ddqn_params.h"
+#include "agents/observer.h"
 #include "agents/policy.h"
 #include "agents/state_encoder.h"
 #include "nn/dqn_learner.h"
@@ -52,11 +53,13 @@ class DdqnFleet {
 };
 
 // The multi-agent Dueling DQN policy (SPEC §7) over a fleet. Each timestep the agents decide one
-// after another in a random permutation (or index order with decision_order = DecisionOrder::kFixed); each
-// agent's state holds the actions its neighbours already chose at this timestep; then all actions
-// apply at once. In training mode it explores epsilon-greedily, stores each transition
-// (s_t, a_t, rho_{t+1}, s_{t+1}) when it builds s_{t+1}, and takes one gradient step per agent
-// per timestep; in greedy mode it takes argmax actions and learns nothing.
+// after another in a random permutation (or index order with decision_order =
+// DecisionOrder::kFixed); each agent's state holds the actions its neighbours already chose at this
+// timestep (or, with communication = kPrevious, their previous actions; kNone: none); then all
+// actions apply at once. States, rewards and order come from an Observer, which the Python
+// environments share. In training mode it explores epsilon-greedily, stores each transition (s_t,
+// a_t, rho_{t+1}, s_{t+1}) when it builds s_{t+1}, and takes one gradient step per agent per
+// timestep; in greedy mode it takes argmax actions and learns nothing.
 //
 // Reward: rho_i^{t+1} = (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 [decided scaling].
 // The state at the last measurement (t = T), used only as the final next state, has every
@@ -72,11 +75,9 @@ class DdqnPolicy : public Policy {
   void Finish(const Environment& env) override;
 
   // Rewards computed at the last Act/Finish (for tests).
-  const std::vector<double>& last_rewards() const { return reward_; }
+  std::span<const double> last_rewards() const { return observer_.rewards(); }
 
  private:
-  // Reads EE_i^t and EEloc_i^t, and the rewards of the transitions ending at t.
-  void MeasureTimestep(const Environment& env);
   void StoreAndLearn(int uav);
   int ChooseAction(int uav, std::span<const float> stacked);
 
@@ -84,13 +85,8 @@ class DdqnPolicy : public Policy {
   Mode mode_;
   int uavs_ = 0;
   std::vector<Rng> exploration_;
-  Rng order_rng_;
-  std::vector<int> order_, chosen_, previous_action_;
-  std::vector<double> ee_, previous_ee_, local_ee_, previous_local_ee_, first_local_ee_;
-  std::vector<double> ee_change_, reward_;
-  std::vector<StateStack> stacks_;
+  Observer observer_;  // states, rewards and decision order (agents/observer.h)
   std::vector<std::vector<float>> previous_stacked_;
-  std::vector<float> features_;
 };
 
 }  // namespace fwuav

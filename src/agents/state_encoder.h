@@ -42,6 +42,7 @@ class StateStack {
   void Push(std::span<const float> state);
   std::span<const float> data() const { return data_; }
   int depth() const { return depth_; }
+  int size() const { return size_; }  // states pushed since Clear, at most depth
 
  private:
   int depth_;

@@ -101,6 +101,8 @@ std::optional<Value> FromToml(ValueType type, const toml::node& node, std::strin
       return std::nullopt;
     case ValueType::kString:
       if (node.is_string()) return Value(node.as_string()->get());
+      // A bool reads as its name, for enum options that were bools (their aliases decide).
+      if (node.is_boolean()) return Value(std::string(node.as_boolean()->get() ? "true" : "false"));
       problem = "expected a string";
       return std::nullopt;
     case ValueType::kIntList: {
@@ -173,6 +175,8 @@ std::optional<Value> FromJson(ValueType type, const nlohmann::json& json, std::s
       return std::nullopt;
     case ValueType::kString:
       if (json.is_string()) return Value(json.get<std::string>());
+      // A bool reads as its name, for enum options that were bools (their aliases decide).
+      if (json.is_boolean()) return Value(std::string(json.get<bool>() ? "true" : "false"));
       problem = "expected a string";
       return std::nullopt;
   }

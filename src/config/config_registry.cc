@@ -131,9 +131,12 @@ class SectionBuilder {
 
   // An option whose values are names: stored as the enum E, read and written (TOML, --set,
   // config.json) as one of `names`, validated by name, never compared as a string at run time.
+  // `aliases` are further accepted names (e.g. the bools of a former bool option; a TOML or
+  // JSON bool reads as "true"/"false"), never written back.
   template <typename E>
   SectionBuilder& AddEnum(std::string name, E S::*field, std::string help,
-                          std::vector<std::pair<std::string, E>> names) {
+                          std::vector<std::pair<std::string, E>> names,
+                          std::vector<std::pair<std::string, E>> aliases = {}) {
     S Config::*section = section_;
     ConfigEntry entry;
     entry.section = name_;
@@ -144,10 +147,12 @@ class SectionBuilder {
     entry.help = std::move(help);
     std::string text = "one of";
     for (const auto& [n, e] : names) text += (n == names.front().first ? " " : ", ") + n;
-    entry.rule = {[names](const Value& v) {
+    std::vector<std::pair<std::string, E>> accepted = names;
+    accepted.insert(accepted.end(), aliases.begin(), aliases.end());
+    entry.rule = {[accepted](const Value& v) {
                     const std::string* s = std::get_if<std::string>(&v);
                     return s != nullptr &&
-                           std::any_of(names.begin(), names.end(),
+                           std::any_of(accepted.begin(), accepted.end(),
                                        [&](const auto& p) { return p.first == *s; });
                   },
                   text};
@@ -159,8 +164,8 @@ class SectionBuilder {
       return Value(std::string("?"));  // unreachable: every enumerator has a name
     };
     // Called only with a name the rule allows (config.cc's Assign checks check_when_set).
-    entry.set = [section, field, names](Config& c, const Value& v) {
-      for (const auto& [n, e] : names) {
+    entry.set = [section, field, accepted](Config& c, const Value& v) {
+      for (const auto& [n, e] : accepted) {
         if (n == std::get<std::string>(v)) (c.*section).*field = e;
       }
     };
@@ -265,8 +270,13 @@ Registry BuildRegistry() {
            "ReLU on the V and A outputs too (the paper's literal reading) [-]", Any())
       .Add("state_stack", &DdqnParams::state_stack,
            "state vectors stacked into one network input [-]", Between(1, 64))
-      .Add("communication", &DdqnParams::communication,
-           "neighbours' already-chosen actions are part of the state [-]", Any())
+      .AddEnum("communication", &DdqnParams::communication,
+               "neighbour actions in the state: chosen (already chosen this timestep), none "
+               "(-1), previous (last timestep's); true/false mean chosen/none [-]",
+               {{"chosen", Communication::kChosen},
+                {"none", Communication::kNone},
+                {"previous", Communication::kPrevious}},
+               {{"true", Communication::kChosen}, {"false", Communication::kNone}})
       .AddEnum("decision_order", &DdqnParams::decision_order,
                "order the agents decide in each timestep: random permutation or fixed [-]",
                {{"random", DecisionOrder::kRandom}, {"fixed", DecisionOrder::kFixed}})

@@ -41,7 +41,7 @@ TEST(ConfigRegistryTest, GetAndSetReachTheMember) {
   EXPECT_EQ(FindEntry("ddqn.trunk_layers")->type, ValueType::kIntList);
   EXPECT_EQ(FindEntry("flight.steps")->type, ValueType::kInt);
   EXPECT_EQ(FindEntry("ddqn.loss")->type, ValueType::kString);
-  EXPECT_EQ(FindEntry("ddqn.communication")->type, ValueType::kBool);
+  EXPECT_EQ(FindEntry("ddqn.relu_stream_outputs")->type, ValueType::kBool);
   EXPECT_EQ(FindEntry("channel.nope"), nullptr);
 }
 

@@ -181,8 +181,8 @@ communication = false
   EXPECT_EQ(c.flight.steps, 100);
   EXPECT_EQ(c.ddqn.trunk_layers, (std::vector<int>{32, 16}));
   EXPECT_EQ(c.ddqn.loss, LossKind::kHuber);
-  EXPECT_FALSE(c.ddqn.communication);
-  EXPECT_EQ(c.channel.noise_power_w, 8e-13);  // untouched keys keep their defaults
+  EXPECT_EQ(c.ddqn.communication, Communication::kNone);  // the old bool, as an alias
+  EXPECT_EQ(c.channel.noise_power_w, 8e-13);              // untouched keys keep their defaults
   EXPECT_EQ(c.flight.radius_min_m, 50.0);
 }
 
@@ -252,10 +252,26 @@ TEST(ConfigErrorTest, ValuesThatDoNotParse) {
   EXPECT_EQ(SetError({"channel.tx_power_w=inf"}),
             "config: channel.tx_power_w = 'inf': expected a finite number");
   EXPECT_EQ(SetError({"ddqn.communication=yes"}),
-            "config: ddqn.communication = 'yes': expected true or false");
+            "config: ddqn.communication = 'yes': must be one of chosen, none, previous");
   EXPECT_THAT(SetError({"ddqn.trunk_layers=64,x"}),
               StartsWith("config: ddqn.trunk_layers = '64,x': expected a list of integers"));
   EXPECT_EQ(SetError({"flight.steps="}), "config: flight.steps = '': expected an integer");
+}
+
+TEST(ConfigTest, CommunicationAcceptsTheOldBoolsAsAliases) {
+  EXPECT_EQ(ApplyOverrides({}, {"ddqn.communication=true"}).ddqn.communication,
+            Communication::kChosen);
+  EXPECT_EQ(ApplyOverrides({}, {"ddqn.communication=false"}).ddqn.communication,
+            Communication::kNone);
+  EXPECT_EQ(ApplyOverrides({}, {"ddqn.communication=previous"}).ddqn.communication,
+            Communication::kPrevious);
+  // An old checkpoint's config.json holds a JSON bool; it is written back by name.
+  nlohmann::json j = ConfigToJson(Config{});
+  j["ddqn"]["communication"] = false;
+  const Config c = ConfigFromJson(j);
+  EXPECT_EQ(c.ddqn.communication, Communication::kNone);
+  EXPECT_EQ(ConfigToJson(c)["ddqn"]["communication"], "none");
+  EXPECT_EQ(GetConfigValue(Config{}, "ddqn.communication"), "chosen");
 }
 
 TEST(ConfigErrorTest, TomlValuesOfTheWrongType) {
@@ -267,7 +283,7 @@ TEST(ConfigErrorTest, TomlValuesOfTheWrongType) {
   EXPECT_THAT(TomlError("nan.toml", "[channel]\nbandwidth_hz = nan\n"),
               HasSubstr("channel.bandwidth_hz = nan: expected a finite number"));
   EXPECT_THAT(TomlError("bool.toml", "[ddqn]\ncommunication = 1\n"),
-              HasSubstr("ddqn.communication = 1: expected true or false"));
+              HasSubstr("ddqn.communication = 1: expected a string"));
   EXPECT_THAT(TomlError("list.toml", "[ddqn]\ntrunk_layers = [64, \"a\"]\n"),
               AllOf(HasSubstr("ddqn.trunk_layers = [ 64, 'a' ]"),
                     HasSubstr("expected an array of integers")));
@@ -390,7 +406,7 @@ TEST(ConfigJsonTest, IsNestedBySection) {
   EXPECT_EQ(j["flight"]["steps"], 250);
   EXPECT_EQ(j["ddqn"]["trunk_layers"], nlohmann::json({64, 64, 64, 64}));
   EXPECT_EQ(j["ddqn"]["loss"], "mse");
-  EXPECT_EQ(j["ddqn"]["communication"], true);
+  EXPECT_EQ(j["ddqn"]["communication"], "chosen");
   std::size_t count = 0;
   for (const auto& [section, members] : j.items()) count += members.size();
   EXPECT_EQ(count, ConfigKeys().size());
