@@ -16,6 +16,11 @@ option(FWUAV_WITH_OPENBLAS "Let Eigen hand its matrix products to OpenBLAS" OFF)
 option(FWUAV_WITH_MPI "Distribute sweeps over MPI ranks (OpenMPI)" OFF)
 option(FWUAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FWUAV_BUILD_FUZZERS "Build the libFuzzer harnesses under fuzz/ (needs clang)" OFF)
+option(FWUAV_WITH_PYTHON "Build the Python package fwuav (pybind11 extension) into build/*/python" OFF)
+if(FWUAV_WITH_PYTHON)
+  # The static libraries end up in a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FWUAV_NATIVE)

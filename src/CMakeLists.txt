@@ -7,3 +7,6 @@ add_subdirectory(agents)
 add_subdirectory(config)
 add_subdirectory(experiments)
 add_subdirectory(cli)
+if(FWUAV_WITH_PYTHON)
+  add_subdirectory(python)  # on top, like the CLI
+endif()

@@ -1,0 +1,290 @@
+// The pybind11 extension fwuav._core: sessions, vectorised sessions, configurations and
+// checkpoint policies over the C++ core. Input is validated here or in the C++ classes (which
+// throw std::invalid_argument -> ValueError, std::logic_error -> RuntimeError); every array
+// handed to Python is a fresh copy.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/ddqn_policy.h"
+#include "config/config.h"
+#include "experiments/train.h"
+#include "python/session.h"
+#include "python/vector_session.h"
+#include "sim/scenario.h"
+
+namespace py = pybind11;
+
+namespace fwuav {
+namespace {
+
+Communication CommunicationByName(const std::string& name) {
+  if (name == "chosen") return Communication::kChosen;
+  if (name == "none") return Communication::kNone;
+  if (name == "previous") return Communication::kPrevious;
+  throw std::invalid_argument("communication = '" + name +
+                              "': expected one of chosen, none, previous");
+}
+
+Config LoadPyConfig(const std::optional<std::string>& path,
+                    const std::optional<std::string>& preset,
+                    const std::vector<std::string>& overrides) {
+  if (path && preset) {
+    throw std::invalid_argument("config and preset: give one of them, not both");
+  }
+  if (preset) {
+    const std::optional<std::string_view> text = PresetText(*preset);
+    if (!text) {
+      std::string names;
+      for (const std::string& n : PresetNames()) names += (names.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("preset = '" + *preset + "': expected one of " + names);
+    }
+    return LoadConfigText(*text, "configs/" + *preset + ".toml", overrides, {"sweep"});
+  }
+  return LoadConfig(path, overrides, {"sweep"});
+}
+
+template <typename T>
+py::array_t<T> NewArray(std::vector<py::ssize_t> shape) {
+  return py::array_t<T>(shape);
+}
+
+template <typename T>
+std::span<T> Span(py::array_t<T>& a) {
+  return {a.mutable_data(), static_cast<std::size_t>(a.size())};
+}
+
+// Checks an int32 C-contiguous array's shape (the Python layer has converted and range-checked
+// it; this is the last line of defence).
+void RequireShape(const py::array_t<int, py::array::c_style>& a, std::vector<py::ssize_t> shape,
+                  const char* what) {
+  bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
+  for (std::size_t k = 0; ok && k < shape.size(); ++k) ok = a.shape(k) == shape[k];
+  if (!ok) throw std::invalid_argument(std::string(what) + ": wrong shape");
+}
+
+// A greedy fleet from a checkpoint, acting on stacked observations.
+class CheckpointPolicy {
+ public:
+  explicit CheckpointPolicy(const std::string& path) {
+    try {
+      checkpoint_ = LoadCheckpoint(path);
+    } catch (const FormatError& e) {
+      throw std::invalid_argument(e.what());
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());
+    }
+  }
+  int uavs() const { return checkpoint_.uavs; }
+  int observation_size() const { return checkpoint_.config.ddqn.state_stack * kStateFeatures; }
+  const Config& config() const { return checkpoint_.config; }
+  int episodes_done() const { return checkpoint_.episodes_done; }
+  std::uint64_t seed() const { return checkpoint_.seed; }
+  int ActOne(int uav, const py::array_t<float, py::array::c_style | py::array::forcecast>& obs) {
+    if (uav < 0 || uav >= uavs()) {
+      throw std::invalid_argument("uav index " + std::to_string(uav) + ": the fleet has " +
+                                  std::to_string(uavs()) + " UAVs");
+    }
+    if (obs.ndim() != 1 || obs.shape(0) != observation_size()) {
+      throw std::invalid_argument("observation of uav_" + std::to_string(uav) +
+                                  ": expected shape (" + std::to_string(observation_size()) + ",)");
+    }
+    return checkpoint_.fleet->learner(uav).GreedyAction(obs.data());
+  }
+
+ private:
+  Checkpoint checkpoint_;
+};
+
+}  // namespace
+}  // namespace fwuav
+
+PYBIND11_MODULE(_core, m) {
+  using namespace fwuav;
+  m.doc() = "fwuav's C++ core (use the fwuav package, not this module)";
+  m.attr("__version__") = FWUAV_VERSION;
+  m.attr("MEASUREMENT_NAMES") =
+      std::vector<std::string>(kMeasurementNames, kMeasurementNames + kMeasurementFields);
+  m.attr("STATE_FEATURES") = kStateFeatures;
+  m.attr("STATE_NEIGHBOURS") = kStateNeighbours;
+
+  py::class_<Config>(m, "Config", "A validated run configuration (as `fwuav config` prints it)")
+      .def("to_json", [](const Config& c) { return ConfigToJson(c).dump(); })
+      .def("to_toml", [](const Config& c) { return ConfigToToml(c); })
+      .def("get", [](const Config& c, const std::string& key) { return GetConfigValue(c, key); })
+      .def(
+          "with_overrides",
+          [](const Config& c, const std::vector<std::string>& o) { return ApplyOverrides(c, o); },
+          "A copy with `key=value` overrides applied and validated")
+      .def_property_readonly("steps", [](const Config& c) { return c.flight.steps; })
+      .def(py::pickle(
+          [](const Config& c) { return ConfigToJson(c).dump(); },
+          [](const std::string& s) { return ConfigFromJson(nlohmann::json::parse(s)); }));
+  m.def("config_from_json",
+        [](const std::string& s) { return ConfigFromJson(nlohmann::json::parse(s), "config"); });
+  m.def("load_config", &LoadPyConfig, py::arg("path"), py::arg("preset"), py::arg("overrides"));
+  m.def("preset_names", &PresetNames);
+  m.def("config_keys", &ConfigKeys);
+  m.def("strategies", &SessionStrategies);
+
+  py::class_<Trial>(m, "Trial", "A trial (scenario) the envs fly in every episode")
+      .def_property_readonly("uavs", &Trial::uavs)
+      .def_property_readonly("users", &Trial::users);
+  m.def(
+      "load_scenario",
+      [](const std::string& path, const Config& c) {
+        return LoadScenario(path, c.flight, c.trial);
+      },
+      py::arg("path"), py::arg("config"));
+
+  py::class_<Session>(m, "Session")
+      .def(py::init([](const Config& c, int uavs, const std::optional<Trial>& scenario,
+                       const std::string& communication) {
+             return std::make_unique<Session>(c, uavs, scenario,
+                                              CommunicationByName(communication));
+           }),
+           py::arg("config"), py::arg("uavs"), py::arg("scenario"), py::arg("communication"))
+      .def("reset", &Session::Reset, py::arg("seed"), py::arg("episode"), py::arg("strategy"))
+      .def_property_readonly("uavs", &Session::uavs)
+      .def_property_readonly("observation_size", &Session::observation_size)
+      .def_property_readonly("state_size", &Session::state_size)
+      .def_property_readonly("t", &Session::t)
+      .def_property_readonly("steps", &Session::steps)
+      .def_property_readonly("done", &Session::done)
+      .def_property_readonly("seed", &Session::seed)
+      .def_property_readonly("episode", &Session::episode)
+      .def_property_readonly("current_agent", &Session::current_agent)
+      .def("order",
+           [](const Session& s) {
+             auto a = NewArray<int>({s.uavs()});
+             std::copy(s.order().begin(), s.order().end(), a.mutable_data());
+             return a;
+           })
+      .def("decide", &Session::Decide, py::arg("action"))
+      .def(
+          "step",
+          [](Session& s, const py::array_t<int, py::array::c_style>& actions) {
+            RequireShape(actions, {s.uavs()}, "actions");
+            s.Step({actions.data(), static_cast<std::size_t>(s.uavs())});
+          },
+          py::arg("actions"))
+      .def("observe_all",
+           [](Session& s) {
+             auto a = NewArray<float>({s.uavs(), s.observation_size()});
+             s.ObserveAll(Span(a));
+             return a;
+           })
+      .def(
+          "peek",
+          [](Session& s, int uav) {
+            auto a = NewArray<float>({s.observation_size()});
+            s.Peek(uav, Span(a));
+            return a;
+          },
+          py::arg("uav"))
+      .def("rewards",
+           [](const Session& s) {
+             auto a = NewArray<double>({s.uavs()});
+             std::copy(s.rewards().begin(), s.rewards().end(), a.mutable_data());
+             return a;
+           })
+      .def("measurement",
+           [](const Session& s) {
+             auto a = NewArray<double>({kMeasurementFields, s.uavs()});
+             s.Measurement(Span(a));
+             return a;
+           })
+      .def("state",
+           [](const Session& s) {
+             auto a = NewArray<float>({s.state_size()});
+             s.State(Span(a));
+             return a;
+           })
+      .def(
+          "policy_actions",
+          [](Session& s, const std::string& name) {
+            auto a = NewArray<int>({s.uavs()});
+            s.PolicyActions(name, Span(a));
+            return a;
+          },
+          py::arg("name"))
+      .def("world", [](const Session& s) {
+        // Positions for rendering: a dict of fresh numpy arrays.
+        const Environment& e = s.env();
+        auto copy = [](std::span<const double> v) {
+          auto a = NewArray<double>({static_cast<py::ssize_t>(v.size())});
+          std::copy(v.begin(), v.end(), a.mutable_data());
+          return a;
+        };
+        py::dict d;
+        d["user_x_m"] = copy(e.user_x_m());
+        d["user_y_m"] = copy(e.user_y_m());
+        d["center_x_m"] = copy(e.trial().center_x_m);
+        d["center_y_m"] = copy(e.trial().center_y_m);
+        d["x_m"] = copy(e.x_m());
+        d["y_m"] = copy(e.y_m());
+        d["radius_m"] = copy(e.radius_m());
+        d["area_m"] = e.trial().area_m;
+        d["t"] = e.t();
+        d["total_throughput_bits"] = e.total_throughput_bits();
+        d["total_energy_j"] = e.total_energy_j();
+        return d;
+      });
+
+  py::class_<VectorSession>(m, "VectorSession")
+      .def(py::init<const Config&, int, const std::optional<Trial>&, int, int>(), py::arg("config"),
+           py::arg("uavs"), py::arg("scenario"), py::arg("num_envs"), py::arg("threads"))
+      .def_property_readonly("num_envs", &VectorSession::num_envs)
+      .def_property_readonly("uavs", &VectorSession::uavs)
+      .def_property_readonly("observation_size", &VectorSession::observation_size)
+      .def_property_readonly("threads", &VectorSession::threads)
+      .def(
+          "reset",
+          [](VectorSession& v, std::uint64_t seed) {
+            auto obs = NewArray<float>({v.num_envs(), v.uavs(), v.observation_size()});
+            std::span<float> o = Span(obs);
+            {
+              py::gil_scoped_release release;
+              v.Reset(seed, o);
+            }
+            return obs;
+          },
+          py::arg("seed"))
+      .def(
+          "step",
+          [](VectorSession& v, const py::array_t<int, py::array::c_style>& actions) {
+            const py::ssize_t n = v.num_envs(), u = v.uavs(), d = v.observation_size();
+            RequireShape(actions, {n, u}, "actions");
+            auto obs = NewArray<float>({n, u, d});
+            auto final_obs = NewArray<float>({n, u, d});
+            auto rewards = NewArray<double>({n, u});
+            auto tp = NewArray<double>({n, u});
+            auto en = NewArray<double>({n, u});
+            auto truncated = NewArray<bool>({n});
+            std::span<float> o = Span(obs), fo = Span(final_obs);
+            std::span<double> r = Span(rewards), t = Span(tp), e = Span(en);
+            std::span<std::uint8_t> tr(reinterpret_cast<std::uint8_t*>(truncated.mutable_data()),
+                                       static_cast<std::size_t>(n));
+            std::span<const int> a(actions.data(), static_cast<std::size_t>(n * u));
+            {
+              py::gil_scoped_release release;
+              v.Step(a, o, r, tr, fo, t, e);
+            }
+            return py::make_tuple(obs, rewards, truncated, final_obs, tp, en);
+          },
+          py::arg("actions"));
+
+  py::class_<CheckpointPolicy>(m, "CheckpointPolicy")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def_property_readonly("uavs", &CheckpointPolicy::uavs)
+      .def_property_readonly("observation_size", &CheckpointPolicy::observation_size)
+      .def_property_readonly("config", &CheckpointPolicy::config)
+      .def_property_readonly("episodes_done", &CheckpointPolicy::episodes_done)
+      .def_property_readonly("seed", &CheckpointPolicy::seed)
+      .def("act_one", &CheckpointPolicy::ActOne, py::arg("uav"), py::arg("obs"));
+}
