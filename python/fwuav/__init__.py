@@ -1,0 +1,52 @@
+"""fwuav: fixed-wing UAV cellular access points, as PettingZoo environments over the C++ core.
+
+Factories (all take ``uavs``, ``steps``, ``config`` (a TOML path or a configuration object),
+``preset`` ("quick", "paper"), ``overrides`` ({"channel.bandwidth_hz": 10e6}) and ``scenario``
+(a scenario file); the PettingZoo ones also ``render_mode`` and ``max_cycles``):
+
+- :func:`aec_env` (also :func:`env`): the paper's turn-based protocol (``AECEnv``),
+- :func:`parallel_env`: simultaneous moves (``ParallelEnv``),
+- :class:`VectorEnv`: N trials stepped in C++ threads with batched NumPy arrays,
+- :func:`load_policy` and the heuristics in :mod:`fwuav.policies`.
+
+The environments need the compiled extension ``fwuav._core`` (built by CMake into
+``build/release/python``); importing ``fwuav`` alone does not.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+try:
+    from ._version import __version__
+except ImportError:  # a source checkout without a build
+    __version__ = "0+unknown"
+
+_LAZY = {
+    "aec_env": ("aec", "FwuavAECEnv"),
+    "env": ("aec", "FwuavAECEnv"),
+    "raw_env": ("aec", "FwuavAECEnv"),
+    "parallel_env": ("parallel", "FwuavParallelEnv"),
+    "VectorEnv": ("vector", "VectorEnv"),
+    "load_policy": ("policies", "load_policy"),
+    "HeuristicPolicy": ("policies", "HeuristicPolicy"),
+    "CheckpointPolicy": ("policies", "CheckpointPolicy"),
+}
+
+__all__ = ["__version__", *sorted(_LAZY)]
+
+
+def __getattr__(name: str) -> Any:
+    """Loads the environment modules (and the extension) on first use."""
+    if name in _LAZY:
+        import importlib
+
+        module, attr = _LAZY[name]
+        value = getattr(importlib.import_module(f".{module}", __name__), attr)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'fwuav' has no attribute {name!r}")
+
+
+def __dir__() -> list:
+    return sorted(list(globals()) + list(_LAZY))

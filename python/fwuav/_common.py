@@ -1,0 +1,209 @@
+"""Shared pieces of fwuav's environments: configuration, spaces, seeds, actions, infos.
+
+Internal module: use :func:`fwuav.aec_env`, :func:`fwuav.parallel_env` and
+:class:`fwuav.VectorEnv`.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+import os
+from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+from gymnasium import spaces
+
+from . import _core
+
+ConfigLike = Union[str, "os.PathLike[str]", "_core.Config", None]
+
+NUM_ACTIONS = 5
+#: The actions of SPEC §2, in order.
+ACTION_NAMES = ("keep", "radius_up", "radius_down", "height_up", "height_down")
+#: Per-UAV measurement fields in ``infos`` (the ``steps.csv`` column names).
+MEASUREMENT_NAMES: Tuple[str, ...] = tuple(_core.MEASUREMENT_NAMES)
+MAX_SEED = 2**64 - 1
+
+
+def override_strings(overrides: Optional[Mapping[str, Any]]) -> list:
+    """``{"channel.bandwidth_hz": 10e6}`` as the CLI's ``key=value`` strings."""
+    if overrides is None:
+        return []
+    if not isinstance(overrides, Mapping):
+        raise ValueError(f"overrides must be a dict of key: value, not {type(overrides).__name__}")
+    out = []
+    for key, value in overrides.items():
+        if not isinstance(key, str):
+            raise ValueError(f"overrides: key {key!r} is not a string")
+        if isinstance(value, bool):
+            text = "true" if value else "false"
+        elif isinstance(value, numbers.Integral):
+            text = str(int(value))
+        elif isinstance(value, numbers.Real):
+            text = repr(float(value))
+        elif isinstance(value, str):
+            text = value
+        elif isinstance(value, (list, tuple)) and all(
+            isinstance(v, numbers.Integral) and not isinstance(v, bool) for v in value
+        ):
+            text = "[" + ", ".join(str(int(v)) for v in value) + "]"
+        else:
+            raise ValueError(f"config: {key} = {value!r}: unsupported value type "
+                             f"{type(value).__name__}")
+        out.append(f"{key}={text}")
+    return out
+
+
+def build_config(
+    steps: Optional[int],
+    config: ConfigLike,
+    preset: Optional[str],
+    overrides: Optional[Mapping[str, Any]],
+) -> "_core.Config":
+    """The run configuration as the CLI builds it: defaults <- file or preset <- overrides <-
+    steps. Raises ValueError with the CLI's one-line message."""
+    extra = override_strings(overrides)
+    if steps is not None:
+        if isinstance(steps, bool) or not isinstance(steps, numbers.Integral):
+            raise ValueError(f"steps = {steps!r}: expected an integer")
+        extra.append(f"flight.steps={int(steps)}")
+    if isinstance(config, _core.Config):
+        if preset is not None:
+            raise ValueError("config and preset: give one of them, not both")
+        return config.with_overrides(extra)
+    if config is not None:
+        config = os.fspath(config)
+        if not os.path.isfile(config):
+            raise ValueError(f"config = {config!r}: no such file")
+    if preset is not None and not isinstance(preset, str):
+        raise ValueError(f"preset = {preset!r}: expected a name such as 'quick'")
+    return _core.load_config(config, preset, extra)
+
+
+def fleet_size(uavs: Optional[int], scenario: Optional["_core.Trial"]) -> int:
+    """U: the scenario's if one is given (``uavs`` must then agree), else ``uavs`` (10)."""
+    if uavs is not None and (isinstance(uavs, bool) or not isinstance(uavs, numbers.Integral)):
+        raise ValueError(f"uavs = {uavs!r}: expected an integer")
+    if scenario is not None:
+        if uavs is not None and int(uavs) != scenario.uavs:
+            raise ValueError(f"uavs = {uavs}: the scenario has {scenario.uavs} UAVs")
+        return scenario.uavs
+    u = 10 if uavs is None else int(uavs)
+    if not 1 <= u <= 10000:
+        raise ValueError(f"uavs = {u}: must be in [1, 10000]")
+    return u
+
+
+def load_scenario(path: Optional[Union[str, "os.PathLike[str]"]],
+                  cfg: "_core.Config") -> Optional["_core.Trial"]:
+    if path is None:
+        return None
+    return _core.load_scenario(os.fspath(path), cfg)
+
+
+def observation_space(size: int) -> spaces.Box:
+    """The stacked state of SPEC §7 (agents/state_encoder.h): per stacked entry
+    [r/r_max, h/h_max, dEE/EE, a_prev/4, 6 neighbour distances / (2 r_max), 6 neighbour
+    actions / 4 (-1: none)]."""
+    n = _core.STATE_NEIGHBOURS
+    low = np.array([0.0, 0.0, -1.0, -1.0] + [0.0] * n + [-1.0] * n, dtype=np.float32)
+    high = np.array([1.0, 1.0, np.inf, 1.0] + [np.inf] * n + [1.0] * n, dtype=np.float32)
+    depth = size // low.size
+    return spaces.Box(np.tile(low, depth), np.tile(high, depth), dtype=np.float32)
+
+
+def state_space(size: int) -> spaces.Box:
+    """The global state (Session::State): 7 features per UAV and t / T."""
+    return spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
+
+
+def check_action(agent: str, action: Any) -> int:
+    """An action as an int in 0..4, or ValueError naming the agent. Accepts Python and NumPy
+    integers and 0-d integer arrays; refuses bools, floats (also NaN and 2.0), other shapes."""
+    if isinstance(action, np.ndarray):
+        if action.shape != ():
+            raise ValueError(f"action of {agent}: expected a scalar, got shape {action.shape}")
+        action = action[()]
+    if isinstance(action, (bool, np.bool_)) or not isinstance(action, numbers.Integral):
+        if isinstance(action, numbers.Real) and math.isnan(float(action)):
+            raise ValueError(f"action of {agent} = nan: expected an integer in 0..4")
+        raise ValueError(f"action of {agent} = {action!r}: expected an integer in 0..4, "
+                         f"not {type(action).__name__}")
+    value = int(action)
+    if not 0 <= value < NUM_ACTIONS:
+        raise ValueError(f"action of {agent} = {value}: must be in 0..4")
+    return value
+
+
+def check_action_dict(agents: Sequence[str], actions: Any) -> np.ndarray:
+    """A dict {agent: action} holding exactly `agents` as an int32 array in agent order."""
+    if not isinstance(actions, Mapping):
+        raise ValueError(f"actions must be a dict {{agent: action}}, not {type(actions).__name__}")
+    known = set(agents)
+    for key in actions:
+        if key not in known:
+            raise ValueError(f"actions: unknown agent {key!r} (agents: {', '.join(agents)})")
+    out = np.empty(len(agents), dtype=np.int32)
+    for i, agent in enumerate(agents):
+        if agent not in actions:
+            raise ValueError(f"actions: missing agent {agent!r}")
+        out[i] = check_action(agent, actions[agent])
+    return out
+
+
+class EpisodeCounter:
+    """The seeds of ``reset``: ``reset(seed=s, options={"episode": k})`` is episode k of the CLI's
+    seed s; ``reset()`` goes on to the next episode of the same seed (seed 0 at first)."""
+
+    def __init__(self) -> None:
+        self.seed = 0
+        self.episode = -1
+
+    def next(self, seed: Optional[int], options: Optional[Mapping[str, Any]]) -> Tuple[int, int, str]:
+        if options is not None and not isinstance(options, Mapping):
+            raise ValueError(f"options must be a dict, not {type(options).__name__}")
+        options = options or {}
+        if seed is not None:
+            if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+                raise ValueError(f"seed = {seed!r}: expected an integer")
+            if not 0 <= int(seed) <= MAX_SEED:
+                raise ValueError(f"seed = {seed}: must be in [0, 2**64 - 1]")
+        episode = options.get("episode")
+        if episode is not None:
+            if isinstance(episode, bool) or not isinstance(episode, numbers.Integral):
+                raise ValueError(f"options['episode'] = {episode!r}: expected an integer")
+            if not 0 <= int(episode) < 2**31:
+                raise ValueError(f"options['episode'] = {episode}: must be in [0, 2**31)")
+        strategy = options.get("strategy", "")
+        if strategy is None:
+            strategy = ""
+        if not isinstance(strategy, str):
+            raise ValueError(f"options['strategy'] = {strategy!r}: expected a strategy name")
+        if strategy and strategy not in _core.strategies():
+            raise ValueError(f"options['strategy'] = {strategy!r}: expected one of "
+                             f"{', '.join(_core.strategies())}")
+        if seed is not None:
+            new_seed, new_episode = int(seed), int(episode) if episode is not None else 0
+        else:
+            new_seed = self.seed
+            new_episode = int(episode) if episode is not None else self.episode + 1
+        self.seed, self.episode = new_seed, new_episode
+        return new_seed, new_episode, strategy
+
+
+def infos_of(agents: Sequence[str], measurement: np.ndarray, t: int) -> dict:
+    """Per-agent info dicts of Python scalars from a (7, U) measurement."""
+    out = {}
+    for i, agent in enumerate(agents):
+        info: dict = {name: float(measurement[k, i]) for k, name in enumerate(MEASUREMENT_NAMES)}
+        info["users_served"] = int(measurement[-1, i])
+        info["t"] = int(t)
+        out[agent] = info
+    return out
+
+
+def check_render_mode(render_mode: Optional[str]) -> Optional[str]:
+    if render_mode not in (None, "rgb_array", "ansi"):
+        raise ValueError(f"render_mode = {render_mode!r}: expected None, 'rgb_array' or 'ansi'")
+    return render_mode

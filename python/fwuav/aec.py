@@ -1,0 +1,156 @@
+"""fwuav as a PettingZoo ``AECEnv``: the paper's protocol, one UAV after another."""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Mapping, Optional, Tuple, Union
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import AECEnv
+
+from . import _common, _core, render
+from .parallel import steps_from
+
+AgentID = str
+
+
+class FwuavAECEnv(AECEnv):
+    """U fixed-wing UAV access points deciding in turn, as in the paper (SPEC §7).
+
+    Each timestep the UAVs decide in a fresh random order, drawn exactly as the C++ DDQN draws
+    it (``ddqn.decision_order = "fixed"``: index order); ``env.agent_selection`` is the next
+    decider. Its observation (``env.last()``) is the float32 stacked state the C++ DDQN sees,
+    holding the actions its neighbours chose before it this timestep (-1: not chosen yet, or
+    ``ddqn.communication = "none"``). All actions apply together when the last UAV of the
+    order has acted; then every agent's ``rewards`` entry is its local reward
+    (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 and ``infos`` holds the new measurement
+    (throughput_bits, energy_j, x_m, y_m, radius_m, height_m, users_served, t). After T - 1
+    such cycles (T measurements) every agent is truncated; each then takes ``step(None)``.
+
+    Seeds and options as :class:`fwuav.parallel.FwuavParallelEnv`. ``state()`` is the global
+    state for centralised critics.
+    """
+
+    metadata = {"name": "fwuav_aec_v0", "render_modes": ["rgb_array", "ansi"],
+                "is_parallelizable": False}
+
+    def __init__(
+        self,
+        uavs: Optional[int] = None,
+        steps: Optional[int] = None,
+        config: _common.ConfigLike = None,
+        preset: Optional[str] = None,
+        overrides: Optional[Mapping[str, Any]] = None,
+        scenario: Optional[Union[str, "os.PathLike[str]"]] = None,
+        render_mode: Optional[str] = None,
+        max_cycles: Optional[int] = None,
+    ) -> None:
+        super().__init__()
+        self._kwargs = dict(uavs=uavs, steps=steps, config=config, preset=preset,
+                            overrides=dict(overrides) if overrides else None,
+                            scenario=scenario, render_mode=render_mode, max_cycles=max_cycles)
+        self.render_mode = _common.check_render_mode(render_mode)
+        self.config = _common.build_config(steps_from(steps, max_cycles), config, preset,
+                                           overrides)
+        trial = _common.load_scenario(scenario, self.config)
+        self.num_uavs = _common.fleet_size(uavs, trial)
+        communication = self.config.get("ddqn.communication")
+        self._session = _core.Session(self.config, self.num_uavs, trial, communication)
+        self.possible_agents = [f"uav_{i}" for i in range(self.num_uavs)]
+        self.agents = []
+        self._obs_space = _common.observation_space(self._session.observation_size)
+        self._act_space = spaces.Discrete(_common.NUM_ACTIONS)
+        self.observation_spaces = {a: self._obs_space for a in self.possible_agents}
+        self.action_spaces = {a: self._act_space for a in self.possible_agents}
+        self.state_space = _common.state_space(self._session.state_size)
+        self._counter = _common.EpisodeCounter()
+        self.rewards: Dict[AgentID, float] = {}
+        self._cumulative_rewards: Dict[AgentID, float] = {}
+        self.terminations: Dict[AgentID, bool] = {}
+        self.truncations: Dict[AgentID, bool] = {}
+        self.infos: Dict[AgentID, dict] = {}
+        self.agent_selection = self.possible_agents[0]
+
+    def __reduce__(self) -> Tuple[Any, ...]:
+        return (_rebuild, (self._kwargs,))
+
+    def observation_space(self, agent: AgentID) -> spaces.Space:
+        return self._obs_space
+
+    def action_space(self, agent: AgentID) -> spaces.Space:
+        return self._act_space
+
+    @property
+    def steps(self) -> int:
+        """T: measurements per episode."""
+        return self._session.steps
+
+    def _index(self, agent: AgentID) -> int:
+        if agent not in self.observation_spaces:
+            raise ValueError(f"unknown agent {agent!r} (agents: {', '.join(self.possible_agents)})")
+        return int(agent[4:])
+
+    def reset(self, seed: Optional[int] = None, options: Optional[dict] = None) -> None:
+        """Starts an episode (t = 1 measured; ``infos`` hold it) with the first decider
+        selected."""
+        s, k, strategy = self._counter.next(seed, options)
+        self._session.reset(s, k, strategy)
+        self.agents = list(self.possible_agents)
+        self.rewards = {a: 0.0 for a in self.agents}
+        self._cumulative_rewards = {a: 0.0 for a in self.agents}
+        self.terminations = {a: False for a in self.agents}
+        self.truncations = {a: False for a in self.agents}
+        self._update_infos()
+        self.agent_selection = self.possible_agents[self._session.current_agent]
+
+    def _update_infos(self) -> None:
+        self.infos = _common.infos_of(self.agents, self._session.measurement(),
+                                      self._session.t)
+
+    def observe(self, agent: AgentID) -> np.ndarray:
+        """The stacked observation `agent` sees now (a fresh array)."""
+        return self._session.peek(self._index(agent))
+
+    def step(self, action: Any) -> None:
+        """The action of ``agent_selection`` (``None`` once it is truncated)."""
+        if not self.agents:
+            raise RuntimeError("step() after the episode ended (or before reset()): call reset()")
+        agent = self.agent_selection
+        if self.terminations[agent] or self.truncations[agent]:
+            self._was_dead_step(action)
+            return
+        value = _common.check_action(agent, action)
+        self._cumulative_rewards[agent] = 0.0
+        completed = self._session.decide(value)
+        if completed:
+            rewards = self._session.rewards()
+            for a in self.agents:
+                self.rewards[a] = float(rewards[self._index(a)])
+            self._update_infos()
+            if self._session.done:
+                for a in self.agents:
+                    self.truncations[a] = True
+                self.agent_selection = self.agents[0]
+            else:
+                self.agent_selection = self.possible_agents[self._session.current_agent]
+        else:
+            self._clear_rewards()
+            self.agent_selection = self.possible_agents[self._session.current_agent]
+        self._accumulate_rewards()
+
+    def state(self) -> np.ndarray:
+        """The global state (7 features per UAV, then t / T) for centralised critics."""
+        return self._session.state()
+
+    def render(self) -> Any:
+        if self.render_mode is None:
+            return None
+        return render.render(self._session, self.render_mode)
+
+    def close(self) -> None:
+        render.close()
+
+
+def _rebuild(kwargs: dict) -> FwuavAECEnv:
+    return FwuavAECEnv(**kwargs)
