@@ -160,7 +160,8 @@ class EpisodeCounter:
         self.seed = 0
         self.episode = -1
 
-    def next(self, seed: Optional[int], options: Optional[Mapping[str, Any]]) -> Tuple[int, int, str]:
+    def next(self, seed: Optional[int],
+             options: Optional[Mapping[str, Any]]) -> Tuple[int, int, str]:
         if options is not None and not isinstance(options, Mapping):
             raise ValueError(f"options must be a dict, not {type(options).__name__}")
         options = options or {}
