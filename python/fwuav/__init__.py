@@ -33,6 +33,8 @@ _LAZY = {
     "CheckpointPolicy": ("policies", "CheckpointPolicy"),
 }
 
+_SUBMODULES = ("_core", "aec", "parallel", "vector", "policies", "render")
+
 __all__ = ["__version__", *sorted(_LAZY)]
 
 
@@ -45,8 +47,12 @@ def __getattr__(name: str) -> Any:
         value = getattr(importlib.import_module(f".{module}", __name__), attr)
         globals()[name] = value
         return value
+    if name in _SUBMODULES:
+        import importlib
+
+        return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'fwuav' has no attribute {name!r}")
 
 
 def __dir__() -> list:
-    return sorted(list(globals()) + list(_LAZY))
+    return sorted(list(globals()) + list(_LAZY) + list(_SUBMODULES))

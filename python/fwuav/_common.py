@@ -208,3 +208,8 @@ def check_render_mode(render_mode: Optional[str]) -> Optional[str]:
     if render_mode not in (None, "rgb_array", "ansi"):
         raise ValueError(f"render_mode = {render_mode!r}: expected None, 'rgb_array' or 'ansi'")
     return render_mode
+
+
+def copied(overrides: Any) -> Any:
+    """A copy of an overrides dict (anything else as given, for build_config to refuse)."""
+    return dict(overrides) if isinstance(overrides, Mapping) else overrides

@@ -48,7 +48,7 @@ class FwuavAECEnv(AECEnv):
     ) -> None:
         super().__init__()
         self._kwargs = dict(uavs=uavs, steps=steps, config=config, preset=preset,
-                            overrides=dict(overrides) if overrides else None,
+                            overrides=_common.copied(overrides),
                             scenario=scenario, render_mode=render_mode, max_cycles=max_cycles)
         self.render_mode = _common.check_render_mode(render_mode)
         self.config = _common.build_config(steps_from(steps, max_cycles), config, preset,

@@ -49,7 +49,7 @@ class VectorEnv:
         if isinstance(threads, bool) or not isinstance(threads, numbers.Integral):
             raise ValueError(f"threads = {threads!r}: expected an integer")
         self._kwargs = dict(num_envs=num_envs, uavs=uavs, steps=steps, config=config,
-                            preset=preset, overrides=dict(overrides) if overrides else None,
+                            preset=preset, overrides=_common.copied(overrides),
                             scenario=scenario, threads=threads)
         self.config = _common.build_config(steps, config, preset, overrides)
         trial = _common.load_scenario(scenario, self.config)
