@@ -20,8 +20,7 @@ stage "tests (release)"
 ctest --preset release
 
 stage "Python package tests (PettingZoo suites, CLI agreement)"
-FWUAV_SHARED_PYTHON="${FWUAV_SHARED_PYTHON:-$(cd .. && pwd)/shared/python}" \
-  PYTHONPATH="build/release/python:${FWUAV_SHARED_PYTHON:-../shared/python}" \
+PYTHONPATH="build/release/python:${FWUAV_SHARED_PYTHON:-../shared/python}" \
   /usr/bin/python3 -m pytest -q tests/python
 
 stage "figure script tests"
