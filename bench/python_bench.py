@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Agent-steps per second of fwuav's Python environments against the C++ baseline
+BM_ObservedStep (the same work: joint action, environment step, stacked observations and
+local rewards, auto-reset), measured in the same run on the same machine.
+
+    PYTHONPATH=build/release/python:../shared/python /usr/bin/python3 bench/python_bench.py
+
+Prints a Markdown table with the CPU model. Options: --seconds S per measurement (default 3),
+--uavs U for VectorEnv (default 10), --threads T VectorEnv worker threads (default: cores).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Callable, Dict, List, Tuple
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "build" / "release" / "python"))
+sys.path.insert(0, str(Path(os.environ.get("FWUAV_SHARED_PYTHON", REPO.parent / "shared" /
+                                           "python"))))
+
+import fwuav  # noqa: E402
+
+
+def cpu_model() -> str:
+    out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    for line in out.splitlines():
+        if line.startswith("Model name:"):
+            return line.split(":", 1)[1].strip()
+    return "unknown CPU"
+
+
+def rate(step: Callable[[int], None], agent_steps_per_call: int,
+         seconds: float) -> Tuple[float, float]:
+    """Agent-steps per wall second and per CPU second (all threads of the process: per core),
+    after a warm-up."""
+    for k in range(20):
+        step(k)
+    calls, wall0, cpu0 = 0, time.perf_counter(), time.process_time()
+    while True:
+        for k in range(50):
+            step(calls + k)
+        calls += 50
+        wall = time.perf_counter() - wall0
+        if wall >= seconds:
+            cpu = time.process_time() - cpu0
+            return calls * agent_steps_per_call / wall, calls * agent_steps_per_call / cpu
+
+
+def bench_vector(num_envs: int, uavs: int, threads: int,
+                 seconds: float) -> Tuple[float, float]:
+    env = fwuav.VectorEnv(num_envs, uavs=uavs, threads=threads)
+    env.reset(seed=1)
+    table = np.random.default_rng(0).integers(0, 5, size=(64, num_envs, uavs)).astype(np.int32)
+    return rate(lambda k: env.step(table[k % 64]), num_envs * uavs, seconds)
+
+
+def bench_parallel(uavs: int, seconds: float) -> Tuple[float, float]:
+    env = fwuav.parallel_env(uavs=uavs)
+    env.reset(seed=1)
+    agents = env.possible_agents
+    table = [{a: int(x) for a, x in zip(agents, row)}
+             for row in np.random.default_rng(0).integers(0, 5, size=(64, uavs))]
+
+    def step(k: int) -> None:
+        if not env.agents:
+            env.reset()
+        env.step(table[k % 64])
+
+    return rate(step, uavs, seconds)
+
+
+def bench_cpp(seconds: float) -> Dict[int, Tuple[float, float]]:
+    """BM_ObservedStep: agent-steps per wall second and per CPU second, by U."""
+    binary = REPO / "build" / "release" / "bench" / "fwuav_bench"
+    out = subprocess.run([str(binary), "--benchmark_filter=BM_ObservedStep",
+                          f"--benchmark_min_time={seconds}", "--benchmark_format=json"],
+                         capture_output=True, text=True, check=True).stdout
+    result = {}
+    for b in json.loads(out)["benchmarks"]:
+        uavs = int(b["name"].split("uavs:")[1])
+        scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+        result[uavs] = (uavs / (b["real_time"] * scale), uavs / (b["cpu_time"] * scale))
+    return result
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=3.0)
+    parser.add_argument("--uavs", type=int, default=10)
+    parser.add_argument("--threads", type=int, default=len(os.sched_getaffinity(0)))
+    args = parser.parse_args()
+    cpp = bench_cpp(args.seconds)
+    rows: List[tuple] = []
+    u = args.uavs
+    for n in (1, 8, 64):
+        for threads in sorted({1, min(n, args.threads)}):
+            rows.append((f"VectorEnv N={n}, U={u}, {threads} thread(s)", u,
+                         *bench_vector(n, u, threads, args.seconds)))
+    for uavs in (10, 20):
+        rows.append((f"parallel_env U={uavs} (dict API)", uavs,
+                     *bench_parallel(uavs, args.seconds)))
+    print(f"CPU: {cpu_model()}, {len(os.sched_getaffinity(0))} cores available; "
+          f"fwuav {fwuav.__version__}\n")
+    print("| work | agent-steps/s (wall) | agent-steps per CPU-s | per CPU-s / C++ (same U) |")
+    print("|---|---:|---:|---:|")
+    for uavs, (wall, cpu) in sorted(cpp.items()):
+        print(f"| C++ BM_ObservedStep U={uavs} | {wall:,.0f} | {cpu:,.0f} | 1.00 |")
+    for name, uavs, wall, cpu in rows:
+        print(f"| {name} | {wall:,.0f} | {cpu:,.0f} | {cpu / cpp[uavs][1]:.2f} |")
+    for uavs in (10, 20):
+        py = next(cpu for name, n, _, cpu in rows if name.startswith(f"parallel_env U={uavs}"))
+        step_py, step_cpp = uavs / py * 1e6, uavs / cpp[uavs][1] * 1e6
+        print(f"\nparallel_env U={uavs}: {step_py:.1f} us CPU per step vs C++ {step_cpp:.1f} us: "
+              f"the Python dict API adds {step_py - step_cpp:.1f} us per step")
+
+
+if __name__ == "__main__":
+    main()
