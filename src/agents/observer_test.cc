@@ -1,0 +1,98 @@
+#include "agents/observer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace fwuav {
+namespace {
+
+Trial ThreeUavs() {
+  return ParseScenario(R"({"area_m": 3000, "users": [[550, 500], [2000, 550], [900, 900],
+      [1500, 2500]], "uavs": [{"center": [500, 500]}, {"center": [2000, 500]},
+      {"center": [1500, 2400]}]})",
+                       "t", FlightParams{}, TrialParams{});
+}
+
+struct World {
+  explicit World(int steps)
+      : env([&] {
+          WorldParams w;
+          w.flight.steps = steps;
+          return w;
+        }()) {
+    env.Reset(ThreeUavs());
+  }
+  Environment env;
+};
+
+TEST(ObserverTest, PeekIsWhatObserveWillPushAndHasNoSideEffect) {
+  World w(4);
+  Observer o(3, 4, Communication::kChosen, DecisionOrder::kRandom);
+  o.Start(7);
+  o.Measure(w.env);
+  o.BeginDecisions();
+  std::vector<float> peek(o.observation_size()), again(o.observation_size());
+  o.Peek(w.env, 1, peek);
+  o.Peek(w.env, 1, again);
+  EXPECT_EQ(peek, again);
+  const auto pushed = o.Observe(w.env, 1);
+  EXPECT_TRUE(std::equal(peek.begin(), peek.end(), pushed.begin()));
+  // After the first push all four stacked entries are the first state.
+  for (int d = 1; d < 4; ++d) {
+    EXPECT_TRUE(std::equal(pushed.begin(), pushed.begin() + kStateFeatures,
+                           pushed.begin() + d * kStateFeatures));
+  }
+}
+
+TEST(ObserverTest, NeighbourSlotsFollowTheCommunicationMode) {
+  for (Communication c : {Communication::kChosen, Communication::kNone, Communication::kPrevious}) {
+    World w(4);
+    Observer o(3, 1, c, DecisionOrder::kFixed);
+    o.Start(1);
+    o.Measure(w.env);
+    o.BeginDecisions();
+    EXPECT_EQ(std::vector<int>(o.order().begin(), o.order().end()), (std::vector<int>{0, 1, 2}));
+    o.Observe(w.env, 0);
+    o.Choose(0, 4);
+    const auto s1 = o.Observe(w.env, 1);        // UAV 0 is one of UAV 1's neighbours
+    const int slot = 4 + kStateNeighbours + 0;  // the closest neighbour: UAV 0 (1500 m)
+    EXPECT_FLOAT_EQ(s1[slot], c == Communication::kChosen ? 1.0f : -1.0f);
+    o.Choose(1, 2);
+    o.Choose(2, 0);
+    o.EndDecisions();
+    const std::vector<int> joint(o.chosen().begin(), o.chosen().end());
+    w.env.Step(joint);
+    o.Measure(w.env);
+    o.BeginDecisions();
+    const auto s0 = o.Observe(w.env, 0);
+    EXPECT_FLOAT_EQ(s0[3], 1.0f);  // its own previous action 4, / 4
+    // UAV 0's closest neighbour is UAV 1 (previous action 2).
+    EXPECT_FLOAT_EQ(s0[slot], c == Communication::kPrevious ? 0.5f : -1.0f);
+  }
+}
+
+TEST(ObserverTest, RandomOrderIsASeededPermutation) {
+  Observer a(3, 1, Communication::kChosen, DecisionOrder::kRandom);
+  Observer b(3, 1, Communication::kChosen, DecisionOrder::kRandom);
+  a.Start(9);
+  b.Start(9);
+  std::vector<std::vector<int>> seen;
+  for (int t = 0; t < 20; ++t) {
+    a.BeginDecisions();
+    b.BeginDecisions();
+    std::vector<int> order(a.order().begin(), a.order().end());
+    EXPECT_EQ(order, std::vector<int>(b.order().begin(), b.order().end()));
+    std::vector<int> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(sorted, (std::vector<int>{0, 1, 2}));
+    if (std::find(seen.begin(), seen.end(), order) == seen.end()) seen.push_back(order);
+  }
+  EXPECT_GT(seen.size(), 3u);
+}
+
+}  // namespace
+}  // namespace fwuav
