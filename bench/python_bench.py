@@ -78,17 +78,19 @@ def bench_parallel(uavs: int, seconds: float) -> Tuple[float, float]:
     return rate(step, uavs, seconds)
 
 
-def bench_cpp(seconds: float) -> Dict[int, Tuple[float, float]]:
-    """BM_ObservedStep: agent-steps per wall second and per CPU second, by U."""
+def bench_cpp(seconds: float) -> Dict[Tuple[int, int], Tuple[float, float]]:
+    """BM_ObservedStep: agent-steps per wall second and per CPU second, by (U, envs)."""
     binary = REPO / "build" / "release" / "bench" / "fwuav_bench"
     out = subprocess.run([str(binary), "--benchmark_filter=BM_ObservedStep",
                           f"--benchmark_min_time={seconds}", "--benchmark_format=json"],
                          capture_output=True, text=True, check=True).stdout
     result = {}
     for b in json.loads(out)["benchmarks"]:
-        uavs = int(b["name"].split("uavs:")[1])
+        uavs = int(b["name"].split("uavs:")[1].split("/")[0])
+        envs = int(b["name"].split("envs:")[1])
         scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
-        result[uavs] = (uavs / (b["real_time"] * scale), uavs / (b["cpu_time"] * scale))
+        steps = uavs * envs
+        result[(uavs, envs)] = (steps / (b["real_time"] * scale), steps / (b["cpu_time"] * scale))
     return result
 
 
@@ -98,27 +100,32 @@ def main() -> None:
     parser.add_argument("--uavs", type=int, default=10)
     parser.add_argument("--threads", type=int, default=len(os.sched_getaffinity(0)))
     args = parser.parse_args()
-    cpp = bench_cpp(args.seconds)
+    before = bench_cpp(args.seconds)
     rows: List[tuple] = []
     u = args.uavs
     for n in (1, 8, 64):
         for threads in sorted({1, min(n, args.threads)}):
-            rows.append((f"VectorEnv N={n}, U={u}, {threads} thread(s)", u,
+            rows.append((f"VectorEnv N={n}, U={u}, {threads} thread(s)", (u, n),
                          *bench_vector(n, u, threads, args.seconds)))
     for uavs in (10, 20):
-        rows.append((f"parallel_env U={uavs} (dict API)", uavs,
+        rows.append((f"parallel_env U={uavs} (dict API)", (uavs, 1),
                      *bench_parallel(uavs, args.seconds)))
+    # The machine may be shared: the baseline is measured before and after, and averaged.
+    after = bench_cpp(args.seconds)
+    cpp = {k: tuple((x + y) / 2 for x, y in zip(before[k], after[k])) for k in before}
     print(f"CPU: {cpu_model()}, {len(os.sched_getaffinity(0))} cores available; "
           f"fwuav {fwuav.__version__}\n")
-    print("| work | agent-steps/s (wall) | agent-steps per CPU-s | per CPU-s / C++ (same U) |")
+    print("| work | agent-steps/s (wall) | agent-steps per CPU-s | per CPU-s / C++ (same U, N) |")
     print("|---|---:|---:|---:|")
-    for uavs, (wall, cpu) in sorted(cpp.items()):
-        print(f"| C++ BM_ObservedStep U={uavs} | {wall:,.0f} | {cpu:,.0f} | 1.00 |")
-    for name, uavs, wall, cpu in rows:
-        print(f"| {name} | {wall:,.0f} | {cpu:,.0f} | {cpu / cpp[uavs][1]:.2f} |")
+    for (uavs, envs), (wall, cpu) in sorted(cpp.items()):
+        print(f"| C++ BM_ObservedStep U={uavs}, {envs} env(s) (per CPU-s before "
+              f"{before[(uavs, envs)][1]:,.0f}, after {after[(uavs, envs)][1]:,.0f}) "
+              f"| {wall:,.0f} | {cpu:,.0f} | 1.00 |")
+    for name, key, wall, cpu in rows:
+        print(f"| {name} | {wall:,.0f} | {cpu:,.0f} | {cpu / cpp[key][1]:.2f} |")
     for uavs in (10, 20):
-        py = next(cpu for name, n, _, cpu in rows if name.startswith(f"parallel_env U={uavs}"))
-        step_py, step_cpp = uavs / py * 1e6, uavs / cpp[uavs][1] * 1e6
+        py = next(cpu for name, k, _, cpu in rows if name.startswith(f"parallel_env U={uavs}"))
+        step_py, step_cpp = uavs / py * 1e6, uavs / cpp[(uavs, 1)][1] * 1e6
         print(f"\nparallel_env U={uavs}: {step_py:.1f} us CPU per step vs C++ {step_cpp:.1f} us: "
               f"the Python dict API adds {step_py - step_cpp:.1f} us per step")
 
