@@ -249,3 +249,11 @@ def test_render_modes() -> None:
     out = text.render()
     assert "uav_2" in out and "t = 1/5" in out
     assert fwuav.parallel_env(uavs=1).render() is None
+
+
+def test_oracle_equals_the_cli(cli, tmp_path: Path) -> None:
+    cli("simulate", "--strategy", "oracle", "--uavs", "2", "--episodes", "1", "--seed", "3",
+        "--steps", "10", "--out", str(tmp_path), "--threads", "1")
+    row = next(r for r in read_csv(tmp_path / "episodes.csv") if r["strategy"] == "oracle")
+    bits, joules = fly(fwuav.parallel_env(uavs=2, steps=10), 3, 0, "oracle")
+    assert bits / joules == pytest.approx(float(row["ee_bits_per_j"]), rel=1e-12)
