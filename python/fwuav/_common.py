@@ -195,10 +195,12 @@ class EpisodeCounter:
 
 def infos_of(agents: Sequence[str], measurement: np.ndarray, t: int) -> dict:
     """Per-agent info dicts of Python scalars from a (7, U) measurement."""
+    rows = measurement.T.tolist()  # Python floats, one list per UAV
+    names = MEASUREMENT_NAMES
     out = {}
     for i, agent in enumerate(agents):
-        info: dict = {name: float(measurement[k, i]) for k, name in enumerate(MEASUREMENT_NAMES)}
-        info["users_served"] = int(measurement[-1, i])
+        info: dict = dict(zip(names, rows[i]))
+        info["users_served"] = int(rows[i][-1])
         info["t"] = int(t)
         out[agent] = info
     return out

@@ -111,7 +111,8 @@ class FwuavParallelEnv(ParallelEnv):
         return self._obs_dict(obs), infos
 
     def _obs_dict(self, obs: np.ndarray) -> Dict[AgentID, np.ndarray]:
-        return {a: obs[i].copy() for i, a in enumerate(self.possible_agents)}
+        # Rows of a fresh array from the extension, which no later step writes to.
+        return dict(zip(self.possible_agents, obs))
 
     def step(self, actions: Mapping[AgentID, Any]) -> Tuple[dict, dict, dict, dict, dict]:
         """Applies one action per agent; returns (obs, rewards, terminations, truncations,
@@ -125,7 +126,7 @@ class FwuavParallelEnv(ParallelEnv):
         rewards = self._session.rewards()
         done = bool(self._session.done)
         observations = self._obs_dict(obs)
-        reward_dict = {a: float(rewards[i]) for i, a in enumerate(self.agents)}
+        reward_dict = dict(zip(self.agents, rewards.tolist()))
         terminations = {a: False for a in self.agents}
         truncations = {a: done for a in self.agents}
         infos = _common.infos_of(self.agents, self._session.measurement(), self._session.t)
