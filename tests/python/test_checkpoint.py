@@ -77,3 +77,27 @@ def test_checkpoint_policy_bad_input(trained: Path, tmp_path: Path) -> None:
         fwuav.load_policy(bad)
     with pytest.raises(ValueError, match="no such file"):
         fwuav.load_policy(tmp_path / "missing")
+
+
+def test_previous_communication_checkpoint_through_parallel_env(cli, tmp_path: Path) -> None:
+    # parallel_env's observations are the states of the C++ DDQN with
+    # ddqn.communication = "previous": a checkpoint trained so flies identically.
+    train, ev = tmp_path / "train", tmp_path / "eval"
+    cli("train", "--uavs", "2", "--episodes", "3", "--steps", "25", "--seed", "2",
+        "--set", "ddqn.communication=previous", "--set", "ddqn.batch_size=16",
+        "--set", "ddqn.warmup_transitions=16", "--set", "ddqn.epsilon_decay=0.9",
+        "--out", str(train), "--threads", "1")
+    cli("evaluate", "--checkpoint", str(train), "--episodes", "2", "--seed", "4",
+        "--out", str(ev), "--threads", "1")
+    rows = [r for r in read_csv(ev / "episodes.csv") if r["strategy"] == "ddqn"]
+    policy = fwuav.load_policy(train)
+    env = fwuav.parallel_env(uavs=2, config=policy.config)
+    for row in rows:
+        obs, infos = env.reset(seed=4, options={"episode": int(row["episode"])})
+        bits = sum(v["throughput_bits"] for v in infos.values())
+        joules = sum(v["energy_j"] for v in infos.values())
+        while env.agents:
+            obs, _, _, _, infos = env.step(policy(obs))
+            bits += sum(v["throughput_bits"] for v in infos.values())
+            joules += sum(v["energy_j"] for v in infos.values())
+        assert bits / joules == pytest.approx(float(row["ee_bits_per_j"]), rel=1e-12)
