@@ -26,8 +26,8 @@ cmake --build --preset release -j"$jobs"
 stage "tests (release)"
 ctest --preset release
 
-stage "Python: pytest (fwuav package, scripts, figures)"
-FWUAV_BIN=build/release/src/cli/fwuav PYTHONPATH=python /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+stage "Python: pytest (PettingZoo suites, CLI agreement, report, figures, statistics)"
+FWUAV_BIN=build/release/src/cli/fwuav /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 
 if [ -x fuzz/run_fuzzers.sh ]; then
   stage "fuzzing (${FWUAV_FUZZ_SECONDS:-20} s per target)"

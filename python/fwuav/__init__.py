@@ -1,6 +1,18 @@
-"""fwuav: Python tools for the fixed-wing UAV cellular access point simulator.
+"""fwuav: fixed-wing UAV cellular access points, as PettingZoo environments over the C++ core.
 
-Modules (none needs a compiled extension; only ``figures``, ``runs``, ``claims`` and
+Factories (all take ``uavs``, ``steps``, ``config`` (a TOML path or a configuration object),
+``preset`` ("quick", "paper"), ``overrides`` ({"channel.bandwidth_hz": 10e6}) and ``scenario``
+(a scenario file); the PettingZoo ones also ``render_mode`` and ``max_cycles``):
+
+- :func:`aec_env` (also :func:`env`): the paper's turn-based protocol (``AECEnv``),
+- :func:`parallel_env`: simultaneous moves (``ParallelEnv``),
+- :class:`VectorEnv`: N trials stepped in C++ threads with batched NumPy arrays,
+- :func:`load_policy` and the heuristics in :mod:`fwuav.policies`.
+
+The environments need the compiled extension ``fwuav._core`` (built by CMake into
+``build/release/python``); importing ``fwuav`` alone does not.
+
+The pure-Python modules (none needs the extension; only ``figures``, ``runs``, ``claims`` and
 ``report_md`` need numpy/matplotlib):
 
   stats      the 95 % confidence interval (Student t, as src/experiments/stats.cc)
@@ -15,3 +27,47 @@ Modules (none needs a compiled extension; only ``figures``, ``runs``, ``claims``
              (``python3 -m fwuav.report DIR [--out OUTDIR] [--report]``)
   bootstrap  re-runs the command under /usr/bin/python3 when numpy/matplotlib are missing
 """
+
+from __future__ import annotations
+
+from typing import Any
+
+try:
+    from ._version import __version__
+except ImportError:  # a source checkout without a build
+    __version__ = "0+unknown"
+
+_LAZY = {
+    "aec_env": ("aec", "FwuavAECEnv"),
+    "env": ("aec", "FwuavAECEnv"),
+    "raw_env": ("aec", "FwuavAECEnv"),
+    "parallel_env": ("parallel", "FwuavParallelEnv"),
+    "VectorEnv": ("vector", "VectorEnv"),
+    "load_policy": ("policies", "load_policy"),
+    "HeuristicPolicy": ("policies", "HeuristicPolicy"),
+    "CheckpointPolicy": ("policies", "CheckpointPolicy"),
+}
+
+_SUBMODULES = ("_core", "aec", "parallel", "vector", "policies", "render")
+
+__all__ = ["__version__", *sorted(_LAZY)]
+
+
+def __getattr__(name: str) -> Any:
+    """Loads the environment modules (and the extension) on first use."""
+    if name in _LAZY:
+        import importlib
+
+        module, attr = _LAZY[name]
+        value = getattr(importlib.import_module(f".{module}", __name__), attr)
+        globals()[name] = value
+        return value
+    if name in _SUBMODULES:
+        import importlib
+
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'fwuav' has no attribute {name!r}")
+
+
+def __dir__() -> list:
+    return sorted(list(globals()) + list(_LAZY) + list(_SUBMODULES))

@@ -11,7 +11,10 @@
 namespace fwuav {
 
 std::string ReadFile(const std::string& path) {
-  const std::string quoted = "'" + OneLine(path) + "'";
+  // Appended, not "'" + OneLine(path): GCC 12 flags that form with a -Wrestrict false positive.
+  std::string quoted(1, '\'');
+  quoted += OneLine(path);
+  quoted += '\'';
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw ReadError("cannot read " + quoted + ": is a directory");
