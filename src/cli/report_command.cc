@@ -51,6 +51,7 @@ int RunPlotCommand(const PlotOptions& o) {
   if (o.out) args.insert(args.end(), {"--out", *o.out});
   if (o.report) args.push_back("--report");
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   std::fflush(nullptr);

@@ -26,7 +26,7 @@ constexpr int kMaxSeeds = 1000;
 }
 
 // Checks a list of fleet sizes (range, distinct) and sorts it.
-std::vector<int> CheckedUavs(std::vector<long long> values, const std::string& label,
+std::vector<int> CheckedUavs(const std::vector<long long>& values, const std::string& label,
                              std::string_view spec) {
   if (values.empty()) BadUavs(label, spec, "no fleet size");
   std::vector<int> out;

@@ -24,7 +24,7 @@ std::string ReadText(const fs::path& path) {
 }
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("fwuav_sweep_test_" + name);
+  fs::path dir = fs::path(::testing::TempDir()) / ("fwuav_sweep_test_" + name);
   fs::remove_all(dir);
   return dir;
 }
