@@ -11,7 +11,12 @@
 
 namespace fwuav {
 
-// The oracle strategies' names: "oracle" (its orbits from t = 1) and "oracle-transit".
+// The oracle strategies: "oracle" (its orbits from t = 1) and "oracle-transit" (flown there from
+// the common start). They run together wherever the oracle runs (--oracle-trials, sweeps).
+inline const std::vector<std::string>& OracleNames() {
+  static const std::vector<std::string> names = {"oracle", "oracle-transit"};
+  return names;
+}
 inline bool IsOracle(std::string_view name) { return name == "oracle" || name == "oracle-transit"; }
 
 // The oracle's orbits, reached the way a learner must reach them (beyond the paper): every UAV

@@ -5,8 +5,16 @@
 namespace fwuav {
 
 void AddCommonOptions(CLI::App& cmd, CommonOptions& o) {
-  cmd.add_option("--config", o.config_path, "TOML configuration file (see `fwuav config --list`)")
-      ->check(CLI::ExistingFile);
+  CLI::Option* config =
+      cmd.add_option("--config", o.config_path,
+                     "TOML configuration file (see `fwuav config --list`); a preset file's "
+                     "[sweep] table is ignored")
+          ->check(CLI::ExistingFile);
+  std::string names;
+  for (const std::string& n : PresetNames()) names += (names.empty() ? "" : ", ") + n;
+  cmd.add_option("--preset", o.preset,
+                 "Built-in configuration configs/NAME.toml (" + names + "), instead of --config")
+      ->excludes(config);
   cmd.add_option(
          "--set", o.overrides,
          "Override one parameter, KEY=VALUE (repeatable), e.g. --set channel.bandwidth_hz=10e6")
@@ -27,6 +35,17 @@ std::vector<std::string> Overrides(const CommonOptions& o) {
   return overrides;
 }
 
-Config BuildConfig(const CommonOptions& o) { return LoadConfig(o.config_path, Overrides(o)); }
+Config BuildConfig(const CommonOptions& o) {
+  if (o.preset) {
+    const std::optional<std::string_view> text = PresetText(*o.preset);
+    if (!text) {
+      std::string names;
+      for (const std::string& n : PresetNames()) names += (names.empty() ? "" : ", ") + n;
+      throw UsageError("--preset = '" + *o.preset + "': expected one of " + names);
+    }
+    return LoadConfigText(*text, "configs/" + *o.preset + ".toml", Overrides(o), {"sweep"});
+  }
+  return LoadConfig(o.config_path, Overrides(o), {"sweep"});
+}
 
 }  // namespace fwuav

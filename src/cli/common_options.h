@@ -70,6 +70,7 @@ CLI::Option* AddIntegerOption(CLI::App& cmd, const std::string& name, std::optio
 // Options every run-producing command shares.
 struct CommonOptions {
   std::optional<std::string> config_path;
+  std::optional<std::string> preset;
   std::vector<std::string> overrides;
   std::uint64_t seed = 1;
   std::optional<int> steps;
@@ -82,8 +83,13 @@ void AddCommonOptions(CLI::App& cmd, CommonOptions& o);
 // The --set overrides, with --steps as flight.steps last.
 std::vector<std::string> Overrides(const CommonOptions& o);
 
-// The run's configuration: defaults <- --config file <- --set <- --steps.
+// The run's configuration: defaults <- --preset or --config file <- --set <- --steps. A preset
+// (configs/NAME.toml) or a preset file given to --config may hold a [sweep] table: the run
+// commands ignore it (it is `fwuav sweep`'s).
 Config BuildConfig(const CommonOptions& o);
+
+// Whether --preset or --config was given.
+inline bool HasConfigSource(const CommonOptions& o) { return o.config_path || o.preset; }
 
 }  // namespace fwuav
 

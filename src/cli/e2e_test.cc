@@ -106,6 +106,9 @@ TEST_F(E2eTest, BadInputsExitTwoNamingTheCulpritAndWriteNothing) {
       {"simulate --strategy all --scenario " + bad_json.string(), "malformed JSON"},
       {"simulate --strategy all --scenario " + no_users.string(), "no users"},
       {"simulate --strategy all --set flight.radius_min_m=2000", "radius_min_m"},
+      {"simulate --strategy all --preset fast", "--preset = 'fast': expected one of paper, quick"},
+      {"simulate --strategy all --set trial.user_density_per_km2=1e-9",
+       "trial.user_density_per_km2 = 1e-9 must be >= trial.uav_density_per_km2 = 0.2"},
   };
   for (const Case& c : cases) {
     const fs::path out = dir_ / "out";
@@ -115,6 +118,27 @@ TEST_F(E2eTest, BadInputsExitTwoNamingTheCulpritAndWriteNothing) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
+}
+
+TEST_F(E2eTest, PresetsWorkInEveryRunCommandIgnoringTheirSweepTable) {
+  // configs/quick.toml holds a [sweep] table; simulate, train and evaluate take it by name or
+  // as a file and use its other sections (quick: ddqn.batch_size = 64, ...).
+  const std::string quick = std::string(FWUAV_SOURCE_DIR) + "/configs/quick.toml";
+  const std::string sim = "simulate --strategy all --uavs 2 --episodes 2 --steps 10 --seed 3 ";
+  ASSERT_EQ(Run(sim + "--preset quick --out " + (dir_ / "a").string()).status, 0);
+  ASSERT_EQ(Run(sim + "--config " + quick + " --out " + (dir_ / "b").string()).status, 0);
+  EXPECT_EQ(Slurp(dir_ / "a" / "episodes.csv"), Slurp(dir_ / "b" / "episodes.csv"));
+  const RunResult train = Run("train --uavs 2 --episodes 1 --steps 10 --config " + quick +
+                              " --set ddqn.warmup_transitions=64 --out " + (dir_ / "t").string());
+  ASSERT_EQ(train.status, 0) << train.err;
+  EXPECT_THAT(Slurp(dir_ / "t" / "config.json"), HasSubstr("\"batch_size\": 64"));
+  const RunResult eval = Run("evaluate --checkpoint " + (dir_ / "t").string() +
+                             " --episodes 1 --preset quick --out " + (dir_ / "e").string());
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  const RunResult both =
+      Run(sim + "--preset quick --config " + quick + " --out " + (dir_ / "c").string());
+  EXPECT_EQ(both.status, 2);
+  EXPECT_THAT(both.err, HasSubstr("--config excludes --preset"));
 }
 
 TEST_F(E2eTest, OutOfRangeIntegerOptionsExitTwoNamingTheOptionAndValue) {

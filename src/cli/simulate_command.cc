@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/heuristics.h"
+#include "agents/oracle_transit.h"
 #include "cli/progress_line.h"
 #include "config/config.h"
 #include "experiments/output.h"
@@ -22,7 +23,7 @@ namespace {
 // The run configuration of a command that flies a trained fleet: the checkpoint's own
 // configuration (its network must match the weights), under the user's --config/--set/--steps.
 Config EvaluationConfig(const CommonOptions& o, const Checkpoint& checkpoint) {
-  if (o.config_path) {
+  if (HasConfigSource(o)) {
     Config c = BuildConfig(o);
     c.ddqn = checkpoint.config.ddqn;
     return c;
@@ -47,8 +48,9 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
       "them, normalised to the min-radius orbit on each trial");
   cmd->add_option(
          "--strategy", o.strategy,
-         "min-radius, hover, random-walk, energy-saving, oracle, ddqn (with --checkpoint), or all "
-         "(every heuristic, plus ddqn with --checkpoint, plus oracle with --oracle-trials)")
+         "min-radius, hover, random-walk, energy-saving, oracle, oracle-transit, ddqn (with "
+         "--checkpoint), or all (every heuristic, plus ddqn with --checkpoint, plus both oracles "
+         "with --oracle-trials)")
       ->required();
   AddIntegerOption(*cmd, "--uavs", o.uavs, "Fleet size U", 1, 10000)->capture_default_str();
   AddIntegerOption(*cmd, "--episodes", o.episodes, "Trials (episodes) to run", 1, 100000000)
@@ -58,8 +60,8 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
   cmd->add_flag("--log-steps", o.log_steps, "Also write steps.csv (always on with --scenario)");
   AddCommonOptions(*cmd, o.common);
   AddIntegerOption(*cmd, "--oracle-trials", o.oracle_trials,
-                   "With --strategy all: also run the oracle (upper reference for static orbits; "
-                   "slow) on the first K episodes",
+                   "With --strategy all: also run oracle and oracle-transit (upper references "
+                   "for static orbits; slow) on the first K episodes",
                    0, 100000000);
   cmd->add_option("--checkpoint", o.checkpoint,
                   "Checkpoint file or train folder, for --strategy ddqn (or all, which adds ddqn)");
@@ -79,7 +81,8 @@ CLI::App* AddEvaluateCommand(CLI::App& app, SimulateOptions& o) {
       ->capture_default_str();
   cmd->add_flag("--log-steps", o.log_steps, "Also write steps.csv");
   AddIntegerOption(*cmd, "--oracle-trials", o.oracle_trials,
-                   "Also run the oracle (slow) on the first K episodes", 0, 100000000);
+                   "Also run oracle and oracle-transit (slow) on the first K episodes", 0,
+                   100000000);
   AddCommonOptions(*cmd, o.common);
   return cmd;
 }
@@ -92,8 +95,10 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   if (o.strategy == "all") {
     strategies = HeuristicNames();
     if (checkpoint) strategies.insert(strategies.begin(), "ddqn");
-    if (o.oracle_trials > 0) strategies.push_back("oracle");
-  } else if (MakeHeuristic(o.strategy, config.flight) || o.strategy == "oracle") {
+    if (o.oracle_trials > 0) {
+      strategies.insert(strategies.end(), OracleNames().begin(), OracleNames().end());
+    }
+  } else if (MakeHeuristic(o.strategy, config.flight) || IsOracle(o.strategy)) {
     strategies = {o.strategy};
   } else if (o.strategy == "ddqn") {
     if (!checkpoint)
@@ -102,7 +107,8 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   } else {
     throw UsageError(
         "--strategy = '" + o.strategy +
-        "': expected one of ddqn, min-radius, hover, random-walk, energy-saving, oracle, all");
+        "': expected one of ddqn, min-radius, hover, random-walk, energy-saving, oracle, "
+        "oracle-transit, all");
   }
   SimulateRequest request;
   request.strategies = strategies;
@@ -113,7 +119,7 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   request.log_steps = o.log_steps || o.scenario.has_value();
   request.make_policy =
       checkpoint ? CheckpointPolicyFactory(*checkpoint, config) : BaselineFactory(config);
-  if (o.strategy != "oracle") request.oracle_trials = o.oracle_trials;
+  if (!IsOracle(o.strategy)) request.oracle_trials = o.oracle_trials;
   if (checkpoint && !cmd.count("--uavs")) request.uavs = checkpoint->uavs;
   if (o.scenario) {
     request.scenario = LoadScenario(*o.scenario, config.flight, config.trial);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "agents/oracle_transit.h"
 #include "experiments/output.h"
 #include "experiments/simulate.h"
 #include "experiments/train.h"
@@ -64,7 +65,9 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
   const Checkpoint checkpoint = LoadCheckpoint(job.dir);
   SimulateRequest eval;
   eval.strategies = SweepStrategies();
-  if (params.oracle_trials > 0) eval.strategies.push_back("oracle");
+  if (params.oracle_trials > 0) {
+    eval.strategies.insert(eval.strategies.end(), OracleNames().begin(), OracleNames().end());
+  }
   eval.oracle_trials = params.oracle_trials;
   eval.uavs = job.uavs;
   eval.episodes = params.eval_episodes;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "agents/oracle_transit.h"
 #include "experiments/output.h"
 #include "experiments/stats.h"
 #include "util/errors.h"
@@ -125,7 +126,8 @@ std::string SweepCsv(const SweepParams& params, const std::vector<SweepJob>& job
       rows.insert(rows.end(), r.begin(), r.end());
     }
     std::vector<std::string> names = SweepStrategies();
-    if (params.oracle_trials > 0) names.push_back("oracle");
+    if (params.oracle_trials > 0)
+      names.insert(names.end(), OracleNames().begin(), OracleNames().end());
     for (const std::string& name : names) {
       std::vector<double> ee, tp, en;
       for (const EpisodeResult& r : rows) {
