@@ -74,6 +74,13 @@ def oracle() -> HeuristicPolicy:
     return HeuristicPolicy("oracle")
 
 
+def oracle_transit() -> HeuristicPolicy:
+    """The oracle's orbits flown from the common start (r_min, the initial height) under the
+    learners' action rules: radius first, then height, then held (reset with
+    options={"strategy": "oracle-transit"}; slow). A reachable reference for learners."""
+    return HeuristicPolicy("oracle-transit")
+
+
 class CheckpointPolicy:
     """A fleet trained by ``fwuav train``, acting greedily (epsilon = 0) on observations.
 
@@ -114,4 +121,4 @@ def load_policy(path: Union[str, "os.PathLike[str]"]) -> CheckpointPolicy:
 
 
 __all__ = ["HeuristicPolicy", "CheckpointPolicy", "load_policy", "min_radius", "hover",
-           "random_walk", "energy_saving", "oracle", "HEURISTICS"]
+           "random_walk", "energy_saving", "oracle", "oracle_transit", "HEURISTICS"]

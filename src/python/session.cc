@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "agents/heuristics.h"
-#include "agents/oracle.h"
+#include "agents/oracle_transit.h"
 #include "experiments/simulate.h"
 #include "sim/kinematics.h"
 #include "util/errors.h"
@@ -21,16 +21,11 @@ int UavsOf(int uavs, const std::optional<Trial>& scenario) {
   return u;
 }
 
-std::unique_ptr<Policy> MakeStrategy(const std::string& name, const WorldParams& world) {
-  if (name == "oracle") return std::make_unique<OraclePolicy>(world);
-  return MakeHeuristic(name, world.flight);
-}
-
 }  // namespace
 
 std::vector<std::string> SessionStrategies() {
   std::vector<std::string> names = HeuristicNames();
-  names.push_back("oracle");
+  names.insert(names.end(), OracleNames().begin(), OracleNames().end());
   return names;
 }
 
@@ -51,7 +46,7 @@ void Session::Reset(std::uint64_t seed, int episode, const std::string& strategy
   EpisodeStart start;
   std::unique_ptr<Policy> starter;
   if (!strategy.empty()) {
-    starter = MakeStrategy(strategy, world_);
+    starter = BaselineFactory(config_)(strategy);
     if (!starter) {
       std::string names;
       for (const std::string& n : SessionStrategies()) names += (names.empty() ? "" : ", ") + n;
@@ -184,7 +179,7 @@ void Session::State(std::span<float> out) const {
 
 Policy& Session::StartedPolicy(const std::string& name) {
   auto& policy = policies_[name];
-  if (!policy) policy = MakeStrategy(name, world_);
+  if (!policy) policy = BaselineFactory(config_)(name);
   if (!policy) {
     policies_.erase(name);
     throw InputError("policy '" + name + "': unknown strategy");

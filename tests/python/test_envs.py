@@ -251,9 +251,10 @@ def test_render_modes() -> None:
     assert fwuav.parallel_env(uavs=1).render() is None
 
 
-def test_oracle_equals_the_cli(cli, tmp_path: Path) -> None:
-    cli("simulate", "--strategy", "oracle", "--uavs", "2", "--episodes", "1", "--seed", "3",
-        "--steps", "10", "--out", str(tmp_path), "--threads", "1")
-    row = next(r for r in read_csv(tmp_path / "episodes.csv") if r["strategy"] == "oracle")
-    bits, joules = fly(fwuav.parallel_env(uavs=2, steps=10), 3, 0, "oracle")
+@pytest.mark.parametrize("strategy", ["oracle", "oracle-transit"])
+def test_oracle_equals_the_cli(cli, tmp_path: Path, strategy: str) -> None:
+    cli("simulate", "--strategy", strategy, "--uavs", "2", "--episodes", "1", "--seed", "3",
+        "--steps", "30", "--out", str(tmp_path), "--threads", "1")
+    row = next(r for r in read_csv(tmp_path / "episodes.csv") if r["strategy"] == strategy)
+    bits, joules = fly(fwuav.parallel_env(uavs=2, steps=30), 3, 0, strategy)
     assert bits / joules == pytest.approx(float(row["ee_bits_per_j"]), rel=1e-12)
