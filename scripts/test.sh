@@ -16,7 +16,7 @@ bash scripts/install-deps.sh
 
 stage "source gates: clang-format, flake8, layer order"
 clang-format --dry-run --Werror $(find src bench fuzz -name '*.cc' -o -name '*.h' | sort)
-/usr/bin/python3 -m flake8 python scripts/*.py tests/python
+/usr/bin/python3 -m flake8 python scripts/*.py tests/python examples/python bench/*.py
 /usr/bin/python3 scripts/check_layers.py
 
 stage "release build"
