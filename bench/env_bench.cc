@@ -2,8 +2,12 @@
 // episodes, at the paper's densities (lambda_uav = 0.2 /km^2, lambda_user = 10 /km^2, so ~50
 // users per UAV and ~50 U^2 links per step).
 //   build/release/bench/fwuav_bench --benchmark_filter='BM_EnvStep|BM_Episode'
+// cycles_per_link = nominal clock / links per second. The nominal clock is Google Benchmark's
+// (from /proc/cpuinfo "cpu MHz", the figure of its "Run on (N X ... MHz CPU s)" header line:
+// lscpu shows no MHz on the project's VM), or FWUAV_NOMINAL_GHZ if set.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <vector>
 
 #include "agents/heuristics.h"
@@ -13,6 +17,20 @@
 
 namespace fwuav {
 namespace {
+
+double NominalHz() {
+  if (const char* ghz = std::getenv("FWUAV_NOMINAL_GHZ")) return std::atof(ghz) * 1e9;
+  return benchmark::CPUInfo::Get().cycles_per_second;
+}
+
+// links_per_s and cycles_per_link for `links` link evaluations per iteration.
+void LinkCounters(benchmark::State& state, double links) {
+  state.counters["links_per_s"] =
+      benchmark::Counter(links * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["cycles_per_link"] =
+      benchmark::Counter(links * state.iterations() / NominalHz(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
 
 void BM_EnvStep(benchmark::State& state) {
   const int uavs = static_cast<int>(state.range(0));
@@ -31,8 +49,7 @@ void BM_EnvStep(benchmark::State& state) {
   }
   const double links = static_cast<double>(uavs) * trial.users();
   state.counters["users"] = trial.users();
-  state.counters["links_per_s"] =
-      benchmark::Counter(links * state.iterations(), benchmark::Counter::kIsRate);
+  LinkCounters(state, links);
 }
 BENCHMARK(BM_EnvStep)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(100);
 
@@ -46,8 +63,7 @@ void BM_Episode(benchmark::State& state) {
     benchmark::DoNotOptimize(RunEpisode(env, policy, trial, 1, 0).ee_bits_per_j);
   }
   const double links = static_cast<double>(uavs) * trial.users() * config.flight.steps;
-  state.counters["links_per_s"] =
-      benchmark::Counter(links * state.iterations(), benchmark::Counter::kIsRate);
+  LinkCounters(state, links);
 }
 BENCHMARK(BM_Episode)
     ->ArgName("uavs")

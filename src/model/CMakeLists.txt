@@ -1,9 +1,12 @@
 # model: pure physics (SPEC §3-§4), no state, units in names.
 add_library(fwuav_model STATIC antenna.cc channel.cc channel_kernel.cc energy.cc)
 target_include_directories(fwuav_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
-# Vector math for the channel kernel only; see the comment at the top of channel_kernel.cc.
-set_source_files_properties(channel_kernel.cc PROPERTIES COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
+# The channel kernel's vector math has a fixed operation sequence (simd_math.h): no fused
+# multiply-add may be formed from it, so that every build type gives the same bits.
+set_source_files_properties(channel_kernel.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 fwuav_test(model_antenna_test antenna_test.cc LIBS fwuav_model)
 fwuav_test(model_energy_test energy_test.cc LIBS fwuav_model)
 fwuav_test(model_channel_test channel_test.cc LIBS fwuav_model)
+fwuav_test(model_channel_kernel_test channel_kernel_test.cc LIBS fwuav_model)
+set_source_files_properties(channel_kernel_test.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -1,0 +1,396 @@
+// The fast channel kernel (channel_kernel.cc, simd_math.h) against references:
+//   - its math functions against long double libm (64-bit mantissa, ~1e-19 relative, so the
+//     reference's own error is far below the bounds tested);
+//   - its received powers and whole steps against the scalar libm reference ReceivedPowerW,
+//     with default and non-default antenna patterns;
+//   - whole episodes (100 random trials) against the scalar reference, to the 1e-6;
+//   - fixed inputs against golden bit patterns, so that every build type (Debug -O0, Release
+//     -O3, sanitizers, portable) must give the same bits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "model/antenna.h"
+#include "model/channel.h"
+#include "model/energy.h"
+#include "model/simd_math.h"
+
+namespace fwuav {
+namespace {
+
+using simd::F64;
+using simd::kLanes;
+
+// Applies a vector function to a list of inputs, eight at a time.
+template <typename F>
+std::vector<double> Map(const std::vector<double>& in, F f) {
+  std::vector<double> out(in.size());
+  for (std::size_t j = 0; j < in.size(); j += kLanes) {
+    const std::size_t lanes = std::min(kLanes, in.size() - j);
+    const F64 r = f(simd::LoadPartial(&in[j], lanes, 1.0));
+    simd::StorePartial(&out[j], r, lanes);
+  }
+  return out;
+}
+
+std::vector<double> LogUniform(std::mt19937_64& rng, int count, double lo, double hi) {
+  std::uniform_real_distribution<double> e(std::log(lo), std::log(hi));
+  std::vector<double> v(count);
+  for (double& x : v) x = std::exp(e(rng));
+  return v;
+}
+
+// Bound of simd_math.h: |Log2(x) - log2 x| <= 2.0e-16 + 2.3e-16 |log2 x|.
+TEST(SimdMathTest, Log2WithinItsBound) {
+  std::mt19937_64 rng(1);
+  std::vector<double> x = LogUniform(rng, 200000, 1e-300, 1e300);
+  const std::vector<double> near_one = LogUniform(rng, 200000, 0.5, 2.0);
+  x.insert(x.end(), near_one.begin(), near_one.end());
+  for (double v : {1.0, 2.0, 0.5, std::sqrt(0.5), std::sqrt(2.0), 1e4, 1e8, 0x1p-1022}) {
+    x.push_back(v);
+  }
+  const std::vector<double> got = Map(x, [](F64 v) { return simd::Log2(v); });
+  double worst = 0.0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    const long double exact = std::log2(static_cast<long double>(x[j]));
+    const double err = static_cast<double>(std::fabs(got[j] - exact));
+    const double bound = 2.0e-16 + 2.3e-16 * std::fabs(static_cast<double>(exact));
+    worst = std::max(worst, err / bound);
+    ASSERT_LE(err, bound) << "x = " << x[j];
+  }
+  EXPECT_EQ(Map({1.0}, [](F64 v) { return simd::Log2(v); })[0], 0.0);  // padded rate lanes
+  std::printf("Log2: worst error %.3f of the bound\n", worst);
+}
+
+// Bound of simd_math.h: relative error of Exp2 <= 1.0e-15 on [-1022, 1023].
+TEST(SimdMathTest, Exp2WithinItsBound) {
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> wide(-1021.0, 1022.0), channel(-80.0, 0.0);
+  std::vector<double> y;
+  for (int k = 0; k < 200000; ++k) y.push_back(wide(rng));
+  for (int k = 0; k < 200000; ++k) y.push_back(channel(rng));
+  for (double v : {0.0, 0.5, -0.5, 1.0, -1022.0, 1022.5, -47.3}) y.push_back(v);
+  const std::vector<double> got = Map(y, [](F64 v) { return simd::Exp2(v); });
+  double worst = 0.0;
+  for (std::size_t j = 0; j < y.size(); ++j) {
+    const long double exact = std::exp2(static_cast<long double>(y[j]));
+    const double rel = static_cast<double>(std::fabs(got[j] / exact - 1.0L));
+    worst = std::max(worst, rel);
+    ASSERT_LE(rel, 1.0e-15) << "y = " << y[j];
+  }
+  std::printf("Exp2: worst relative error %.3g\n", worst);
+}
+
+// Bound of simd_math.h: relative error of Atan <= 4e-16.
+TEST(SimdMathTest, AtanWithinItsBound) {
+  std::mt19937_64 rng(3);
+  std::vector<double> t = LogUniform(rng, 200000, 1e-8, 1e6);
+  for (double v : {0.0, 0.66, 0.6600000000000001, 2.414213562373095, 2.4142135623730954, 1.0,
+                   0.8}) {
+    t.push_back(v);
+  }
+  const std::size_t positive = t.size();
+  for (std::size_t j = 0; j < positive; j += 7) t.push_back(-t[j]);
+  const std::vector<double> got = Map(t, [](F64 v) { return simd::Atan(v); });
+  double worst = 0.0;
+  for (std::size_t j = 0; j < t.size(); ++j) {
+    if (t[j] == 0.0) {
+      EXPECT_EQ(got[j], 0.0);
+      continue;
+    }
+    const long double exact = std::atan(static_cast<long double>(t[j]));
+    const double rel = static_cast<double>(std::fabs(got[j] / exact - 1.0L));
+    worst = std::max(worst, rel);
+    ASSERT_LE(rel, 4e-16) << "t = " << t[j];
+  }
+  std::printf("Atan: worst relative error %.3g\n", worst);
+}
+
+// The kernel's d^2 threshold of the antenna floor: theta* = eta sqrt(floor/slope), so with the
+// defaults theta* = 30 sqrt(20/12) = 38.73 deg and the floor starts at d = tan(theta*) h =
+// 0.8018 h. Links on either side must match the reference, whatever the pattern.
+struct Pattern {
+  double beamwidth_deg, slope_db, floor_db;
+};
+constexpr std::array<Pattern, 7> kPatterns{{
+    {30.0, 12.0, 20.0},  // the paper's: theta* = 38.7 deg
+    {60.0, 12.0, 20.0},  // theta* = 77.5 deg, a wide cone
+    {10.0, 3.0, 30.0},   // theta* = 31.6 deg
+    {30.0, 12.0, 60.0},  // theta* = 67.1 deg
+    {30.0, 3.0, 60.0},   // theta* = 134 deg >= 90: never at the floor, every link needs its angle
+    {30.0, 0.0, 20.0},   // flat pattern: gain 0 dB everywhere
+    {30.0, 12.0, 0.0},   // floor 0 dB: gain 0 dB everywhere, no angle needed
+}};
+
+ChannelParams WithPattern(const Pattern& pattern) {
+  ChannelParams p;
+  p.beamwidth_deg = pattern.beamwidth_deg;
+  p.gain_slope_db = pattern.slope_db;
+  p.gain_floor_db = pattern.floor_db;
+  return p;
+}
+
+// Received powers against the scalar reference, with distances spread around the threshold.
+// Tolerance 5e-14 relative: the kernel's bound is 1.7e-14 (simd_math.h), the reference's
+// pc * 10^(mu/10) * pow(r^2, -alpha/2) rounds 4-5 times more (< 1e-15).
+TEST(ChannelKernelTest, ReceivedPowersMatchScalarReferenceForEveryPattern) {
+  for (const Pattern& pattern : kPatterns) {
+    const ChannelParams p = WithPattern(pattern);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> height(20.0, 300.0), ratio(0.0, 3.0), dir(0.0, 6.3);
+    std::uniform_int_distribution<int> count(1, 40);
+    for (int trial = 0; trial < 200; ++trial) {
+      const double h = height(rng);
+      const int n = count(rng);  // 1..40: every tail length
+      std::vector<double> ux(n), uy(n), d(n), out(n);
+      for (int j = 0; j < n; ++j) {
+        // d/h in [0, 3] and a few exactly at tan(theta*) +- 1 ulp.
+        double q = ratio(rng);
+        if (j % 9 == 0) q = 0.80178372573727319;
+        const double a = dir(rng);
+        ux[j] = 500.0 + q * h * std::cos(a);
+        uy[j] = -200.0 + q * h * std::sin(a);
+        d[j] = std::hypot(ux[j] - 500.0, uy[j] + 200.0);
+      }
+      ReceivedPowersW(p, ux, uy, 500.0, -200.0, h, out);
+      for (int j = 0; j < n; ++j) {
+        const double ref = ReceivedPowerW(d[j], h, p);
+        ASSERT_NEAR(out[j] / ref, 1.0, 5e-14)
+            << "eta " << pattern.beamwidth_deg << " slope " << pattern.slope_db << " floor "
+            << pattern.floor_db << " d " << d[j] << " h " << h;
+      }
+    }
+  }
+}
+
+// Whole steps for every pattern against the scalar association and rate.
+TEST(ChannelKernelTest, StepMatchesScalarReferenceForEveryPattern) {
+  for (const Pattern& pattern : kPatterns) {
+    const ChannelParams p = WithPattern(pattern);
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> pos(0.0, 2000.0), height(20.0, 300.0);
+    const int n = 203, u = 7;
+    std::vector<double> ux(n), uy(n), vx(u), vy(u), vh(u);
+    for (int j = 0; j < n; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
+    for (int i = 0; i < u; ++i) vx[i] = pos(rng), vy[i] = pos(rng), vh[i] = height(rng);
+    LinkWorkspace ws;
+    std::vector<double> bits(u);
+    std::vector<std::int32_t> served(u);
+    ChannelStep(p, 2.0, ux, uy, vx, vy, vh, ws, bits, served);
+    std::vector<double> expected(u, 0.0);
+    for (int j = 0; j < n; ++j) {
+      double best = -1.0, total = 0.0;
+      int arg = 0;
+      for (int i = 0; i < u; ++i) {
+        const double s = ReceivedPowerW(std::hypot(ux[j] - vx[i], uy[j] - vy[i]), vh[i], p);
+        total += s;
+        if (s > best) best = s, arg = i;
+      }
+      ASSERT_EQ(ws.serving[j], arg) << "user " << j;
+      expected[arg] += ThroughputBits(Sinr(best, total - best, p), 2.0, p);
+    }
+    for (int i = 0; i < u; ++i) {
+      // Rates: relative error of the powers (5e-14) times at most 2 through the SINR.
+      EXPECT_NEAR(bits[i], expected[i], 1e-13 * expected[i]) << "uav " << i;
+    }
+  }
+}
+
+// The oracle's path (ReceivedPowersW + StepBitsWithCandidate) against the scalar step.
+TEST(ChannelKernelTest, CandidateBitsMatchScalarReference) {
+  const ChannelParams p;
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> pos(0.0, 3000.0), height(20.0, 300.0);
+  for (int n : {1, 7, 8, 9, 100, 333}) {
+    const int u = 5;
+    std::vector<double> ux(n), uy(n), vx(u), vy(u), vh(u);
+    for (int j = 0; j < n; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
+    for (int i = 0; i < u; ++i) vx[i] = pos(rng), vy[i] = pos(rng), vh[i] = height(rng);
+    std::vector<double> total(n, 0.0), best(n, 0.0), s(n);
+    for (int i = 1; i < u; ++i) {
+      ReceivedPowersW(p, ux, uy, vx[i], vy[i], vh[i], s);
+      for (int j = 0; j < n; ++j) total[j] += s[j], best[j] = std::max(best[j], s[j]);
+    }
+    ReceivedPowersW(p, ux, uy, vx[0], vy[0], vh[0], s);
+    const double got = StepBitsWithCandidate(p, 2.0, s, total, best);
+    double expected = 0.0;
+    for (int j = 0; j < n; ++j) {
+      double ref_best = 0.0, ref_total = 0.0;
+      for (int i = 0; i < u; ++i) {
+        const double si = ReceivedPowerW(std::hypot(ux[j] - vx[i], uy[j] - vy[i]), vh[i], p);
+        ref_total += si;
+        ref_best = std::max(ref_best, si);
+      }
+      expected += ThroughputBits(Sinr(ref_best, ref_total - ref_best, p), 2.0, p);
+    }
+    EXPECT_NEAR(got / expected, 1.0, 1e-13) << "users " << n;
+  }
+}
+
+// One random trial of the episode test: U UAVs on circular orbits at fixed heights over static
+// users, T steps of tau = 2 s; returns {total bits, energy-efficiency bits/J} by the kernel and
+// by the scalar reference.
+struct EpisodeResult {
+  double fast_bits, fast_ee, ref_bits, ref_ee;
+};
+
+EpisodeResult RunEpisodePair(std::mt19937_64& rng, int uavs, int steps) {
+  const ChannelParams channel;
+  const FixedWingParams airframe;
+  const double tau = 2.0;
+  // The paper's densities: 0.2 UAVs and 10 users per km^2, so a square of side sqrt(5 U) km
+  // with ~50 U users; a quarter of them within 300 m of a centre, so that many links fall
+  // inside the antenna cone and take the angle path.
+  const double side_m = 1000.0 * std::sqrt(5.0 * uavs);
+  std::uniform_real_distribution<double> pos(0.0, side_m), height(20.0, 300.0),
+      radius(50.0, 500.0), unit(0.0, 1.0);
+  std::poisson_distribution<int> users(50.0 * uavs);
+  const int n = std::max(1, users(rng));
+  std::vector<double> cx(uavs), cy(uavs), r(uavs), h(uavs), phase(uavs), speed(uavs);
+  for (int i = 0; i < uavs; ++i) {
+    cx[i] = pos(rng), cy[i] = pos(rng), h[i] = height(rng), r[i] = radius(rng);
+    phase[i] = 2.0 * std::numbers::pi * unit(rng);
+    speed[i] = OptimalSpeedMps(r[i], airframe);
+  }
+  std::vector<double> ux(n), uy(n);
+  for (int j = 0; j < n; ++j) {
+    if (j % 4 == 0) {
+      const int i = static_cast<int>(unit(rng) * uavs) % uavs;
+      const double a = 2.0 * std::numbers::pi * unit(rng), d = 300.0 * std::sqrt(unit(rng));
+      ux[j] = cx[i] + d * std::cos(a), uy[j] = cy[i] + d * std::sin(a);
+    } else {
+      ux[j] = pos(rng), uy[j] = pos(rng);
+    }
+  }
+  LinkWorkspace ws;
+  std::vector<double> x(uavs), y(uavs), bits(uavs);
+  std::vector<std::int32_t> served(uavs);
+  EpisodeResult result{0.0, 0.0, 0.0, 0.0};
+  double energy_j = 0.0;
+  for (int t = 0; t < steps; ++t) {
+    for (int i = 0; i < uavs; ++i) {
+      x[i] = cx[i] + r[i] * std::cos(phase[i]);
+      y[i] = cy[i] + r[i] * std::sin(phase[i]);
+      phase[i] += speed[i] * tau / r[i];
+      energy_j += tau * FixedWingPowerW(r[i], speed[i], airframe);
+    }
+    ChannelStep(channel, tau, ux, uy, x, y, h, ws, bits, served);
+    for (double b : bits) result.fast_bits += b;
+    for (int j = 0; j < n; ++j) {
+      double best = -1.0, total = 0.0;
+      for (int i = 0; i < uavs; ++i) {
+        const double s = ReceivedPowerW(std::hypot(ux[j] - x[i], uy[j] - y[i]), h[i], channel);
+        total += s;
+        best = std::max(best, s);
+      }
+      result.ref_bits += ThroughputBits(Sinr(best, total - best, channel), tau, channel);
+    }
+  }
+  result.fast_ee = result.fast_bits / energy_j;
+  result.ref_ee = result.ref_bits / energy_j;
+  return result;
+}
+
+// The acceptance bound: per-episode throughput and EE of the fast kernel within 1e-6
+// relative of the scalar double-precision reference over 100 random trials, U = 1..20, heights
+// 20-300 m. The error analysis (simd_math.h) predicts ~1e-14, so 1e-12 is asserted too.
+TEST(ChannelKernelTest, EpisodeThroughputAndEeMatchScalarReference) {
+  std::mt19937_64 rng(2026);
+  std::uniform_int_distribution<int> fleet(1, 20);
+  double worst = 0.0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const int uavs = trial < 20 ? trial + 1 : fleet(rng);
+    const EpisodeResult e = RunEpisodePair(rng, uavs, 25);
+    const double rel_bits = std::fabs(e.fast_bits / e.ref_bits - 1.0);
+    const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
+    EXPECT_LE(rel_bits, 1e-6) << "trial " << trial << ", U = " << uavs;
+    EXPECT_LE(rel_ee, 1e-6) << "trial " << trial << ", U = " << uavs;
+    EXPECT_LE(rel_bits, 1e-12) << "trial " << trial << ", U = " << uavs;
+    worst = std::max({worst, rel_bits, rel_ee});
+  }
+  std::printf("episodes: worst relative difference %.3g\n", worst);
+}
+
+// Golden bit patterns of the kernel on fixed inputs: every build type must reproduce them.
+// To regenerate after an intended change of the kernel's arithmetic, run
+//   cd build/release/src/model
+//   FWUAV_PRINT_GOLDEN=1 ./model_channel_kernel_test --gtest_filter='*Golden*'
+// and paste the printed arrays below (then check a Debug build agrees).
+struct GoldenOutputs {
+  std::vector<double> powers, step_bits, user_bits, candidate;
+};
+
+GoldenOutputs ComputeGoldenOutputs() {
+  ChannelParams p;
+  // 13 users (one full group of 8 and a tail of 5): under a UAV, inside and outside its cone.
+  const std::vector<double> ux{0.0,   30.0,  -75.0, 79.9,  80.3,  400.0, 1000.0,
+                               999.0, 1050.0, 2500.0, -300.0, 1200.5, 10.0};
+  const std::vector<double> uy{0.0,    -10.0, 20.0,  0.0,   0.0,  -400.0, 0.0,
+                               30.0,   0.0,   100.0, 250.0, 900.0, 3000.0};
+  const std::vector<double> vx{0.0, 1000.0, 1500.0}, vy{0.0, 0.0, 900.0},
+      vh{100.0, 37.5, 290.0};
+  GoldenOutputs g;
+  g.powers.resize(ux.size());
+  ReceivedPowersW(p, ux, uy, vx[0], vy[0], vh[0], g.powers);
+  LinkWorkspace ws;
+  g.step_bits.resize(vx.size());
+  std::vector<std::int32_t> served(vx.size());
+  ChannelStep(p, 2.0, ux, uy, vx, vy, vh, ws, g.step_bits, served);
+  g.user_bits.assign(ws.bits.begin(), ws.bits.begin() + ux.size());
+  std::vector<double> others(ux.size()), total(ux.size(), 0.0), best(ux.size(), 0.0);
+  for (int i = 1; i < 3; ++i) {
+    ReceivedPowersW(p, ux, uy, vx[i], vy[i], vh[i], others);
+    for (std::size_t j = 0; j < ux.size(); ++j) {
+      total[j] += others[j];
+      best[j] = std::max(best[j], others[j]);
+    }
+  }
+  g.candidate = {StepBitsWithCandidate(p, 2.0, g.powers, total, best)};
+  // The pattern with no floor (every lane through Atan).
+  p.gain_slope_db = 3.0;
+  p.gain_floor_db = 60.0;
+  std::vector<double> wide(ux.size());
+  ReceivedPowersW(p, ux, uy, vx[1], vy[1], vh[1], wide);
+  g.powers.insert(g.powers.end(), wide.begin(), wide.end());
+  return g;
+}
+
+void ExpectBits(const char* name, const std::vector<double>& got,
+                const std::vector<std::uint64_t>& golden) {
+  if (std::getenv("FWUAV_PRINT_GOLDEN") != nullptr) {
+    std::printf("  const std::vector<std::uint64_t> %s{\n", name);
+    for (double v : got) std::printf("      0x%016llxULL,\n", (unsigned long long)std::bit_cast<std::uint64_t>(v));
+    std::printf("  };\n");
+    return;
+  }
+  ASSERT_EQ(got.size(), golden.size()) << name;
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(got[k]), golden[k])
+        << name << "[" << k << "] = " << got[k] << " vs golden "
+        << std::bit_cast<double>(golden[k]);
+  }
+}
+
+TEST(ChannelKernelTest, GoldenBitPatterns) {
+  const GoldenOutputs g = ComputeGoldenOutputs();
+  const std::vector<std::uint64_t> kPowers{};
+  const std::vector<std::uint64_t> kStepBits{};
+  const std::vector<std::uint64_t> kUserBits{};
+  const std::vector<std::uint64_t> kCandidate{};
+  ExpectBits("kPowers", g.powers, kPowers);
+  ExpectBits("kStepBits", g.step_bits, kStepBits);
+  ExpectBits("kUserBits", g.user_bits, kUserBits);
+  ExpectBits("kCandidate", g.candidate, kCandidate);
+}
+
+}  // namespace
+}  // namespace fwuav
