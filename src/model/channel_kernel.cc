@@ -34,12 +34,29 @@ namespace fwuav {
 
 namespace {
 
-using simd::F64;
-using simd::I64;
-using simd::kLanes;
+// Users per group: four vectors of eight, so that four independent chains interleave.
+constexpr std::size_t kGroup = 4;
+using P = simd::Pack<simd::F64, kGroup>;
+using PI = simd::Pack<simd::I64, kGroup>;
+using I32 = std::int32_t __attribute__((vector_size(32)));
+constexpr std::size_t kLanes = P::kLanes;
 
 // Padding coordinate of the lanes of a tail: far from every UAV (out of every cone) and finite.
 constexpr double kPadM = 1e6;
+
+FWUAV_SIMD_INLINE P LoadUsers(std::span<const double> v, std::size_t j, std::size_t lanes,
+                              double pad) {
+  return lanes == kLanes ? simd::Load<simd::F64, kGroup>(&v[j])
+                         : simd::LoadPartial<kGroup>(&v[j], lanes, pad);
+}
+template <typename V, typename E>
+FWUAV_SIMD_INLINE void StoreUsers(E* out, const simd::Pack<V, kGroup>& v, std::size_t lanes) {
+  if (lanes == kLanes) {
+    simd::Store(out, v);
+  } else {
+    simd::StorePartial(out, v, lanes);
+  }
+}
 
 // The per-link constants of the formula above.
 struct LinkConstants {
@@ -51,6 +68,7 @@ struct LinkConstants {
         slope_db(params.gain_slope_db),
         floor_db(params.gain_floor_db),
         neg_half_alpha(-params.pathloss_exponent / 2.0),
+        neg_half_alpha_log2e(neg_half_alpha * std::numbers::log2e),
         cone_tan2(ConeTan2(params)) {}
 
   // In the cone (angle needed) iff d^2 < cone_tan2 h^2: tan^2(theta*) with a margin of 1e-9
@@ -65,28 +83,34 @@ struct LinkConstants {
     return t * t * (1.0 + 1e-9);
   }
 
-  // S for squared horizontal distance d2 from a UAV at height h (h2 = h^2, cone_d2 =
+  // S for squared horizontal distances d2 from a UAV at height h (h2 = h^2, cone_d2 =
   // cone_tan2 h^2).
-  F64 ReceivedW(F64 d2, double h, double h2, double cone_d2) const {
-    const F64 log2_r2 = simd::Log2(d2 + h2);
-    F64 c = simd::Splat(log2_pc_floor);
-    const I64 cone = d2 < cone_d2;
-    if (simd::Any(cone)) {
-      const F64 x = simd::Atan(simd::Sqrt(d2) / h) * rad_to_scaled;
-      const F64 attenuation = slope_db * (x * x);
-      const F64 floored = attenuation < floor_db ? attenuation : simd::Splat(floor_db);
-      c = cone ? log2_pc - floored * log2_per_db : c;
-    }
-    return simd::Exp2(c + neg_half_alpha * log2_r2);
+  FWUAV_SIMD_INLINE P ReceivedW(const P& d2, double h, double h2, double cone_d2) const {
+    P k, ln_z;
+    simd::Log2Parts(d2 + h2, k, ln_z);
+    P c = simd::Splat<simd::F64, kGroup>(log2_pc_floor);
+    if (simd::AnyLess(d2, cone_d2)) ConeGain(d2, h, cone_d2, c);
+    // c - alpha/2 log2(r^2) = (c - alpha/2 k) - alpha/2 log2(e) ln z: the first sum is ready
+    // before the logarithm's polynomial.
+    return simd::Exp2((c + k * neg_half_alpha) + ln_z * neg_half_alpha_log2e);
+  }
+
+  // The lanes of c inside the cone get log2(p c) + mu_dB(theta) log2(10)/10. Out of line and
+  // cold, so that the common path's registers need not make room for it.
+  __attribute__((noinline, cold)) void ConeGain(const P& d2, double h, double cone_d2,
+                                                 P& c) const {
+    const P x = simd::Atan(simd::Sqrt(d2) / h) * rad_to_scaled;
+    const P attenuation = simd::Min(x * x * slope_db, simd::Splat<simd::F64, kGroup>(floor_db));
+    c = simd::Select(d2 < cone_d2, log2_pc - attenuation * log2_per_db, c);
   }
 
   double log2_pc, log2_per_db, log2_pc_floor, rad_to_scaled, slope_db, floor_db, neg_half_alpha,
-      cone_tan2;
+      neg_half_alpha_log2e, cone_tan2;
 };
 
-// tau B log2(1 + serving / (interference + noise)) per lane.
-FWUAV_SIMD_INLINE F64 RateLog2(F64 serving_w, F64 interference_w, double noise_w) {
-  return simd::Log2(1.0 + serving_w / (interference_w + noise_w));
+// log2(1 + serving / (interference + noise)) per lane.
+FWUAV_SIMD_INLINE P RateLog2(const P& serving_w, const P& interference_w, double noise_w) {
+  return simd::Log2(serving_w / (interference_w + noise_w) + 1.0);
 }
 
 }  // namespace
@@ -99,16 +123,9 @@ void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x
   const std::size_t n = user_x_m.size();
   for (std::size_t j = 0; j < n; j += kLanes) {
     const std::size_t lanes = std::min(kLanes, n - j);
-    const bool full = lanes == kLanes;
-    const F64 x = full ? simd::Load(&user_x_m[j]) : simd::LoadPartial(&user_x_m[j], lanes, kPadM);
-    const F64 y = full ? simd::Load(&user_y_m[j]) : simd::LoadPartial(&user_y_m[j], lanes, kPadM);
-    const F64 dx = x - uav_x_m, dy = y - uav_y_m;
-    const F64 s = k.ReceivedW(dx * dx + dy * dy, h, h2, cone_d2);
-    if (full) {
-      simd::Store(&out_w[j], s);
-    } else {
-      simd::StorePartial(&out_w[j], s, lanes);
-    }
+    const P dx = LoadUsers(user_x_m, j, lanes, kPadM) - uav_x_m;
+    const P dy = LoadUsers(user_y_m, j, lanes, kPadM) - uav_y_m;
+    StoreUsers(&out_w[j], k.ReceivedW(dx * dx + dy * dy, h, h2, cone_d2), lanes);
   }
 }
 
@@ -126,33 +143,28 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
 
   for (std::size_t j = 0; j < n; j += kLanes) {
     const std::size_t lanes = std::min(kLanes, n - j);
-    const bool full = lanes == kLanes;
-    const F64 x = full ? simd::Load(&user_x_m[j]) : simd::LoadPartial(&user_x_m[j], lanes, kPadM);
-    const F64 y = full ? simd::Load(&user_y_m[j]) : simd::LoadPartial(&user_y_m[j], lanes, kPadM);
-    F64 best = simd::Splat(-1.0), total = simd::Splat(0.0);
-    I64 serving = simd::SplatI(0);
+    const P x = LoadUsers(user_x_m, j, lanes, kPadM);
+    const P y = LoadUsers(user_y_m, j, lanes, kPadM);
+    P best = simd::Splat<simd::F64, kGroup>(-1.0), total = simd::Splat<simd::F64, kGroup>(0.0);
+    PI serving = simd::Splat<simd::I64, kGroup>(0);
     for (std::size_t i = 0; i < u; ++i) {
       const double h = uav_height_m[i], h2 = h * h;
-      const F64 dx = x - uav_x_m[i], dy = y - uav_y_m[i];
-      const F64 s = k.ReceivedW(dx * dx + dy * dy, h, h2, k.cone_tan2 * h2);
+      const P dx = x - uav_x_m[i], dy = y - uav_y_m[i];
+      const P s = k.ReceivedW(dx * dx + dy * dy, h, h2, k.cone_tan2 * h2);
       total = total + s;
-      const I64 stronger = s > best;  // ties: the lower index stays
-      best = stronger ? s : best;
-      serving = stronger ? simd::SplatI(static_cast<std::int64_t>(i)) : serving;
+      const PI stronger = s > best;  // ties: the lower index stays
+      best = simd::Select(stronger, s, best);
+      serving = simd::Select(stronger, simd::Splat<simd::I64, kGroup>(static_cast<std::int64_t>(i)),
+                             serving);
     }
-    const F64 bits = bits_per_log2 * RateLog2(best, total - best, noise);
-    if (full) {
-      simd::Store(&workspace.best_w[j], best);
-      simd::Store(&workspace.total_w[j], total);
-      simd::Store(&workspace.bits[j], bits);
-    } else {
-      simd::StorePartial(&workspace.best_w[j], best, lanes);
-      simd::StorePartial(&workspace.total_w[j], total, lanes);
-      simd::StorePartial(&workspace.bits[j], bits, lanes);
+    StoreUsers(&workspace.best_w[j], best, lanes);
+    StoreUsers(&workspace.total_w[j], total, lanes);
+    StoreUsers(&workspace.bits[j], RateLog2(best, total - best, noise) * bits_per_log2, lanes);
+    simd::Pack<I32, kGroup> serving32;
+    for (std::size_t v = 0; v < kGroup; ++v) {
+      serving32.v[v] = __builtin_convertvector(serving.v[v], I32);
     }
-    for (std::size_t l = 0; l < lanes; ++l) {
-      workspace.serving[j + l] = static_cast<std::int32_t>(serving[l]);
-    }
+    StoreUsers(&workspace.serving[j], serving32, lanes);
   }
   std::fill(throughput_bits.begin(), throughput_bits.end(), 0.0);
   std::fill(users_served.begin(), users_served.end(), 0);
@@ -167,21 +179,21 @@ double StepBitsWithCandidate(const ChannelParams& params, double timestep_s,
                              std::span<const double> best_others_w) {
   const double noise = params.noise_power_w;
   const std::size_t n = s_w.size();
-  F64 sum = simd::Splat(0.0);
+  P sum = simd::Splat<simd::F64, kGroup>(0.0);
   for (std::size_t j = 0; j < n; j += kLanes) {
     const std::size_t lanes = std::min(kLanes, n - j);
-    const bool full = lanes == kLanes;
-    // Padded lanes: s = 0, total = 0, best = 0 gives log2(1 + 0) = 0 exactly.
-    const F64 s = full ? simd::Load(&s_w[j]) : simd::LoadPartial(&s_w[j], lanes, 0.0);
-    const F64 tot =
-        full ? simd::Load(&total_others_w[j]) : simd::LoadPartial(&total_others_w[j], lanes, 0.0);
-    const F64 best =
-        full ? simd::Load(&best_others_w[j]) : simd::LoadPartial(&best_others_w[j], lanes, 0.0);
-    const F64 serving = s > best ? s : best;
+    // Padded lanes: s = total = best = 0 gives log2(1 + 0) = 0 exactly.
+    const P s = LoadUsers(s_w, j, lanes, 0.0);
+    const P tot = LoadUsers(total_others_w, j, lanes, 0.0);
+    const P best = LoadUsers(best_others_w, j, lanes, 0.0);
+    const P serving = simd::Select(s > best, s, best);
     sum = sum + RateLog2(serving, tot + s - serving, noise);
   }
   // Lanes summed in a fixed order.
-  const double bits = ((sum[0] + sum[1]) + (sum[2] + sum[3])) + ((sum[4] + sum[5]) + (sum[6] + sum[7]));
+  double lane[kLanes];
+  simd::Store(lane, sum);
+  double bits = 0.0;
+  for (double b : lane) bits += b;
   return bits * timestep_s * params.bandwidth_hz;
 }
 

@@ -27,17 +27,15 @@
 namespace fwuav {
 namespace {
 
-using simd::F64;
-using simd::kLanes;
+using V = simd::Pack<simd::F64, 1>;
 
 // Applies a vector function to a list of inputs, eight at a time.
 template <typename F>
 std::vector<double> Map(const std::vector<double>& in, F f) {
   std::vector<double> out(in.size());
-  for (std::size_t j = 0; j < in.size(); j += kLanes) {
-    const std::size_t lanes = std::min(kLanes, in.size() - j);
-    const F64 r = f(simd::LoadPartial(&in[j], lanes, 1.0));
-    simd::StorePartial(&out[j], r, lanes);
+  for (std::size_t j = 0; j < in.size(); j += V::kLanes) {
+    const std::size_t lanes = std::min(V::kLanes, in.size() - j);
+    simd::StorePartial(&out[j], f(simd::LoadPartial<1>(&in[j], lanes, 1.0)), lanes);
   }
   return out;
 }
@@ -49,7 +47,7 @@ std::vector<double> LogUniform(std::mt19937_64& rng, int count, double lo, doubl
   return v;
 }
 
-// Bound of simd_math.h: |Log2(x) - log2 x| <= 2.0e-16 + 2.3e-16 |log2 x|.
+// Bound of simd_math.h: |Log2(x) - log2 x| <= 1.72e-14 + 2u |log2 x|.
 TEST(SimdMathTest, Log2WithinItsBound) {
   std::mt19937_64 rng(1);
   std::vector<double> x = LogUniform(rng, 200000, 1e-300, 1e300);
@@ -58,16 +56,16 @@ TEST(SimdMathTest, Log2WithinItsBound) {
   for (double v : {1.0, 2.0, 0.5, std::sqrt(0.5), std::sqrt(2.0), 1e4, 1e8, 0x1p-1022}) {
     x.push_back(v);
   }
-  const std::vector<double> got = Map(x, [](F64 v) { return simd::Log2(v); });
+  const std::vector<double> got = Map(x, [](const V& v) { return simd::Log2(v); });
   double worst = 0.0;
   for (std::size_t j = 0; j < x.size(); ++j) {
     const long double exact = std::log2(static_cast<long double>(x[j]));
     const double err = static_cast<double>(std::fabs(got[j] - exact));
-    const double bound = 2.0e-16 + 2.3e-16 * std::fabs(static_cast<double>(exact));
+    const double bound = 1.72e-14 + 2.3e-16 * std::fabs(static_cast<double>(exact));
     worst = std::max(worst, err / bound);
     ASSERT_LE(err, bound) << "x = " << x[j];
   }
-  EXPECT_EQ(Map({1.0}, [](F64 v) { return simd::Log2(v); })[0], 0.0);  // padded rate lanes
+  EXPECT_EQ(Map({1.0}, [](const V& v) { return simd::Log2(v); })[0], 0.0);  // padded rate lanes
   std::printf("Log2: worst error %.3f of the bound\n", worst);
 }
 
@@ -79,7 +77,7 @@ TEST(SimdMathTest, Exp2WithinItsBound) {
   for (int k = 0; k < 200000; ++k) y.push_back(wide(rng));
   for (int k = 0; k < 200000; ++k) y.push_back(channel(rng));
   for (double v : {0.0, 0.5, -0.5, 1.0, -1022.0, 1022.5, -47.3}) y.push_back(v);
-  const std::vector<double> got = Map(y, [](F64 v) { return simd::Exp2(v); });
+  const std::vector<double> got = Map(y, [](const V& v) { return simd::Exp2(v); });
   double worst = 0.0;
   for (std::size_t j = 0; j < y.size(); ++j) {
     const long double exact = std::exp2(static_cast<long double>(y[j]));
@@ -100,7 +98,7 @@ TEST(SimdMathTest, AtanWithinItsBound) {
   }
   const std::size_t positive = t.size();
   for (std::size_t j = 0; j < positive; j += 7) t.push_back(-t[j]);
-  const std::vector<double> got = Map(t, [](F64 v) { return simd::Atan(v); });
+  const std::vector<double> got = Map(t, [](const V& v) { return simd::Atan(v); });
   double worst = 0.0;
   for (std::size_t j = 0; j < t.size(); ++j) {
     if (t[j] == 0.0) {

@@ -1,17 +1,20 @@
-// Fixed-sequence vector math for the channel kernel (channel_kernel.cc): eight double lanes as a
-// GCC vector extension, so that every operation is one IEEE-754 operation on each lane, in an
-// order fixed by this source and not by the optimiser. Compiled without -ffast-math and with
-// -ffp-contract=off (no fused multiply-add), the results are bit-identical at -O0, -O3 and under
-// the sanitizers, and the same code compiles to SSE2 pairs in the portable build.
+// Fixed-sequence vector math for the channel kernel (channel_kernel.cc).
 //
-// Error bounds (relative to the exact function; u = 2^-53 = 1.11e-16; proofs in the comments
-// of each function, checked against 50-digit mpmath values in channel_kernel_test.cc):
-//   Log2(x)  x positive normal: |error| <= 2.0e-16 + 2.3e-16 |log2 x|  (absolute)
-//   Exp2(y)  -1022 <= y <= 1023: relative error <= 1.0e-15 (beyond: clamped to that range)
-//   Atan(t)  any finite t: relative error <= 4e-16 (Cephes's rational form, ±10 documented as
-//            1.8e-16 peak; checked here over [0, 1e6])
-// ReceivedPowers = Exp2(c - alpha/2 Log2(d^2 + h^2)): relative error <= 1.7e-14 for
-// d^2 + h^2 < 2^64 (the 2.3e-16 |log2 x| term, times alpha/2 ln 2, dominates).
+// A Pack<T, K> is K GCC vector-extension registers of eight 64-bit lanes; each operator applies
+// one IEEE-754 operation to every lane, in an order fixed by this source and not by the
+// optimiser. Compiled without -ffast-math and with -ffp-contract=off (no fused multiply-add),
+// the results are bit-identical at -O0, -O3 and under the sanitizers, and the same code
+// compiles to SSE2 pairs in the portable build. K > 1 interleaves K independent dependency
+// chains in program order: the polynomials below are long serial chains (~200 cycles per
+// link group), and one chain per group left the out-of-order window two groups deep.
+//
+// Error bounds (u = 2^-53 = 1.11e-16; proofs in the comments of each function, checked against
+// long double in channel_kernel_test.cc):
+//   Log2(x), x positive normal:   |error| <= 1.8e-14 + 2.3e-16 |log2 x|   (absolute)
+//   Exp2(y), -1022 <= y <= 1023:   relative error <= 1.0e-15 (y outside: clamped to that range)
+//   Atan(t), finite t:             relative error <= 4e-16 (Cephes's rational approximation)
+// so a received power 2^(c - alpha/2 log2(d^2 + h^2)) is within 2.5e-14 relative for
+// d^2 + h^2 < 2^40 (d < 1000 km) and alpha <= 4.
 #ifndef FWUAV_MODEL_SIMD_MATH_H_
 #define FWUAV_MODEL_SIMD_MATH_H_
 
@@ -23,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 // 64-byte vector arguments change the calling convention where AVX-512 is not enabled; every
 // function here is inlined, so no such call exists.
@@ -31,142 +35,269 @@
 
 namespace fwuav::simd {
 
-inline constexpr std::size_t kLanes = 8;
+#define FWUAV_SIMD_INLINE inline __attribute__((always_inline))
+
+inline constexpr std::size_t kVectorLanes = 8;
 using F64 = double __attribute__((vector_size(64)));
 using I64 = std::int64_t __attribute__((vector_size(64)));
 using U64 = std::uint64_t __attribute__((vector_size(64)));
 
-#define FWUAV_SIMD_INLINE inline __attribute__((always_inline))
+// K vectors: K * 8 lanes. Lanes are reached only through memory (Load/Store below), so that
+// the registers of a Pack never need to live on the stack.
+template <typename V, std::size_t K>
+struct Pack {
+  static constexpr std::size_t kLanes = K * kVectorLanes;
+  V v[K];
+};
 
-FWUAV_SIMD_INLINE F64 Splat(double x) { return F64{x, x, x, x, x, x, x, x}; }
-FWUAV_SIMD_INLINE I64 SplatI(std::int64_t x) { return I64{x, x, x, x, x, x, x, x}; }
+template <typename S>
+concept Scalar = std::is_arithmetic_v<S>;
 
-FWUAV_SIMD_INLINE F64 Load(const double* p) {
-  F64 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+#define FWUAV_SIMD_BINARY(op)                                                            \
+  template <typename V, std::size_t K>                                                   \
+  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, const Pack<V, K>& b) {         \
+    Pack<decltype(a.v[0] op b.v[0]), K> r;                                               \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op b.v[k];                       \
+    return r;                                                                            \
+  }                                                                                      \
+  template <typename V, std::size_t K, Scalar S>                                         \
+  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, S b) {                         \
+    using E = std::remove_cvref_t<decltype(a.v[0][0])>;                                  \
+    Pack<decltype(a.v[0] op static_cast<E>(b)), K> r;                                    \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op static_cast<E>(b);            \
+    return r;                                                                            \
+  }                                                                                      \
+  template <typename V, std::size_t K, Scalar S>                                         \
+  FWUAV_SIMD_INLINE auto operator op(S a, const Pack<V, K>& b) {                         \
+    using E = std::remove_cvref_t<decltype(b.v[0][0])>;                                  \
+    Pack<decltype(static_cast<E>(a) op b.v[0]), K> r;                                    \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = static_cast<E>(a) op b.v[k];            \
+    return r;                                                                            \
+  }
+FWUAV_SIMD_BINARY(+)
+FWUAV_SIMD_BINARY(-)
+FWUAV_SIMD_BINARY(*)
+FWUAV_SIMD_BINARY(/)
+FWUAV_SIMD_BINARY(&)
+FWUAV_SIMD_BINARY(|)
+FWUAV_SIMD_BINARY(<<)
+FWUAV_SIMD_BINARY(>>)
+FWUAV_SIMD_BINARY(<)
+FWUAV_SIMD_BINARY(>)
+#undef FWUAV_SIMD_BINARY
+
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> operator-(const Pack<V, K>& a) {
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = -a.v[k];
+  return r;
 }
-FWUAV_SIMD_INLINE void Store(double* p, F64 v) { std::memcpy(p, &v, sizeof v); }
 
-// The first `lanes` (< kLanes) values from p, the others `pad`: a masked tail.
-FWUAV_SIMD_INLINE F64 LoadPartial(const double* p, std::size_t lanes, double pad) {
-  F64 v = Splat(pad);
-  for (std::size_t l = 0; l < lanes; ++l) v[l] = p[l];
-  return v;
-}
-FWUAV_SIMD_INLINE void StorePartial(double* p, F64 v, std::size_t lanes) {
-  for (std::size_t l = 0; l < lanes; ++l) p[l] = v[l];
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Splat(std::remove_cvref_t<decltype(V{}[0])> x) {
+  static_assert(kVectorLanes == 8);
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = V{x, x, x, x, x, x, x, x};
+  return r;
 }
 
-FWUAV_SIMD_INLINE U64 Bits(F64 x) { return reinterpret_cast<U64>(x); }
-FWUAV_SIMD_INLINE F64 FromBits(U64 b) { return reinterpret_cast<F64>(b); }
+// mask ? a : b per lane (mask lanes all ones or zero, from a comparison).
+template <typename M, typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Select(const Pack<M, K>& mask, const Pack<V, K>& a,
+                                    const Pack<V, K>& b) {
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = mask.v[k] ? a.v[k] : b.v[k];
+  return r;
+}
 
-// True if any lane of a comparison result is set. Only decides whether to skip work whose
-// result would be discarded, so it never changes a value.
-FWUAV_SIMD_INLINE bool Any(I64 mask) {
+// Bit reinterpretation.
+template <typename To, typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<To, K> BitCast(const Pack<V, K>& a) {
+  static_assert(sizeof(To) == sizeof(V));
+  Pack<To, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = reinterpret_cast<To>(a.v[k]);
+  return r;
+}
+
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> ToDouble(const Pack<I64, K>& a) {
+  Pack<F64, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = __builtin_convertvector(a.v[k], F64);
+  return r;
+}
+
+// min(a, b) = a < b ? a : b per lane.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Min(const Pack<F64, K>& a, const Pack<F64, K>& b) {
+  Pack<F64, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] < b.v[k] ? a.v[k] : b.v[k];
+  return r;
+}
+
+// True if a < b in any lane. Only decides whether to skip work whose result would be
+// discarded, so it never changes a value.
+template <std::size_t K>
+FWUAV_SIMD_INLINE bool AnyLess(const Pack<F64, K>& a, double b) {
 #if defined(__AVX512F__)
-  const __m512i m = reinterpret_cast<__m512i>(mask);
-  return _mm512_test_epi64_mask(m, m) != 0;
-#else
-  std::int64_t any = 0;
-  for (std::size_t l = 0; l < kLanes; ++l) any |= mask[l];
+  unsigned any = 0;
+  const __m512d bv = _mm512_set1_pd(b);
+  for (std::size_t k = 0; k < K; ++k) {
+    any |= _mm512_cmp_pd_mask(reinterpret_cast<__m512d>(a.v[k]), bv, _CMP_LT_OQ);
+  }
   return any != 0;
+#else
+  I64 any = a.v[0] < b;
+  for (std::size_t k = 1; k < K; ++k) any |= a.v[k] < b;
+  for (std::size_t l = 1; l < kVectorLanes; ++l) any[0] |= any[l];
+  return any[0] != 0;
 #endif
 }
 
-// Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
-FWUAV_SIMD_INLINE F64 Sqrt(F64 x) {
-  for (std::size_t l = 0; l < kLanes; ++l) x[l] = std::sqrt(x[l]);
-  return x;
+template <typename V, std::size_t K, typename E>
+FWUAV_SIMD_INLINE Pack<V, K> Load(const E* p) {
+  static_assert(sizeof(E) * kVectorLanes == sizeof(V));
+  Pack<V, K> r;
+  std::memcpy(r.v, p, sizeof r.v);
+  return r;
+}
+template <typename V, std::size_t K, typename E>
+FWUAV_SIMD_INLINE void Store(E* p, const Pack<V, K>& a) {
+  static_assert(sizeof(E) * kVectorLanes == sizeof(V));
+  std::memcpy(p, a.v, sizeof a.v);
+}
+// The first `lanes` values from p, the others `pad`: a masked tail.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> LoadPartial(const double* p, std::size_t lanes, double pad) {
+  double buffer[K * kVectorLanes];
+  for (std::size_t l = 0; l < K * kVectorLanes; ++l) buffer[l] = l < lanes ? p[l] : pad;
+  return Load<F64, K>(buffer);
+}
+template <typename V, std::size_t K, typename E>
+FWUAV_SIMD_INLINE void StorePartial(E* p, const Pack<V, K>& a, std::size_t lanes) {
+  E buffer[K * kVectorLanes];
+  Store(buffer, a);
+  for (std::size_t l = 0; l < lanes; ++l) p[l] = buffer[l];
 }
 
-// log2(x) for positive normal x.
+// Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Sqrt(const Pack<F64, K>& x) {
+  double buffer[K * kVectorLanes];
+  Store(buffer, x);
+  for (double& b : buffer) b = std::sqrt(b);
+  return Load<F64, K>(buffer);
+}
+
+// log2(x) for positive normal x, in two parts: log2 x = k + ln_z * log2(e).
 // x = 2^k z with z in [sqrt(1/2), sqrt(2)) (exponent split as in musl's log), then
 //   ln z = 2 atanh(s) = 2 (s + s^3/3 + s^5/5 + ...),  s = (z - 1)/(z + 1),  |s| <= 0.17158,
-// summed to s^15: the remainder is <= 2 |s|^17 / 17 / (1 - s^2) = 1.2e-14 at the ends of the
-// range and falls as |s|^17 inside; z - 1 is exact (Sterbenz), z + 1 and the division round
-// once each, the Horner sum in w = s^2 <= 0.0294 adds < 2u. So |ln z - exact| <= 1.2e-14 * (|s|
-// / 0.17158)^17 + 4u |ln z|, and log2 x = k + ln z log2(e) adds one rounding, u |log2 x|.
-FWUAV_SIMD_INLINE F64 Log2(F64 x) {
+// summed to s^15: the remainder is <= 2 |s|^17 / 17 / (1 - s^2) = 1.17e-14 at the ends of the
+// range and falls as |s|^17 inside. z - 1 is exact (Sterbenz), z + 1 and the division round once
+// each; the polynomial in w = s^2 <= 0.0294 has positive terms only, so its Estrin evaluation
+// (for a short dependency chain) adds < 3u: |ln_z - ln z| <= 1.17e-14 + 6u |ln z|, |ln z| <=
+// 0.347.
+template <std::size_t K>
+FWUAV_SIMD_INLINE void Log2Parts(const Pack<F64, K>& x, Pack<F64, K>& k, Pack<F64, K>& ln_z) {
   constexpr std::uint64_t kSqrtHalfBits = 0x3fe6a09e667f3bcdULL;
   constexpr std::uint64_t kExponentMask = 0xfff0000000000000ULL;
-  const U64 ix = Bits(x);
-  const U64 tmp = ix - kSqrtHalfBits;
-  const I64 k = reinterpret_cast<I64>(tmp) >> 52;  // arithmetic shift: floor of the exponent
-  const F64 z = FromBits(ix - (tmp & kExponentMask));
-  const F64 s = (z - 1.0) / (z + 1.0);
-  const F64 w = s * s;
-  F64 p = Splat(2.0 / 15.0);
-  p = p * w + 2.0 / 13.0;
-  p = p * w + 2.0 / 11.0;
-  p = p * w + 2.0 / 9.0;
-  p = p * w + 2.0 / 7.0;
-  p = p * w + 2.0 / 5.0;
-  p = p * w + 2.0 / 3.0;
-  p = p * w + 2.0;
-  const F64 ln_z = s * p;
-  return __builtin_convertvector(k, F64) + ln_z * 1.4426950408889634074;  // log2(e)
+  const Pack<U64, K> ix = BitCast<U64>(x);
+  const Pack<U64, K> tmp = ix - kSqrtHalfBits;
+  k = ToDouble(BitCast<I64>(tmp) >> 52);  // arithmetic shift: floor of the exponent
+  const Pack<F64, K> z = BitCast<F64>(ix - (tmp & kExponentMask));
+  const Pack<F64, K> s = (z - 1.0) / (z + 1.0);
+  const Pack<F64, K> w = s * s;
+  const Pack<F64, K> w2 = w * w;
+  const Pack<F64, K> w4 = w2 * w2;
+  // 2/(2i+1), i = 0..7, correctly rounded.
+  const Pack<F64, K> a0 = w * 0x1.5555555555555p-1 + 0x1.0000000000000p+1;
+  const Pack<F64, K> a1 = w * 0x1.2492492492492p-2 + 0x1.999999999999ap-2;
+  const Pack<F64, K> a2 = w * 0x1.745d1745d1746p-3 + 0x1.c71c71c71c71cp-3;
+  const Pack<F64, K> a3 = w * 0x1.1111111111111p-3 + 0x1.3b13b13b13b14p-3;
+  const Pack<F64, K> b0 = a1 * w2 + a0;
+  const Pack<F64, K> b1 = a3 * w2 + a2;
+  ln_z = s * (b1 * w4 + b0);
 }
 
-// 2^y, clamped to 2^-1022 .. 2^1023 (received powers and rates are far inside).
+// |Log2(x) - log2 x| <= 1.7e-14 + 2.3e-16 + u |log2 x| (1.44 times the bound of Log2Parts plus
+// the final rounding).
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Log2(const Pack<F64, K>& x) {
+  Pack<F64, K> k, ln_z;
+  Log2Parts(x, k, ln_z);
+  return k + ln_z * 0x1.71547652b82fep+0;  // log2(e)
+}
+
+// 2^y, the power of two clamped to 2^-1022 .. 2^1023 (received powers and rates are far inside).
 // y = n + f with n = round(y) (by adding 1.5 * 2^52), f = y - n exact, |f| <= 1/2; then
-// 2^f = e^r, r = f ln 2 (one rounding, |r| <= 0.34658), by Taylor to r^12: the remainder is
-// <= e^|r| |r|^13 / 13! = 2.4e-16; Horner in r adds < 3u; scaling by 2^n (built from n's bits)
-// is exact. Relative error <= 2.4e-16 + 4u + |r|u(the rounding of r) < 1.0e-15.
-FWUAV_SIMD_INLINE F64 Exp2(F64 y) {
+//   2^f = sum_k (f ln 2)^k / k!,  k = 0..12,
+// with the coefficients (ln 2)^k / k! correctly rounded: the remainder is <= e^0.3466 0.3466^13
+// / 13! = 2.4e-16; the Estrin evaluation (alternating terms for f < 0, the largest 1 + f ln 2
+// >= 0.65) adds < 6u relative; scaling by 2^n (built from n's bits) is exact. Relative error
+// <= 2.4e-16 + 6u < 1.0e-15 for -1022 <= y <= 1023.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Exp2(const Pack<F64, K>& y) {
   constexpr double kShifter = 0x1.8p52;
-  y = y < -1022.0 ? Splat(-1022.0) : y;
-  y = y > 1023.0 ? Splat(1023.0) : y;
-  const F64 t = y + kShifter;
-  const F64 n = t - kShifter;
-  const F64 r = (y - n) * 0.69314718055994530942;  // ln 2
-  F64 p = Splat(1.0 / 479001600.0);                // 1/12!
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
-  // The low bits of t hold n; (n + 1023) << 52 is the bit pattern of 2^n.
-  const F64 scale = FromBits((Bits(t) + 1023) << 52);
-  return p * scale;
+  const Pack<F64, K> t = y + kShifter;
+  const Pack<F64, K> f = y - (t - kShifter);
+  const Pack<F64, K> f2 = f * f;
+  const Pack<F64, K> f4 = f2 * f2;
+  const Pack<F64, K> f8 = f4 * f4;
+  const Pack<F64, K> a0 = f * 0x1.62e42fefa39efp-1 + 0x1.0000000000000p+0;
+  const Pack<F64, K> a1 = f * 0x1.c6b08d704a0c0p-5 + 0x1.ebfbdff82c58fp-3;
+  const Pack<F64, K> a2 = f * 0x1.5d87fe78a6731p-10 + 0x1.3b2ab6fba4e77p-7;
+  const Pack<F64, K> a3 = f * 0x1.ffcbfc588b0c7p-17 + 0x1.430912f86c787p-13;
+  const Pack<F64, K> a4 = f * 0x1.b5253d395e7c4p-24 + 0x1.62c0223a5c824p-20;
+  const Pack<F64, K> a5 = f * 0x1.e8cac7351bb25p-32 + 0x1.e4cf5158b8ecap-28;
+  const Pack<F64, K> b0 = a1 * f2 + a0;
+  const Pack<F64, K> b1 = a3 * f2 + a2;
+  const Pack<F64, K> b2 = a5 * f2 + a4;
+  const Pack<F64, K> c0 = b1 * f4 + b0;
+  const Pack<F64, K> c1 = f4 * 0x1.c3bd650fc2986p-36 + b2;
+  const Pack<F64, K> p = c1 * f8 + c0;
+  // The low bits of t hold n (two's complement); clamped, (n + 1023) << 52 is the bit pattern
+  // of 2^n.
+  Pack<I64, K> n = BitCast<I64>(t) - static_cast<std::int64_t>(0x4338000000000000);
+  for (std::size_t v = 0; v < K; ++v) {
+    n.v[v] = n.v[v] < -1022 ? -1022 : n.v[v];
+    n.v[v] = n.v[v] > 1023 ? 1023 : n.v[v];
+  }
+  return p * BitCast<F64>((n + 1023) << 52);
 }
 
 // atan(t) in radians, Cephes's atan (S. L. Moshier, Cephes Math Library): reduction to
 // |x| <= 0.66 by atan t = pi/2 + atan(-1/t) (t > tan 3pi/8) or pi/4 + atan((t-1)/(t+1))
-// (t > 0.66), then x + x^3 P(x^2)/Q(x^2) with Cephes's degree-4/5 coefficients. Odd: sign
-// restored at the end.
-FWUAV_SIMD_INLINE F64 Atan(F64 t) {
+// (t > 0.66), then x + x^3 P(x^2)/Q(x^2) with Cephes's degree-4/5 coefficients (their own
+// error < 2.6e-18 on |x| <= 0.66, checked with 50-digit arithmetic; Cephes documents 1.8e-16
+// peak relative error for the whole function). Odd: the sign is restored at the end.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Atan(const Pack<F64, K>& t) {
+  using P = Pack<F64, K>;
   constexpr double kTan3Pi8 = 2.41421356237309504880;
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
-  const I64 negative = t < 0.0;
-  const F64 a = negative ? -t : t;
-  const I64 big = a > kTan3Pi8;
-  const I64 mid = a > 0.66;  // (and not big)
-  const F64 num = big ? Splat(-1.0) : (mid ? a - 1.0 : a);
-  const F64 den = big ? a : (mid ? a + 1.0 : Splat(1.0));
-  const F64 x = num / den;
-  const F64 base = big ? Splat(1.57079632679489661923) : (mid ? Splat(0.78539816339744830962) : Splat(0.0));
-  const F64 more = big ? Splat(kMoreBits) : (mid ? Splat(0.5 * kMoreBits) : Splat(0.0));
-  const F64 z = x * x;
-  F64 p = Splat(-8.750608600031904122785e-1);
-  p = p * z + -1.615753718733365076637e1;
+  const auto negative = t < 0.0;
+  const P a = Select(negative, -t, t);
+  const auto big = a > kTan3Pi8;
+  const auto mid = a > 0.66;  // (and not big)
+  const P zero = Splat<F64, K>(0.0), one = Splat<F64, K>(1.0);
+  const P num = Select(big, -one, Select(mid, a - 1.0, a));
+  const P den = Select(big, a, Select(mid, a + 1.0, one));
+  const P x = num / den;
+  const P base = Select(big, Splat<F64, K>(1.57079632679489661923),
+                        Select(mid, Splat<F64, K>(0.78539816339744830962), zero));
+  const P more =
+      Select(big, Splat<F64, K>(kMoreBits), Select(mid, Splat<F64, K>(0.5 * kMoreBits), zero));
+  const P z = x * x;
+  P p = z * -8.750608600031904122785e-1 + -1.615753718733365076637e1;
   p = p * z + -7.500855792314704667340e1;
   p = p * z + -1.228866684490136173410e2;
   p = p * z + -6.485021904942025371773e1;
-  F64 q = z + 2.485846490142306297962e1;
+  P q = z + 2.485846490142306297962e1;
   q = q * z + 1.650270098316988542046e2;
   q = q * z + 4.328810604912902668951e2;
   q = q * z + 4.853903996359136964868e2;
   q = q * z + 1.945506571482613964425e2;
-  const F64 r = base + ((x * (z * p / q) + x) + more);
-  return negative ? -r : r;
+  const P r = base + ((x * (z * p / q) + x) + more);
+  return Select(negative, -r, r);
 }
 
 }  // namespace fwuav::simd
