@@ -58,18 +58,28 @@ FWUAV_SIMD_INLINE void StoreUsers(E* out, const simd::Pack<V, kGroup>& v, std::s
   }
 }
 
+using PF = simd::Pack<simd::F32, kGroup / 2>;
+
+// x = hi + lo with hi a multiple of 2^-12 (so that hi plus k * hi' below is exact in float).
+FWUAV_SIMD_INLINE double HighPart(double x) { return std::nearbyint(x * 4096.0) / 4096.0; }
+
 // The per-link constants of the formula above.
 struct LinkConstants {
   explicit LinkConstants(const ChannelParams& params)
       : log2_pc(std::log2(params.tx_power_w * LinearFromDb(params.near_field_loss_db))),
         log2_per_db(std::numbers::ln10 / 10.0 / std::numbers::ln2),
-        log2_pc_floor(log2_pc - params.gain_floor_db * log2_per_db),
         rad_to_scaled((180.0 / std::numbers::pi) / params.beamwidth_deg),
         slope_db(params.gain_slope_db),
         floor_db(params.gain_floor_db),
-        neg_half_alpha(-params.pathloss_exponent / 2.0),
-        neg_half_alpha_log2e(neg_half_alpha * std::numbers::log2e),
-        cone_tan2(ConeTan2(params)) {}
+        cone_tan2(ConeTan2(params)) {
+    floor_c = log2_pc - params.gain_floor_db * log2_per_db;
+    floor_c_hi = static_cast<float>(HighPart(floor_c));
+    floor_c_lo = static_cast<float>(floor_c - HighPart(floor_c));
+    const double nha = -params.pathloss_exponent / 2.0;
+    nha_hi = static_cast<float>(HighPart(nha));
+    nha_lo = static_cast<float>(nha - HighPart(nha));
+    nha_log2e = static_cast<float>(nha * std::numbers::log2e);
+  }
 
   // In the cone (angle needed) iff d^2 < cone_tan2 h^2: tan^2(theta*) with a margin of 1e-9
   // towards the cone (a lane just outside computes its angle and is still floored by the min);
@@ -83,29 +93,84 @@ struct LinkConstants {
     return t * t * (1.0 + 1e-9);
   }
 
-  // S for squared horizontal distances d2 from a UAV at height h (h2 = h^2, cone_d2 =
-  // cone_tan2 h^2).
-  FWUAV_SIMD_INLINE P ReceivedW(const P& d2, double h, double h2, double cone_d2) const {
-    P k, ln_z;
-    simd::Log2Parts(d2 + h2, k, ln_z);
-    P c = simd::Splat<simd::F64, kGroup>(log2_pc_floor);
-    if (simd::AnyLess(d2, cone_d2)) ConeGain(d2, h, cone_d2, c);
-    // c - alpha/2 log2(r^2) = (c - alpha/2 k) - alpha/2 log2(e) ln z: the first sum is ready
-    // before the logarithm's polynomial.
-    return simd::Exp2((c + k * neg_half_alpha) + ln_z * neg_half_alpha_log2e);
+  // S = 2^y for squared horizontal distances d2 from a UAV at height h (h2 = h^2, cone_d2 =
+  // cone_tan2 h^2), in two stages so that callers can overlap the second stage of one group
+  // with the first of the next (software pipelining: the chain of one group is too long for the
+  // out-of-order window to hide).
+  struct Exponent {
+    PF g;   // y - n1, |g| <= 1.5
+    PF t1;  // n1 + 1.5 * 2^23 (n1 = round of the large part of y)
+  };
+  FWUAV_SIMD_INLINE Exponent Stage1(const P& d2, double h, double h2, double cone_d2) const {
+    PF c_hi = simd::Splat<simd::F32, kGroup / 2>(floor_c_hi);
+    PF c_lo = simd::Splat<simd::F32, kGroup / 2>(floor_c_lo);
+    if (simd::AnyLess(d2, cone_d2)) ConeGain(d2, h, cone_d2, c_hi, c_lo);
+    using simd::F32;
+    using simd::I32;
+    using simd::U32;
+    const PF r2 = simd::ToFloat(d2 + h2);
+    // r2 = 2^k z, z in [sqrt(1/2), sqrt(2)); ln z = 2 atanh(s), s = (z - 1)/(z + 1).
+    const simd::Pack<U32, kGroup / 2> ix = simd::BitCast<U32>(r2);
+    const simd::Pack<U32, kGroup / 2> tmp = ix - 0x3f3504f3u;
+    const PF k = simd::ToFloat(simd::BitCast<I32>(tmp) >> 23);
+    const PF z = simd::BitCast<F32>(ix - (tmp & 0xff800000u));
+    const PF s = (z - 1.0f) / (z + 1.0f);
+    const PF w = s * s;
+    const PF w2 = w * w;
+    const PF a0 = w * 0x1.555556p-1f + 2.0f;
+    const PF a1 = w * 0x1.24924ap-2f + 0x1.99999ap-2f;
+    const PF ln_z = s * ((w2 * 0x1.c71c72p-3f + a1) * w2 + a0);
+    // y = c - alpha/2 k - alpha/2 log2(e) ln z = n1 + g: the large part c_hi + k nha_hi is
+    // exact in float, its rounding n1 and remainder too.
+    const PF large = k * nha_hi + c_hi;
+    const PF t1 = large + kShifterF;
+    return {((large - (t1 - kShifterF)) + (k * nha_lo + c_lo)) + ln_z * nha_log2e, t1};
   }
+  // 2^y = 2^(n1 + n2) 2^f, n2 = round(g), |f| <= 1/2, by Taylor to degree 7 in f ln 2.
+  FWUAV_SIMD_INLINE P Stage2(const Exponent& e) const {
+    using simd::F32;
+    using simd::I32;
+    constexpr std::int32_t kShifterBits = 0x4b400000;
+    const PF t2 = e.g + kShifterF;
+    const PF f = e.g - (t2 - kShifterF);
+    const PF f2 = f * f;
+    const PF e0 = f * 0x1.62e430p-1f + 1.0f;
+    const PF e1 = f * 0x1.c6b08ep-5f + 0x1.ebfbe0p-3f;
+    const PF e2 = f * 0x1.5d87fep-10f + 0x1.3b2ab6p-7f;
+    const PF e3 = f * 0x1.ffcbfcp-17f + 0x1.430912p-13f;
+    const PF q = (e3 * f2 + e2) * (f2 * f2) + (e1 * f2 + e0);
+    simd::Pack<I32, kGroup / 2> n =
+        (simd::BitCast<I32>(e.t1) - kShifterBits) + (simd::BitCast<I32>(t2) - kShifterBits);
+    for (std::size_t v = 0; v < kGroup / 2; ++v) {
+      n.v[v] = n.v[v] < -126 ? -126 : n.v[v];
+      n.v[v] = n.v[v] > 127 ? 127 : n.v[v];
+    }
+    return simd::ToDouble(q * simd::BitCast<F32>((n + 127) << 23));
+  }
+  static constexpr float kShifterF = 0x1.8p23f;
 
-  // The lanes of c inside the cone get log2(p c) + mu_dB(theta) log2(10)/10. Out of line and
-  // cold, so that the common path's registers need not make room for it.
-  __attribute__((noinline, cold)) void ConeGain(const P& d2, double h, double cone_d2,
-                                                 P& c) const {
+  // The lanes of c inside the cone get log2(p c) + mu_dB(theta) log2(10)/10. Out of line, so
+  // that the common path's registers need not make room for it.
+  __attribute__((noinline)) void ConeGain(const P& d2, double h, double cone_d2, PF& c_hi,
+                                          PF& c_lo) const {
     const P x = simd::Atan(simd::Sqrt(d2) / h) * rad_to_scaled;
     const P attenuation = simd::Min(x * x * slope_db, simd::Splat<simd::F64, kGroup>(floor_db));
-    c = simd::Select(d2 < cone_d2, log2_pc - attenuation * log2_per_db, c);
+    // Out of the cone, the floor: the same hi and lo as the common path's.
+    const P c = simd::Select(d2 < cone_d2, log2_pc - attenuation * log2_per_db,
+                             simd::Splat<simd::F64, kGroup>(floor_c));
+    double lanes[kLanes];
+    simd::Store(lanes, c);
+    double hi[kLanes], lo[kLanes];
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      hi[l] = HighPart(lanes[l]);
+      lo[l] = lanes[l] - hi[l];
+    }
+    c_hi = simd::ToFloat(simd::Load<simd::F64, kGroup>(hi));
+    c_lo = simd::ToFloat(simd::Load<simd::F64, kGroup>(lo));
   }
 
-  double log2_pc, log2_per_db, log2_pc_floor, rad_to_scaled, slope_db, floor_db, neg_half_alpha,
-      neg_half_alpha_log2e, cone_tan2;
+  double log2_pc, log2_per_db, rad_to_scaled, slope_db, floor_db, cone_tan2, floor_c;
+  float floor_c_hi, floor_c_lo, nha_hi, nha_lo, nha_log2e;
 };
 
 // log2(1 + serving / (interference + noise)) per lane.
@@ -121,11 +186,20 @@ void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x
   const LinkConstants k(params);
   const double h = uav_height_m, h2 = h * h, cone_d2 = k.cone_tan2 * h2;
   const std::size_t n = user_x_m.size();
-  for (std::size_t j = 0; j < n; j += kLanes) {
+  auto stage1 = [&](std::size_t j) FWUAV_SIMD_LAMBDA_INLINE {
     const std::size_t lanes = std::min(kLanes, n - j);
     const P dx = LoadUsers(user_x_m, j, lanes, kPadM) - uav_x_m;
     const P dy = LoadUsers(user_y_m, j, lanes, kPadM) - uav_y_m;
-    StoreUsers(&out_w[j], k.ReceivedW(dx * dx + dy * dy, h, h2, cone_d2), lanes);
+    return k.Stage1(dx * dx + dy * dy, h, h2, cone_d2);
+  };
+  if (n == 0) return;
+  // Group j's second stage runs beside group j + 1's first.
+  LinkConstants::Exponent e = stage1(0);
+  for (std::size_t j = 0; j < n; j += kLanes) {
+    const std::size_t next = j + kLanes;
+    const LinkConstants::Exponent e_next = next < n ? stage1(next) : e;
+    StoreUsers(&out_w[j], k.Stage2(e), std::min(kLanes, n - j));
+    e = e_next;
   }
 }
 
@@ -147,10 +221,17 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
     const P y = LoadUsers(user_y_m, j, lanes, kPadM);
     P best = simd::Splat<simd::F64, kGroup>(-1.0), total = simd::Splat<simd::F64, kGroup>(0.0);
     PI serving = simd::Splat<simd::I64, kGroup>(0);
-    for (std::size_t i = 0; i < u; ++i) {
+    auto stage1 = [&](std::size_t i) FWUAV_SIMD_LAMBDA_INLINE {
       const double h = uav_height_m[i], h2 = h * h;
       const P dx = x - uav_x_m[i], dy = y - uav_y_m[i];
-      const P s = k.ReceivedW(dx * dx + dy * dy, h, h2, k.cone_tan2 * h2);
+      return k.Stage1(dx * dx + dy * dy, h, h2, k.cone_tan2 * h2);
+    };
+    // UAV i's second stage runs beside UAV i + 1's first.
+    LinkConstants::Exponent e = u > 0 ? stage1(0) : LinkConstants::Exponent{};
+    for (std::size_t i = 0; i < u; ++i) {
+      const LinkConstants::Exponent e_next = i + 1 < u ? stage1(i + 1) : e;
+      const P s = k.Stage2(e);
+      e = e_next;
       total = total + s;
       const PI stronger = s > best;  // ties: the lower index stays
       best = simd::Select(stronger, s, best);

@@ -92,8 +92,8 @@ TEST(SimdMathTest, Exp2WithinItsBound) {
 TEST(SimdMathTest, AtanWithinItsBound) {
   std::mt19937_64 rng(3);
   std::vector<double> t = LogUniform(rng, 200000, 1e-8, 1e6);
-  for (double v : {0.0, 0.66, 0.6600000000000001, 2.414213562373095, 2.4142135623730954, 1.0,
-                   0.8}) {
+  for (double v :
+       {0.0, 0.66, 0.6600000000000001, 2.414213562373095, 2.4142135623730954, 1.0, 0.8}) {
     t.push_back(v);
   }
   const std::size_t positive = t.size();
@@ -249,8 +249,8 @@ EpisodeResult RunEpisodePair(std::mt19937_64& rng, int uavs, int steps) {
   // with ~50 U users; a quarter of them within 300 m of a centre, so that many links fall
   // inside the antenna cone and take the angle path.
   const double side_m = 1000.0 * std::sqrt(5.0 * uavs);
-  std::uniform_real_distribution<double> pos(0.0, side_m), height(20.0, 300.0),
-      radius(50.0, 500.0), unit(0.0, 1.0);
+  std::uniform_real_distribution<double> pos(0.0, side_m), height(20.0, 300.0), radius(50.0, 500.0),
+      unit(0.0, 1.0);
   std::poisson_distribution<int> users(50.0 * uavs);
   const int n = std::max(1, users(rng));
   std::vector<double> cx(uavs), cy(uavs), r(uavs), h(uavs), phase(uavs), speed(uavs);
@@ -330,12 +330,11 @@ struct GoldenOutputs {
 GoldenOutputs ComputeGoldenOutputs() {
   ChannelParams p;
   // 13 users (one full group of 8 and a tail of 5): under a UAV, inside and outside its cone.
-  const std::vector<double> ux{0.0,   30.0,  -75.0, 79.9,  80.3,  400.0, 1000.0,
+  const std::vector<double> ux{0.0,   30.0,   -75.0,  79.9,   80.3,   400.0, 1000.0,
                                999.0, 1050.0, 2500.0, -300.0, 1200.5, 10.0};
-  const std::vector<double> uy{0.0,    -10.0, 20.0,  0.0,   0.0,  -400.0, 0.0,
-                               30.0,   0.0,   100.0, 250.0, 900.0, 3000.0};
-  const std::vector<double> vx{0.0, 1000.0, 1500.0}, vy{0.0, 0.0, 900.0},
-      vh{100.0, 37.5, 290.0};
+  const std::vector<double> uy{0.0,  -10.0, 20.0,  0.0,   0.0,   -400.0, 0.0,
+                               30.0, 0.0,   100.0, 250.0, 900.0, 3000.0};
+  const std::vector<double> vx{0.0, 1000.0, 1500.0}, vy{0.0, 0.0, 900.0}, vh{100.0, 37.5, 290.0};
   GoldenOutputs g;
   g.powers.resize(ux.size());
   ReceivedPowersW(p, ux, uy, vx[0], vy[0], vh[0], g.powers);
@@ -366,7 +365,8 @@ void ExpectBits(const char* name, const std::vector<double>& got,
                 const std::vector<std::uint64_t>& golden) {
   if (std::getenv("FWUAV_PRINT_GOLDEN") != nullptr) {
     std::printf("  const std::vector<std::uint64_t> %s{\n", name);
-    for (double v : got) std::printf("      0x%016llxULL,\n", (unsigned long long)std::bit_cast<std::uint64_t>(v));
+    for (double v : got)
+      std::printf("      0x%016llxULL,\n", (unsigned long long)std::bit_cast<std::uint64_t>(v));
     std::printf("  };\n");
     return;
   }

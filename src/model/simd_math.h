@@ -18,7 +18,7 @@
 #ifndef FWUAV_MODEL_SIMD_MATH_H_
 #define FWUAV_MODEL_SIMD_MATH_H_
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || defined(__AVX512DQ__)
 #include <immintrin.h>
 #endif
 
@@ -36,11 +36,17 @@
 namespace fwuav::simd {
 
 #define FWUAV_SIMD_INLINE inline __attribute__((always_inline))
+#define FWUAV_SIMD_LAMBDA_INLINE __attribute__((always_inline))
 
-inline constexpr std::size_t kVectorLanes = 8;
+inline constexpr std::size_t kVectorLanes = 8;  // of 64-bit values; 16 of 32-bit values
 using F64 = double __attribute__((vector_size(64)));
 using I64 = std::int64_t __attribute__((vector_size(64)));
 using U64 = std::uint64_t __attribute__((vector_size(64)));
+using F32 = float __attribute__((vector_size(64)));
+using I32 = std::int32_t __attribute__((vector_size(64)));
+using U32 = std::uint32_t __attribute__((vector_size(64)));
+using F32x8 = float __attribute__((vector_size(32)));
+using I32x8 = std::int32_t __attribute__((vector_size(32)));
 
 // K vectors: K * 8 lanes. Lanes are reached only through memory (Load/Store below), so that
 // the registers of a Pack never need to live on the stack.
@@ -53,26 +59,26 @@ struct Pack {
 template <typename S>
 concept Scalar = std::is_arithmetic_v<S>;
 
-#define FWUAV_SIMD_BINARY(op)                                                            \
-  template <typename V, std::size_t K>                                                   \
-  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, const Pack<V, K>& b) {         \
-    Pack<decltype(a.v[0] op b.v[0]), K> r;                                               \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op b.v[k];                       \
-    return r;                                                                            \
-  }                                                                                      \
-  template <typename V, std::size_t K, Scalar S>                                         \
-  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, S b) {                         \
-    using E = std::remove_cvref_t<decltype(a.v[0][0])>;                                  \
-    Pack<decltype(a.v[0] op static_cast<E>(b)), K> r;                                    \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op static_cast<E>(b);            \
-    return r;                                                                            \
-  }                                                                                      \
-  template <typename V, std::size_t K, Scalar S>                                         \
-  FWUAV_SIMD_INLINE auto operator op(S a, const Pack<V, K>& b) {                         \
-    using E = std::remove_cvref_t<decltype(b.v[0][0])>;                                  \
-    Pack<decltype(static_cast<E>(a) op b.v[0]), K> r;                                    \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = static_cast<E>(a) op b.v[k];            \
-    return r;                                                                            \
+#define FWUAV_SIMD_BINARY(op)                                                    \
+  template <typename V, std::size_t K>                                           \
+  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, const Pack<V, K>& b) { \
+    Pack<decltype(a.v[0] op b.v[0]), K> r;                                       \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op b.v[k];               \
+    return r;                                                                    \
+  }                                                                              \
+  template <typename V, std::size_t K, Scalar S>                                 \
+  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, S b) {                 \
+    using E = std::remove_cvref_t<decltype(a.v[0][0])>;                          \
+    Pack<decltype(a.v[0] op static_cast<E>(b)), K> r;                            \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op static_cast<E>(b);    \
+    return r;                                                                    \
+  }                                                                              \
+  template <typename V, std::size_t K, Scalar S>                                 \
+  FWUAV_SIMD_INLINE auto operator op(S a, const Pack<V, K>& b) {                 \
+    using E = std::remove_cvref_t<decltype(b.v[0][0])>;                          \
+    Pack<decltype(static_cast<E>(a) op b.v[0]), K> r;                            \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = static_cast<E>(a) op b.v[k];    \
+    return r;                                                                    \
   }
 FWUAV_SIMD_BINARY(+)
 FWUAV_SIMD_BINARY(-)
@@ -95,9 +101,14 @@ FWUAV_SIMD_INLINE Pack<V, K> operator-(const Pack<V, K>& a) {
 
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Splat(std::remove_cvref_t<decltype(V{}[0])> x) {
-  static_assert(kVectorLanes == 8);
   Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) r.v[k] = V{x, x, x, x, x, x, x, x};
+  for (std::size_t k = 0; k < K; ++k) {
+    if constexpr (sizeof(x) == 8) {
+      r.v[k] = V{x, x, x, x, x, x, x, x};
+    } else {
+      r.v[k] = V{x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x};
+    }
+  }
   return r;
 }
 
@@ -123,6 +134,53 @@ template <std::size_t K>
 FWUAV_SIMD_INLINE Pack<F64, K> ToDouble(const Pack<I64, K>& a) {
   Pack<F64, K> r;
   for (std::size_t k = 0; k < K; ++k) r.v[k] = __builtin_convertvector(a.v[k], F64);
+  return r;
+}
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F32, K> ToFloat(const Pack<I32, K>& a) {
+  Pack<F32, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = __builtin_convertvector(a.v[k], F32);
+  return r;
+}
+// Doubles to floats (round to nearest), lanes in order: 2K vectors of 8 into K of 16.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F32, K / 2> ToFloat(const Pack<F64, K>& a) {
+  static_assert(K % 2 == 0);
+  Pack<F32, K / 2> r;
+  for (std::size_t k = 0; k < K / 2; ++k) {
+#if defined(__AVX512DQ__)
+    // (The zero-masked forms: GCC 12 warns about the undefined source of the plain ones.)
+    const F32x8 lo =
+        reinterpret_cast<F32x8>(_mm512_maskz_cvtpd_ps(0xff, reinterpret_cast<__m512d>(a.v[2 * k])));
+    const F32x8 hi = reinterpret_cast<F32x8>(
+        _mm512_maskz_cvtpd_ps(0xff, reinterpret_cast<__m512d>(a.v[2 * k + 1])));
+    r.v[k] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+#else
+    const F32x8 lo = __builtin_convertvector(a.v[2 * k], F32x8);
+    const F32x8 hi = __builtin_convertvector(a.v[2 * k + 1], F32x8);
+    r.v[k] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+#endif
+  }
+  return r;
+}
+// Floats to doubles (exact), lanes in order.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, 2 * K> ToDouble(const Pack<F32, K>& a) {
+  Pack<F64, 2 * K> r;
+  for (std::size_t k = 0; k < K; ++k) {
+#if defined(__AVX512DQ__)
+    const F32x8 lo = __builtin_shufflevector(a.v[k], a.v[k], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F32x8 hi = __builtin_shufflevector(a.v[k], a.v[k], 8, 9, 10, 11, 12, 13, 14, 15);
+    r.v[2 * k] = reinterpret_cast<F64>(_mm512_maskz_cvtps_pd(0xff, reinterpret_cast<__m256>(lo)));
+    r.v[2 * k + 1] =
+        reinterpret_cast<F64>(_mm512_maskz_cvtps_pd(0xff, reinterpret_cast<__m256>(hi)));
+#else
+    const F32x8 lo = __builtin_shufflevector(a.v[k], a.v[k], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F32x8 hi = __builtin_shufflevector(a.v[k], a.v[k], 8, 9, 10, 11, 12, 13, 14, 15);
+    r.v[2 * k] = __builtin_convertvector(lo, F64);
+    r.v[2 * k + 1] = __builtin_convertvector(hi, F64);
+#endif
+  }
   return r;
 }
 
@@ -157,13 +215,13 @@ template <typename V, std::size_t K, typename E>
 FWUAV_SIMD_INLINE Pack<V, K> Load(const E* p) {
   static_assert(sizeof(E) * kVectorLanes == sizeof(V));
   Pack<V, K> r;
-  std::memcpy(r.v, p, sizeof r.v);
+  for (std::size_t k = 0; k < K; ++k) std::memcpy(&r.v[k], p + k * kVectorLanes, sizeof(V));
   return r;
 }
 template <typename V, std::size_t K, typename E>
 FWUAV_SIMD_INLINE void Store(E* p, const Pack<V, K>& a) {
   static_assert(sizeof(E) * kVectorLanes == sizeof(V));
-  std::memcpy(p, a.v, sizeof a.v);
+  for (std::size_t k = 0; k < K; ++k) std::memcpy(p + k * kVectorLanes, &a.v[k], sizeof(V));
 }
 // The first `lanes` values from p, the others `pad`: a masked tail.
 template <std::size_t K>
@@ -182,10 +240,18 @@ FWUAV_SIMD_INLINE void StorePartial(E* p, const Pack<V, K>& a, std::size_t lanes
 // Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
 template <std::size_t K>
 FWUAV_SIMD_INLINE Pack<F64, K> Sqrt(const Pack<F64, K>& x) {
+#if defined(__AVX512F__)
+  Pack<F64, K> r;
+  for (std::size_t k = 0; k < K; ++k) {
+    r.v[k] = reinterpret_cast<F64>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x.v[k])));
+  }
+  return r;
+#else
   double buffer[K * kVectorLanes];
   Store(buffer, x);
-  for (double& b : buffer) b = std::sqrt(b);
+  for (double& b : buffer) b = __builtin_sqrt(b);
   return Load<F64, K>(buffer);
+#endif
 }
 
 // log2(x) for positive normal x, in two parts: log2 x = k + ln_z * log2(e).
