@@ -1,26 +1,48 @@
-// The channel step, SPEC §3, on eight users at a time with the fixed-sequence vector math of
+// The channel step, SPEC §3, on groups of 32 users with the fixed-sequence vector math of
 // simd_math.h.
 //
 // Per link i -> j, with d^2 = dx^2 + dy^2 and r^2 = d^2 + h^2:
-//   S = p c * 10^(mu_dB/10) * (r^2)^(-alpha/2) = 2^(log2(p c) + mu_dB log2(10)/10
-//                                                  - alpha/2 log2(r^2))
-// so one Log2 and one Exp2 per link. The antenna gain mu_dB = -min(floor, slope (theta/eta)^2)
-// is at its floor for theta >= theta* = eta sqrt(floor/slope) (38.7 deg with the defaults),
-// i.e. for d^2 >= tan^2(theta*) h^2 (d > 0.80 h): there mu_dB is a constant and no angle is
-// needed. Only a group of eight links with a user inside the cone computes the angle (Atan),
-// and keeps it on those lanes; with the paper's densities that is a few groups per UAV.
+//   S = p c 10^(mu_dB/10) (r^2)^(-alpha/2) = 2^y,  y = c' - alpha/2 log2(r^2),
+//   c' = log2(p c) + mu_dB log2(10)/10,
+// so one logarithm and one exponential per link. The antenna gain mu_dB = -min(floor, slope
+// (theta/eta)^2) is at its floor for theta >= theta* = eta sqrt(floor/slope) (38.7 deg with the
+// defaults), i.e. for d^2 >= tan^2(theta*) h^2 (d > 0.80 h): there c' is a constant and no angle
+// is needed. Only a group with a user inside the cone computes the angle (Atan, out of line);
+// with the paper's densities that is a few groups per UAV.
+//
+// Precision. Geometry (d^2 + h^2) and every sum (total and strongest power per user, SINR, the
+// rate's log2, the oracle's sum of rates) are in double; the logarithm and exponential of the
+// per-link power are in single precision, 16 lanes per register, with the exponent y split so
+// that its large part stays exact: r^2 = 2^k z (k exact), c' = c_hi + c_lo and alpha/2 = a_hi +
+// a_lo with c_hi, a_hi multiples of 2^-12, so that c_hi - k a_hi is exact in float and its
+// rounding n1 and remainder too; only the remainder g = y - n1, |g| <= 1.5, carries float
+// rounding errors, and 2^g = 2^n2 2^f, |f| <= 1/2. Error bound per link, u_f = 2^-24 (for
+// alpha <= 4 and |c'| + alpha/2 |log2 r^2| < 2048, S > 2^-126 W; results beyond saturate):
+//   r^2 to float                       (alpha/2) log2(e) u_f             in y
+//   ln z = 2 atanh((z-1)/(z+1)), to s^9  (truncation 7.1e-10) + 1.73 u_f ln z, times alpha/2 log2 e
+//   g: products and sums                 ~2.6 u_f                          in y
+//   2^f, Taylor to degree 7 in f ln 2    (truncation 7.6e-9) + 5.5 u_f     relative
+// in all, with alpha = 2.1, |error of y| <= 6.8 u_f and the relative error of S <= 6.2e-7
+// (measured over 5.1 M random links, d in 1 cm..50 km, h in 20..300 m: max 2.7e-7, rms 5.6e-8,
+// mean -1.2e-9). A rate log2(1 + SINR) inherits at most twice the relative error of the powers;
+// the errors are unbiased, and over an episode they average out: per-episode throughput and EE
+// within 2e-9 of the scalar double-precision reference (ReceivedPowerW, libm) over 100 random
+// trials (channel_kernel_test.cc; the bound is 1e-6).
 //
 // Why hand-written: the loop used to be compiled with -ffast-math so that GCC called glibc's
-// libmvec (atan, exp, log), which made -O0 builds (scalar libm) differ from -O3 builds in the
-// last bits. Here every operation is spelt out on explicit lanes (no auto-vectorisation, no
-// fast-math, -ffp-contract=off, see CMakeLists.txt), so Debug, Release and sanitizer builds give
-// the same bits (golden test in channel_kernel_test.cc). Received powers agree with the scalar
-// reference ReceivedPowerW (libm pow) to <= 1.7e-14 relative (simd_math.h), rates to the same
-// order; measured speed in README.md "Performance".
+// libmvec (atan, exp, log) in double precision, and -O0 builds (scalar libm) differed from -O3
+// builds in the last bits. Here every operation is spelt out on explicit lanes (no
+// auto-vectorisation, no fast-math, -ffp-contract=off, see CMakeLists.txt), so Debug, Release
+// and sanitizer builds give the same bits (golden test in channel_kernel_test.cc). Measured on
+// the project's AMD EPYC (Zen 5) VM: 4x the libmvec kernel's links per second in
+// BM_EnvStep/uavs:20 (README.md "Performance"). What made the difference: single precision
+// (half the instructions per link); no angle outside the cone; and software pipelining (the
+// logarithm of UAV i + 1 is computed beside the exponential of UAV i), because one link's
+// dependency chain (~100 cycles) is longer than the out-of-order window can hide.
 //
-// Users are taken eight at a time in the outer loop and UAVs in the inner loop, so that the
-// users' best/total/serving stay in registers across all UAVs and the user coordinates are read
-// once per step; a tail of fewer than eight users runs on padded lanes that are never stored.
+// Users are taken 32 at a time in the outer loop and UAVs in the inner loop, so that the users'
+// best/total/serving stay in registers across all UAVs and the user coordinates are read once
+// per step; a tail of fewer than 32 users runs on padded lanes that are never stored.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,7 +56,8 @@ namespace fwuav {
 
 namespace {
 
-// Users per group: four vectors of eight, so that four independent chains interleave.
+// Users per group: four vectors of eight doubles (two of sixteen floats), so that independent
+// chains interleave.
 constexpr std::size_t kGroup = 4;
 using P = simd::Pack<simd::F64, kGroup>;
 using PI = simd::Pack<simd::I64, kGroup>;
@@ -173,9 +196,10 @@ struct LinkConstants {
   float floor_c_hi, floor_c_lo, nha_hi, nha_lo, nha_log2e;
 };
 
-// log2(1 + serving / (interference + noise)) per lane.
-FWUAV_SIMD_INLINE P RateLog2(const P& serving_w, const P& interference_w, double noise_w) {
-  return simd::Log2(serving_w / (interference_w + noise_w) + 1.0);
+// log2(1 + serving / (interference + noise)) per lane, first stage (see simd::Log2Start).
+FWUAV_SIMD_INLINE simd::Log2Split<kGroup> RateStart(const P& serving_w, const P& interference_w,
+                                                    double noise_w) {
+  return simd::Log2Start(serving_w / (interference_w + noise_w) + 1.0);
 }
 
 }  // namespace
@@ -240,7 +264,8 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
     }
     StoreUsers(&workspace.best_w[j], best, lanes);
     StoreUsers(&workspace.total_w[j], total, lanes);
-    StoreUsers(&workspace.bits[j], RateLog2(best, total - best, noise) * bits_per_log2, lanes);
+    StoreUsers(&workspace.bits[j],
+               simd::Log2Finish(RateStart(best, total - best, noise)) * bits_per_log2, lanes);
     simd::Pack<I32, kGroup> serving32;
     for (std::size_t v = 0; v < kGroup; ++v) {
       serving32.v[v] = __builtin_convertvector(serving.v[v], I32);
@@ -261,14 +286,23 @@ double StepBitsWithCandidate(const ChannelParams& params, double timestep_s,
   const double noise = params.noise_power_w;
   const std::size_t n = s_w.size();
   P sum = simd::Splat<simd::F64, kGroup>(0.0);
-  for (std::size_t j = 0; j < n; j += kLanes) {
+  auto start = [&](std::size_t j) FWUAV_SIMD_LAMBDA_INLINE {
     const std::size_t lanes = std::min(kLanes, n - j);
     // Padded lanes: s = total = best = 0 gives log2(1 + 0) = 0 exactly.
     const P s = LoadUsers(s_w, j, lanes, 0.0);
     const P tot = LoadUsers(total_others_w, j, lanes, 0.0);
     const P best = LoadUsers(best_others_w, j, lanes, 0.0);
     const P serving = simd::Select(s > best, s, best);
-    sum = sum + RateLog2(serving, tot + s - serving, noise);
+    return RateStart(serving, tot + s - serving, noise);
+  };
+  if (n > 0) {
+    // Group j's polynomial runs beside group j + 1's divisions.
+    simd::Log2Split<kGroup> split = start(0);
+    for (std::size_t j = 0; j < n; j += kLanes) {
+      const simd::Log2Split<kGroup> next = j + kLanes < n ? start(j + kLanes) : split;
+      sum = sum + simd::Log2Finish(split);
+      split = next;
+    }
   }
   // Lanes summed in a fixed order.
   double lane[kLanes];

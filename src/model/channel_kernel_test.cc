@@ -69,25 +69,6 @@ TEST(SimdMathTest, Log2WithinItsBound) {
   std::printf("Log2: worst error %.3f of the bound\n", worst);
 }
 
-// Bound of simd_math.h: relative error of Exp2 <= 1.0e-15 on [-1022, 1023].
-TEST(SimdMathTest, Exp2WithinItsBound) {
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> wide(-1021.0, 1022.0), channel(-80.0, 0.0);
-  std::vector<double> y;
-  for (int k = 0; k < 200000; ++k) y.push_back(wide(rng));
-  for (int k = 0; k < 200000; ++k) y.push_back(channel(rng));
-  for (double v : {0.0, 0.5, -0.5, 1.0, -1022.0, 1022.5, -47.3}) y.push_back(v);
-  const std::vector<double> got = Map(y, [](const V& v) { return simd::Exp2(v); });
-  double worst = 0.0;
-  for (std::size_t j = 0; j < y.size(); ++j) {
-    const long double exact = std::exp2(static_cast<long double>(y[j]));
-    const double rel = static_cast<double>(std::fabs(got[j] / exact - 1.0L));
-    worst = std::max(worst, rel);
-    ASSERT_LE(rel, 1.0e-15) << "y = " << y[j];
-  }
-  std::printf("Exp2: worst relative error %.3g\n", worst);
-}
-
 // Bound of simd_math.h: relative error of Atan <= 4e-16.
 TEST(SimdMathTest, AtanWithinItsBound) {
   std::mt19937_64 rng(3);
@@ -137,9 +118,13 @@ ChannelParams WithPattern(const Pattern& pattern) {
   return p;
 }
 
-// Received powers against the scalar reference, with distances spread around the threshold.
-// Tolerance 5e-14 relative: the kernel's bound is 1.7e-14 (simd_math.h), the reference's
-// pc * 10^(mu/10) * pow(r^2, -alpha/2) rounds 4-5 times more (< 1e-15).
+// The kernel's error bound per link (channel_kernel.cc: single-precision logarithm and
+// exponential, 6.2e-7 relative) and per rate (twice that, through the SINR).
+constexpr double kPowerBound = 6.2e-7;
+constexpr double kRateBound = 2.0 * kPowerBound;
+
+// Received powers against the scalar reference, with distances spread around the threshold,
+// to the kernel's bound (the reference's own rounding, ~1e-15, is negligible beside it).
 TEST(ChannelKernelTest, ReceivedPowersMatchScalarReferenceForEveryPattern) {
   for (const Pattern& pattern : kPatterns) {
     const ChannelParams p = WithPattern(pattern);
@@ -162,7 +147,7 @@ TEST(ChannelKernelTest, ReceivedPowersMatchScalarReferenceForEveryPattern) {
       ReceivedPowersW(p, ux, uy, 500.0, -200.0, h, out);
       for (int j = 0; j < n; ++j) {
         const double ref = ReceivedPowerW(d[j], h, p);
-        ASSERT_NEAR(out[j] / ref, 1.0, 5e-14)
+        ASSERT_NEAR(out[j] / ref, 1.0, kPowerBound)
             << "eta " << pattern.beamwidth_deg << " slope " << pattern.slope_db << " floor "
             << pattern.floor_db << " d " << d[j] << " h " << h;
       }
@@ -197,8 +182,7 @@ TEST(ChannelKernelTest, StepMatchesScalarReferenceForEveryPattern) {
       expected[arg] += ThroughputBits(Sinr(best, total - best, p), 2.0, p);
     }
     for (int i = 0; i < u; ++i) {
-      // Rates: relative error of the powers (5e-14) times at most 2 through the SINR.
-      EXPECT_NEAR(bits[i], expected[i], 1e-13 * expected[i]) << "uav " << i;
+      EXPECT_NEAR(bits[i], expected[i], kRateBound * expected[i]) << "uav " << i;
     }
   }
 }
@@ -230,7 +214,7 @@ TEST(ChannelKernelTest, CandidateBitsMatchScalarReference) {
       }
       expected += ThroughputBits(Sinr(ref_best, ref_total - ref_best, p), 2.0, p);
     }
-    EXPECT_NEAR(got / expected, 1.0, 1e-13) << "users " << n;
+    EXPECT_NEAR(got / expected, 1.0, kRateBound) << "users " << n;
   }
 }
 
@@ -300,7 +284,8 @@ EpisodeResult RunEpisodePair(std::mt19937_64& rng, int uavs, int steps) {
 
 // The acceptance bound: per-episode throughput and EE of the fast kernel within 1e-6
 // relative of the scalar double-precision reference over 100 random trials, U = 1..20, heights
-// 20-300 m. The error analysis (simd_math.h) predicts ~1e-14, so 1e-12 is asserted too.
+// 20-300 m. The per-link errors are unbiased (next test) and average out over the ~10^5 links
+// of an episode: 1.9e-9 is the worst seen here, so 2e-8 is asserted too, to catch a bias.
 TEST(ChannelKernelTest, EpisodeThroughputAndEeMatchScalarReference) {
   std::mt19937_64 rng(2026);
   std::uniform_int_distribution<int> fleet(1, 20);
@@ -312,10 +297,48 @@ TEST(ChannelKernelTest, EpisodeThroughputAndEeMatchScalarReference) {
     const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
     EXPECT_LE(rel_bits, 1e-6) << "trial " << trial << ", U = " << uavs;
     EXPECT_LE(rel_ee, 1e-6) << "trial " << trial << ", U = " << uavs;
-    EXPECT_LE(rel_bits, 1e-12) << "trial " << trial << ", U = " << uavs;
+    EXPECT_LE(rel_bits, 2e-8) << "trial " << trial << ", U = " << uavs;
     worst = std::max({worst, rel_bits, rel_ee});
   }
   std::printf("episodes: worst relative difference %.3g\n", worst);
+}
+
+// The per-link errors against a long double evaluation of SPEC eq. 2: within the bound, and
+// unbiased (|mean| << rms), which is what lets them average out over an episode. Measured: max
+// 2.7e-7, rms 5.6e-8, mean -1.2e-9 over 5.1 M links; asserted on 300 k: |mean| <= 1e-8.
+TEST(ChannelKernelTest, PowerErrorsAreBoundedAndUnbiased) {
+  const ChannelParams p;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> height(20.0, 300.0), log_d(std::log(0.01), std::log(5e4)),
+      dir(0.0, 2.0 * std::numbers::pi);
+  double worst = 0.0, sum = 0.0, sum2 = 0.0;
+  int count = 0;
+  for (int trial = 0; trial < 1200; ++trial) {
+    const double h = height(rng);
+    const int n = 250;
+    std::vector<double> ux(n), uy(n), out(n);
+    for (int j = 0; j < n; ++j) {
+      const double d = std::exp(log_d(rng)), a = dir(rng);
+      ux[j] = d * std::cos(a), uy[j] = d * std::sin(a);
+    }
+    ReceivedPowersW(p, ux, uy, 0.0, 0.0, h, out);
+    for (int j = 0; j < n; ++j) {
+      const long double d = std::hypot(static_cast<long double>(ux[j]), uy[j]), hl = h;
+      const long double theta_deg = std::atan(d / hl) * (180.0L / std::numbers::pi_v<long double>);
+      const long double x = theta_deg / p.beamwidth_deg;
+      const long double gain_db = -std::min<long double>(p.gain_floor_db, p.gain_slope_db * x * x);
+      const long double ref = p.tx_power_w *
+                              std::pow(10.0L, (p.near_field_loss_db + gain_db) / 10) *
+                              std::pow(d * d + hl * hl, -p.pathloss_exponent / 2.0L);
+      const double rel = static_cast<double>(out[j] / ref - 1.0L);
+      worst = std::max(worst, std::fabs(rel));
+      sum += rel, sum2 += rel * rel, ++count;
+    }
+  }
+  const double mean = sum / count, rms = std::sqrt(sum2 / count);
+  std::printf("links %d: worst %.3g, rms %.3g, mean %.3g\n", count, worst, rms, mean);
+  EXPECT_LE(worst, kPowerBound);
+  EXPECT_LE(std::fabs(mean), 1e-8);
 }
 
 // Golden bit patterns of the kernel on fixed inputs: every build type must reproduce them.
@@ -380,10 +403,29 @@ void ExpectBits(const char* name, const std::vector<double>& got,
 
 TEST(ChannelKernelTest, GoldenBitPatterns) {
   const GoldenOutputs g = ComputeGoldenOutputs();
-  const std::vector<std::uint64_t> kPowers{};
-  const std::vector<std::uint64_t> kStepBits{};
-  const std::vector<std::uint64_t> kUserBits{};
-  const std::vector<std::uint64_t> kCandidate{};
+  const std::vector<std::uint64_t> kPowers{
+      0x3e4395d520000000ULL, 0x3e2b89ba40000000ULL, 0x3dd2ed3880000000ULL, 0x3dce9c0780000000ULL,
+      0x3dcdbbd200000000ULL, 0x3d84690be0000000ULL, 0x3d69395200000000ULL, 0x3d6940b4c0000000ULL,
+      0x3d66ca1ca0000000ULL, 0x3d3dab5e40000000ULL, 0x3d9578b8e0000000ULL, 0x3d55a4b080000000ULL,
+      0x3d34468da0000000ULL, 0x3d4b3b8200000000ULL, 0x3d4d4922e0000000ULL, 0x3d46ec2880000000ULL,
+      0x3d50a03e80000000ULL, 0x3d50a4b520000000ULL, 0x3d5e3323e0000000ULL, 0x3e733406a0000000ULL,
+      0x3e4cfaaec0000000ULL, 0x3e28152e60000000ULL, 0x3d35023400000000ULL, 0x3d3c2a4240000000ULL,
+      0x3d508a7080000000ULL, 0x3d0feacf20000000ULL,
+  };
+  const std::vector<std::uint64_t> kStepBits{
+      0x41d8c288d4e8be33ULL,
+      0x41d19a74996e3038ULL,
+      0x4195db4d3d847f39ULL,
+  };
+  const std::vector<std::uint64_t> kUserBits{
+      0x41bd75093dc7b6a5ULL, 0x41b9c260ee59f34eULL, 0x41a9ee65910aff90ULL, 0x41a77a0dded087f6ULL,
+      0x41a747d8dc300823ULL, 0x418240c63f476995ULL, 0x41c1e93cd71e79ebULL, 0x41b2343d1dfde259ULL,
+      0x41b0631b997deab1ULL, 0x416ff9d52e88595eULL, 0x4194c9e8e64a673cULL, 0x41907d474262976eULL,
+      0x4155ecb5550dc9f4ULL,
+  };
+  const std::vector<std::uint64_t> kCandidate{
+      0x41e5dd5921179b2fULL,
+  };
   ExpectBits("kPowers", g.powers, kPowers);
   ExpectBits("kStepBits", g.step_bits, kStepBits);
   ExpectBits("kUserBits", g.user_bits, kUserBits);

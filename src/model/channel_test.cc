@@ -51,9 +51,11 @@ TEST(ChannelTest, TwoUavTwoUserStepAssociatesAndRates) {
   EXPECT_EQ(ws.serving[1], 1);
   EXPECT_EQ(served[0], 1);
   EXPECT_EQ(served[1], 1);
-  // Vector math (libmvec) agrees with the scalar formulas to ~1e-13 relative here.
-  EXPECT_NEAR(bits[0] / 502157718.72611773, 1.0, 1e-10);
-  EXPECT_NEAR(bits[1] / 366393383.7737716, 1.0, 1e-10);
+  // The kernel computes per-link powers in single precision (channel_kernel.cc: <= 6.2e-7
+  // relative per power, so <= 1.24e-6 per rate); here it is within 2.4e-9. (Was 1e-10 with the
+  // double-precision libmvec kernel; relaxed to the 1e-6 bound with the fast kernel.)
+  EXPECT_NEAR(bits[0] / 502157718.72611773, 1.0, 1e-6);
+  EXPECT_NEAR(bits[1] / 366393383.7737716, 1.0, 1e-6);
 }
 
 // The vectorised kernel against the scalar reference on a random layout.

@@ -1,24 +1,21 @@
 // Fixed-sequence vector math for the channel kernel (channel_kernel.cc).
 //
-// A Pack<T, K> is K GCC vector-extension registers of eight 64-bit lanes; each operator applies
-// one IEEE-754 operation to every lane, in an order fixed by this source and not by the
-// optimiser. Compiled without -ffast-math and with -ffp-contract=off (no fused multiply-add),
-// the results are bit-identical at -O0, -O3 and under the sanitizers, and the same code
-// compiles to SSE2 pairs in the portable build. K > 1 interleaves K independent dependency
-// chains in program order: the polynomials below are long serial chains (~200 cycles per
-// link group), and one chain per group left the out-of-order window two groups deep.
+// A Pack<T, K> is K GCC vector-extension registers of 64 bytes (8 doubles or 16 floats); each
+// operator applies one IEEE-754 operation to every lane, in an order fixed by this source and
+// not by the optimiser. Compiled without -ffast-math and with -ffp-contract=off (no fused
+// multiply-add), the results are bit-identical at -O0, -O3 and under the sanitizers; the
+// AVX-512 intrinsics below (min, sqrt, conversions, a mask test) are single IEEE operations
+// with the same results as their generic fallbacks, which the portable build uses. K > 1
+// interleaves K independent dependency chains in program order.
 //
-// Error bounds (u = 2^-53 = 1.11e-16; proofs in the comments of each function, checked against
-// long double in channel_kernel_test.cc):
-//   Log2(x), x positive normal:   |error| <= 1.8e-14 + 2.3e-16 |log2 x|   (absolute)
-//   Exp2(y), -1022 <= y <= 1023:   relative error <= 1.0e-15 (y outside: clamped to that range)
-//   Atan(t), finite t:             relative error <= 4e-16 (Cephes's rational approximation)
-// so a received power 2^(c - alpha/2 log2(d^2 + h^2)) is within 2.5e-14 relative for
-// d^2 + h^2 < 2^40 (d < 1000 km) and alpha <= 4.
+// Error bounds (u = 2^-53; proofs in the comments of each function, checked against long double
+// in channel_kernel_test.cc):
+//   Log2(x), x positive normal:  |error| <= 1.72e-14 + 2u |log2 x|   (absolute)
+//   Atan(t), finite t:            relative error <= 4e-16 (Cephes's rational approximation)
 #ifndef FWUAV_MODEL_SIMD_MATH_H_
 #define FWUAV_MODEL_SIMD_MATH_H_
 
-#if defined(__AVX512F__) || defined(__AVX512DQ__)
+#if defined(__AVX512F__)
 #include <immintrin.h>
 #endif
 
@@ -148,7 +145,7 @@ FWUAV_SIMD_INLINE Pack<F32, K / 2> ToFloat(const Pack<F64, K>& a) {
   static_assert(K % 2 == 0);
   Pack<F32, K / 2> r;
   for (std::size_t k = 0; k < K / 2; ++k) {
-#if defined(__AVX512DQ__)
+#if defined(__AVX512F__)
     // (The zero-masked forms: GCC 12 warns about the undefined source of the plain ones.)
     const F32x8 lo =
         reinterpret_cast<F32x8>(_mm512_maskz_cvtpd_ps(0xff, reinterpret_cast<__m512d>(a.v[2 * k])));
@@ -168,7 +165,7 @@ template <std::size_t K>
 FWUAV_SIMD_INLINE Pack<F64, 2 * K> ToDouble(const Pack<F32, K>& a) {
   Pack<F64, 2 * K> r;
   for (std::size_t k = 0; k < K; ++k) {
-#if defined(__AVX512DQ__)
+#if defined(__AVX512F__)
     const F32x8 lo = __builtin_shufflevector(a.v[k], a.v[k], 0, 1, 2, 3, 4, 5, 6, 7);
     const F32x8 hi = __builtin_shufflevector(a.v[k], a.v[k], 8, 9, 10, 11, 12, 13, 14, 15);
     r.v[2 * k] = reinterpret_cast<F64>(_mm512_maskz_cvtps_pd(0xff, reinterpret_cast<__m256>(lo)));
@@ -262,15 +259,25 @@ FWUAV_SIMD_INLINE Pack<F64, K> Sqrt(const Pack<F64, K>& x) {
 // each; the polynomial in w = s^2 <= 0.0294 has positive terms only, so its Estrin evaluation
 // (for a short dependency chain) adds < 3u: |ln_z - ln z| <= 1.17e-14 + 6u |ln z|, |ln z| <=
 // 0.347.
+//
+// In two stages, so that callers can overlap the second stage (the polynomial) of one group with
+// the first (the division) of the next: Log2Split gives k and s, Log2Finish k + ln_z log2(e).
 template <std::size_t K>
-FWUAV_SIMD_INLINE void Log2Parts(const Pack<F64, K>& x, Pack<F64, K>& k, Pack<F64, K>& ln_z) {
+struct Log2Split {
+  Pack<F64, K> k, s;
+};
+template <std::size_t K>
+FWUAV_SIMD_INLINE Log2Split<K> Log2Start(const Pack<F64, K>& x) {
   constexpr std::uint64_t kSqrtHalfBits = 0x3fe6a09e667f3bcdULL;
   constexpr std::uint64_t kExponentMask = 0xfff0000000000000ULL;
   const Pack<U64, K> ix = BitCast<U64>(x);
   const Pack<U64, K> tmp = ix - kSqrtHalfBits;
-  k = ToDouble(BitCast<I64>(tmp) >> 52);  // arithmetic shift: floor of the exponent
   const Pack<F64, K> z = BitCast<F64>(ix - (tmp & kExponentMask));
-  const Pack<F64, K> s = (z - 1.0) / (z + 1.0);
+  // Arithmetic shift: the floor of the exponent.
+  return {ToDouble(BitCast<I64>(tmp) >> 52), (z - 1.0) / (z + 1.0)};
+}
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> LnZ(const Pack<F64, K>& s) {
   const Pack<F64, K> w = s * s;
   const Pack<F64, K> w2 = w * w;
   const Pack<F64, K> w4 = w2 * w2;
@@ -281,53 +288,17 @@ FWUAV_SIMD_INLINE void Log2Parts(const Pack<F64, K>& x, Pack<F64, K>& k, Pack<F6
   const Pack<F64, K> a3 = w * 0x1.1111111111111p-3 + 0x1.3b13b13b13b14p-3;
   const Pack<F64, K> b0 = a1 * w2 + a0;
   const Pack<F64, K> b1 = a3 * w2 + a2;
-  ln_z = s * (b1 * w4 + b0);
+  return s * (b1 * w4 + b0);
 }
-
-// |Log2(x) - log2 x| <= 1.7e-14 + 2.3e-16 + u |log2 x| (1.44 times the bound of Log2Parts plus
-// the final rounding).
+// |Log2(x) - log2 x| <= 1.7e-14 + 2.3e-16 + u |log2 x| (1.44 times the bound of ln_z plus the
+// final rounding).
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Log2Finish(const Log2Split<K>& split) {
+  return split.k + LnZ(split.s) * 0x1.71547652b82fep+0;  // log2(e)
+}
 template <std::size_t K>
 FWUAV_SIMD_INLINE Pack<F64, K> Log2(const Pack<F64, K>& x) {
-  Pack<F64, K> k, ln_z;
-  Log2Parts(x, k, ln_z);
-  return k + ln_z * 0x1.71547652b82fep+0;  // log2(e)
-}
-
-// 2^y, the power of two clamped to 2^-1022 .. 2^1023 (received powers and rates are far inside).
-// y = n + f with n = round(y) (by adding 1.5 * 2^52), f = y - n exact, |f| <= 1/2; then
-//   2^f = sum_k (f ln 2)^k / k!,  k = 0..12,
-// with the coefficients (ln 2)^k / k! correctly rounded: the remainder is <= e^0.3466 0.3466^13
-// / 13! = 2.4e-16; the Estrin evaluation (alternating terms for f < 0, the largest 1 + f ln 2
-// >= 0.65) adds < 6u relative; scaling by 2^n (built from n's bits) is exact. Relative error
-// <= 2.4e-16 + 6u < 1.0e-15 for -1022 <= y <= 1023.
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> Exp2(const Pack<F64, K>& y) {
-  constexpr double kShifter = 0x1.8p52;
-  const Pack<F64, K> t = y + kShifter;
-  const Pack<F64, K> f = y - (t - kShifter);
-  const Pack<F64, K> f2 = f * f;
-  const Pack<F64, K> f4 = f2 * f2;
-  const Pack<F64, K> f8 = f4 * f4;
-  const Pack<F64, K> a0 = f * 0x1.62e42fefa39efp-1 + 0x1.0000000000000p+0;
-  const Pack<F64, K> a1 = f * 0x1.c6b08d704a0c0p-5 + 0x1.ebfbdff82c58fp-3;
-  const Pack<F64, K> a2 = f * 0x1.5d87fe78a6731p-10 + 0x1.3b2ab6fba4e77p-7;
-  const Pack<F64, K> a3 = f * 0x1.ffcbfc588b0c7p-17 + 0x1.430912f86c787p-13;
-  const Pack<F64, K> a4 = f * 0x1.b5253d395e7c4p-24 + 0x1.62c0223a5c824p-20;
-  const Pack<F64, K> a5 = f * 0x1.e8cac7351bb25p-32 + 0x1.e4cf5158b8ecap-28;
-  const Pack<F64, K> b0 = a1 * f2 + a0;
-  const Pack<F64, K> b1 = a3 * f2 + a2;
-  const Pack<F64, K> b2 = a5 * f2 + a4;
-  const Pack<F64, K> c0 = b1 * f4 + b0;
-  const Pack<F64, K> c1 = f4 * 0x1.c3bd650fc2986p-36 + b2;
-  const Pack<F64, K> p = c1 * f8 + c0;
-  // The low bits of t hold n (two's complement); clamped, (n + 1023) << 52 is the bit pattern
-  // of 2^n.
-  Pack<I64, K> n = BitCast<I64>(t) - static_cast<std::int64_t>(0x4338000000000000);
-  for (std::size_t v = 0; v < K; ++v) {
-    n.v[v] = n.v[v] < -1022 ? -1022 : n.v[v];
-    n.v[v] = n.v[v] > 1023 ? 1023 : n.v[v];
-  }
-  return p * BitCast<F64>((n + 1023) << 52);
+  return Log2Finish(Log2Start(x));
 }
 
 // atan(t) in radians, Cephes's atan (S. L. Moshier, Cephes Math Library): reduction to
