@@ -45,8 +45,10 @@
 // per step; a tail of fewer than 32 users runs on padded lanes that are never stored.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "model/antenna.h"
 #include "model/channel.h"
@@ -196,6 +198,20 @@ struct LinkConstants {
   float floor_c_hi, floor_c_lo, nha_hi, nha_lo, nha_log2e;
 };
 
+// The constants of `params`, kept per thread for the last parameters seen: the oracle calls
+// ReceivedPowersW with a few hundred users at a time, and the constants cost a tan, a log2 and a
+// pow (~10 % of its time at U = 2).
+const LinkConstants& ConstantsFor(const ChannelParams& params) {
+  static_assert(sizeof(ChannelParams) == 8 * sizeof(double), "compared bytewise: no padding");
+  thread_local ChannelParams cached_params;
+  thread_local std::optional<LinkConstants> cached;
+  if (!cached || std::memcmp(&cached_params, &params, sizeof params) != 0) {
+    cached.emplace(params);
+    cached_params = params;
+  }
+  return *cached;
+}
+
 // log2(1 + serving / (interference + noise)) per lane, first stage (see simd::Log2Start).
 FWUAV_SIMD_INLINE simd::Log2Split<kGroup> RateStart(const P& serving_w, const P& interference_w,
                                                     double noise_w) {
@@ -207,7 +223,7 @@ FWUAV_SIMD_INLINE simd::Log2Split<kGroup> RateStart(const P& serving_w, const P&
 void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x_m,
                      std::span<const double> user_y_m, double uav_x_m, double uav_y_m,
                      double uav_height_m, std::span<double> out_w) {
-  const LinkConstants k(params);
+  const LinkConstants& k = ConstantsFor(params);
   const double h = uav_height_m, h2 = h * h, cone_d2 = k.cone_tan2 * h2;
   const std::size_t n = user_x_m.size();
   auto stage1 = [&](std::size_t j) FWUAV_SIMD_LAMBDA_INLINE {
@@ -235,7 +251,7 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
   const std::size_t n = user_x_m.size();
   const std::size_t u = uav_x_m.size();
   if (workspace.best_w.size() < n) workspace.Resize(n);
-  const LinkConstants k(params);
+  const LinkConstants& k = ConstantsFor(params);
   const double noise = params.noise_power_w;
   const double bits_per_log2 = timestep_s * params.bandwidth_hz;
 
