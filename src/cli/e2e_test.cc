@@ -61,7 +61,8 @@ TEST_F(E2eTest, ScenarioStepsMatchHandValues) {
   EXPECT_NEAR(std::stod(rows[1][8]), 16.42807330152962, 1e-9);  // v*(50)
   EXPECT_EQ(rows[1][9], "0");                                   // action: keep
   EXPECT_EQ(rows[1][10], "1");                                  // users served
-  EXPECT_NEAR(std::stod(rows[1][11]) / 519151134.15280956, 1.0, 1e-10);
+  // 1e-6: the channel kernel's per-link powers are single precision (src/model/channel_kernel.cc).
+  EXPECT_NEAR(std::stod(rows[1][11]) / 519151134.15280956, 1.0, 1e-6);
   EXPECT_NEAR(std::stod(rows[1][12]), 365.22846531500073, 1e-9);
   // Row 2: uav 1 at (2000, 550).
   EXPECT_NEAR(std::stod(rows[2][5]), 550.0, 1e-9);

@@ -37,10 +37,11 @@ TEST(EnvironmentTest, ResetMeasuresTheFirstTimestep) {
   EXPECT_NEAR(env.speed_mps()[0], 16.42807330152962, 1e-9);
   EXPECT_EQ(env.users_served()[0], 1);
   EXPECT_EQ(env.users_served()[1], 1);
-  EXPECT_NEAR(env.throughput_bits()[0] / 519151134.15280956, 1.0, 1e-10);
-  EXPECT_NEAR(env.throughput_bits()[1] / 519151134.15280956, 1.0, 1e-10);
+  // 1e-6: the channel kernel's per-link powers are single precision (src/model/channel_kernel.cc).
+  EXPECT_NEAR(env.throughput_bits()[0] / 519151134.15280956, 1.0, 1e-6);
+  EXPECT_NEAR(env.throughput_bits()[1] / 519151134.15280956, 1.0, 1e-6);
   EXPECT_NEAR(env.energy_j()[0], 365.22846531500073, 1e-9);
-  EXPECT_NEAR(env.ee_bits_per_j(), 519151134.15280956 / 365.22846531500073, 1e-3);
+  EXPECT_NEAR(env.ee_bits_per_j() / (519151134.15280956 / 365.22846531500073), 1.0, 1e-6);
 }
 
 TEST(EnvironmentTest, StepAppliesActionsThenMovesAlongTheOrbit) {
