@@ -4,7 +4,9 @@
 //   build/release/bench/fwuav_bench --benchmark_filter='BM_EnvStep|BM_Episode'
 // cycles_per_link = nominal clock / links per second. The nominal clock is Google Benchmark's
 // (from /proc/cpuinfo "cpu MHz", the figure of its "Run on (N X ... MHz CPU s)" header line:
-// lscpu shows no MHz on the project's VM), or FWUAV_NOMINAL_GHZ if set.
+// lscpu shows no MHz on the project's VM), or FWUAV_NOMINAL_GHZ if set. It is an inverted rate
+// on the same CPU time as links_per_s, which the console prints with an "s" suffix: the value is
+// cycles per link.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
