@@ -33,7 +33,9 @@ struct LinkWorkspace {
 // The hot loop: one timestep of SPEC §3 for all users and all UAVs, U x N link evaluations.
 // Each user associates to the UAV of largest received power (ties: lowest index), gets
 // tau B log2(1 + SINR) bits; per-UAV sums are written to throughput_bits[i] and users_served[i].
-// Positions in metres; heights must be > 0. Compiled with vector math (see channel_kernel.cc).
+// Positions in metres; heights must be > 0. Fixed-sequence vector math (channel_kernel.cc): the
+// same bits in every build type; each received power within 6.2e-7 relative of ReceivedPowerW
+// (single-precision logarithm and exponential), sums and rates in double.
 void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const double> user_x_m,
                  std::span<const double> user_y_m, std::span<const double> uav_x_m,
                  std::span<const double> uav_y_m, std::span<const double> uav_height_m,
@@ -41,7 +43,7 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
                  std::span<std::int32_t> users_served);
 
 // Received power S_j of every user j from one UAV at (x, y, h) (eq. 2), vectorised like
-// ChannelStep: out[j] = S(||user_j - uav||, h).
+// ChannelStep, with the same per-link arithmetic: out[j] = S(||user_j - uav||, h).
 void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x_m,
                      std::span<const double> user_y_m, double uav_x_m, double uav_y_m,
                      double uav_height_m, std::span<double> out_w);
