@@ -18,16 +18,19 @@ cat >"$work/scenario.json" <<'JSON'
  "uavs": [{"center": [150, 300], "phase_rad": 0.3, "radius_m": 80, "height_m": 60},
           {"center": [700, 600], "phase_rad": 2.0}]}
 JSON
+quiet() {  # quiet COMMAND...: runs it, showing its stderr only if it fails
+  "$@" >/dev/null 2>"$work/stderr" || { cat "$work/stderr" >&2; return 1; }
+}
 run() {  # run BIN DIR
   local bin=$1 dir=$2
-  "$bin" simulate --strategy all --uavs 4 --episodes 3 --steps 20 --seed 7 --threads 2 \
-    --out "$dir/sim" >/dev/null
-  "$bin" simulate --strategy all --scenario "$work/scenario.json" --steps 30 --seed 3 \
-    --out "$dir/scenario" >/dev/null
-  "$bin" train --uavs 3 --episodes 3 --steps 40 --seed 5 --threads 2 \
-    --set ddqn.batch_size=32 --set ddqn.warmup_transitions=32 --out "$dir/train" >/dev/null
-  "$bin" evaluate --checkpoint "$dir/train" --episodes 2 --seed 9 --log-steps \
-    --out "$dir/eval" >/dev/null
+  quiet "$bin" simulate --strategy all --uavs 4 --episodes 3 --steps 20 --seed 7 --threads 2 \
+    --out "$dir/sim"
+  quiet "$bin" simulate --strategy all --scenario "$work/scenario.json" --steps 30 --seed 3 \
+    --out "$dir/scenario"
+  quiet "$bin" train --uavs 3 --episodes 3 --steps 40 --seed 5 --threads 2 \
+    --set ddqn.batch_size=32 --set ddqn.warmup_transitions=32 --out "$dir/train"
+  quiet "$bin" evaluate --checkpoint "$dir/train" --episodes 2 --seed 9 --log-steps \
+    --out "$dir/eval"
 }
 files=(sim/episodes.csv scenario/episodes.csv scenario/steps.csv train/training.csv
        eval/episodes.csv eval/steps.csv)

@@ -1,0 +1,344 @@
+// Fixed-sequence vector math for the channel kernel (channel_kernel.cc).
+//
+// A Pack<T, K> is K GCC vector-extension registers of 64 bytes (8 doubles or 16 floats); each
+// operator applies one IEEE-754 operation to every lane, in an order fixed by this source and
+// not by the optimiser. Compiled without -ffast-math and with -ffp-contract=off (no fused
+// multiply-add), the results are bit-identical at -O0, -O3 and under the sanitizers; the
+// AVX-512 intrinsics below (min, sqrt, conversions, a mask test) are single IEEE operations
+// with the same results as their generic fallbacks, which the portable build uses. K > 1
+// interleaves K independent dependency chains in program order.
+//
+// Error bounds (u = 2^-53; proofs in the comments of each function, checked against long double
+// in channel_kernel_test.cc):
+//   Log2(x), x positive normal:  |error| <= 1.72e-14 + 2u |log2 x|   (absolute)
+//   Atan(t), finite t:            relative error <= 4e-16 (Cephes's rational approximation)
+#ifndef FWUAV_MODEL_SIMD_MATH_H_
+#define FWUAV_MODEL_SIMD_MATH_H_
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+// 64-byte vector arguments change the calling convention where AVX-512 is not enabled; every
+// function here is inlined, so no such call exists.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace fwuav::simd {
+
+#define FWUAV_SIMD_INLINE inline __attribute__((always_inline))
+#define FWUAV_SIMD_LAMBDA_INLINE __attribute__((always_inline))
+
+inline constexpr std::size_t kVectorLanes = 8;  // of 64-bit values; 16 of 32-bit values
+using F64 = double __attribute__((vector_size(64)));
+using I64 = std::int64_t __attribute__((vector_size(64)));
+using U64 = std::uint64_t __attribute__((vector_size(64)));
+using F32 = float __attribute__((vector_size(64)));
+using I32 = std::int32_t __attribute__((vector_size(64)));
+using U32 = std::uint32_t __attribute__((vector_size(64)));
+using F32x8 = float __attribute__((vector_size(32)));
+using I32x8 = std::int32_t __attribute__((vector_size(32)));
+
+// K vectors: K * 8 lanes. Lanes are reached only through memory (Load/Store below), so that
+// the registers of a Pack never need to live on the stack.
+template <typename V, std::size_t K>
+struct Pack {
+  static constexpr std::size_t kLanes = K * kVectorLanes;
+  V v[K];
+};
+
+template <typename S>
+concept Scalar = std::is_arithmetic_v<S>;
+
+#define FWUAV_SIMD_BINARY(op)                                                    \
+  template <typename V, std::size_t K>                                           \
+  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, const Pack<V, K>& b) { \
+    Pack<decltype(a.v[0] op b.v[0]), K> r;                                       \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op b.v[k];               \
+    return r;                                                                    \
+  }                                                                              \
+  template <typename V, std::size_t K, Scalar S>                                 \
+  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, S b) {                 \
+    using E = std::remove_cvref_t<decltype(a.v[0][0])>;                          \
+    Pack<decltype(a.v[0] op static_cast<E>(b)), K> r;                            \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op static_cast<E>(b);    \
+    return r;                                                                    \
+  }                                                                              \
+  template <typename V, std::size_t K, Scalar S>                                 \
+  FWUAV_SIMD_INLINE auto operator op(S a, const Pack<V, K>& b) {                 \
+    using E = std::remove_cvref_t<decltype(b.v[0][0])>;                          \
+    Pack<decltype(static_cast<E>(a) op b.v[0]), K> r;                            \
+    for (std::size_t k = 0; k < K; ++k) r.v[k] = static_cast<E>(a) op b.v[k];    \
+    return r;                                                                    \
+  }
+FWUAV_SIMD_BINARY(+)
+FWUAV_SIMD_BINARY(-)
+FWUAV_SIMD_BINARY(*)
+FWUAV_SIMD_BINARY(/)
+FWUAV_SIMD_BINARY(&)
+FWUAV_SIMD_BINARY(|)
+FWUAV_SIMD_BINARY(<<)
+FWUAV_SIMD_BINARY(>>)
+FWUAV_SIMD_BINARY(<)
+FWUAV_SIMD_BINARY(>)
+#undef FWUAV_SIMD_BINARY
+
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> operator-(const Pack<V, K>& a) {
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = -a.v[k];
+  return r;
+}
+
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Splat(std::remove_cvref_t<decltype(V{}[0])> x) {
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) {
+    if constexpr (sizeof(x) == 8) {
+      r.v[k] = V{x, x, x, x, x, x, x, x};
+    } else {
+      r.v[k] = V{x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x};
+    }
+  }
+  return r;
+}
+
+// mask ? a : b per lane (mask lanes all ones or zero, from a comparison).
+template <typename M, typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Select(const Pack<M, K>& mask, const Pack<V, K>& a,
+                                    const Pack<V, K>& b) {
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = mask.v[k] ? a.v[k] : b.v[k];
+  return r;
+}
+
+// Bit reinterpretation.
+template <typename To, typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<To, K> BitCast(const Pack<V, K>& a) {
+  static_assert(sizeof(To) == sizeof(V));
+  Pack<To, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = reinterpret_cast<To>(a.v[k]);
+  return r;
+}
+
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> ToDouble(const Pack<I64, K>& a) {
+  Pack<F64, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = __builtin_convertvector(a.v[k], F64);
+  return r;
+}
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F32, K> ToFloat(const Pack<I32, K>& a) {
+  Pack<F32, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = __builtin_convertvector(a.v[k], F32);
+  return r;
+}
+// Doubles to floats (round to nearest), lanes in order: 2K vectors of 8 into K of 16.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F32, K / 2> ToFloat(const Pack<F64, K>& a) {
+  static_assert(K % 2 == 0);
+  Pack<F32, K / 2> r;
+  for (std::size_t k = 0; k < K / 2; ++k) {
+#if defined(__AVX512F__)
+    // (The zero-masked forms: GCC 12 warns about the undefined source of the plain ones.)
+    const F32x8 lo =
+        reinterpret_cast<F32x8>(_mm512_maskz_cvtpd_ps(0xff, reinterpret_cast<__m512d>(a.v[2 * k])));
+    const F32x8 hi = reinterpret_cast<F32x8>(
+        _mm512_maskz_cvtpd_ps(0xff, reinterpret_cast<__m512d>(a.v[2 * k + 1])));
+    r.v[k] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+#else
+    const F32x8 lo = __builtin_convertvector(a.v[2 * k], F32x8);
+    const F32x8 hi = __builtin_convertvector(a.v[2 * k + 1], F32x8);
+    r.v[k] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+#endif
+  }
+  return r;
+}
+// Floats to doubles (exact), lanes in order.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, 2 * K> ToDouble(const Pack<F32, K>& a) {
+  Pack<F64, 2 * K> r;
+  for (std::size_t k = 0; k < K; ++k) {
+#if defined(__AVX512F__)
+    const F32x8 lo = __builtin_shufflevector(a.v[k], a.v[k], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F32x8 hi = __builtin_shufflevector(a.v[k], a.v[k], 8, 9, 10, 11, 12, 13, 14, 15);
+    r.v[2 * k] = reinterpret_cast<F64>(_mm512_maskz_cvtps_pd(0xff, reinterpret_cast<__m256>(lo)));
+    r.v[2 * k + 1] =
+        reinterpret_cast<F64>(_mm512_maskz_cvtps_pd(0xff, reinterpret_cast<__m256>(hi)));
+#else
+    const F32x8 lo = __builtin_shufflevector(a.v[k], a.v[k], 0, 1, 2, 3, 4, 5, 6, 7);
+    const F32x8 hi = __builtin_shufflevector(a.v[k], a.v[k], 8, 9, 10, 11, 12, 13, 14, 15);
+    r.v[2 * k] = __builtin_convertvector(lo, F64);
+    r.v[2 * k + 1] = __builtin_convertvector(hi, F64);
+#endif
+  }
+  return r;
+}
+
+// min(a, b) = a < b ? a : b per lane.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Min(const Pack<F64, K>& a, const Pack<F64, K>& b) {
+  Pack<F64, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] < b.v[k] ? a.v[k] : b.v[k];
+  return r;
+}
+
+// True if a < b in any lane. Only decides whether to skip work whose result would be
+// discarded, so it never changes a value.
+template <std::size_t K>
+FWUAV_SIMD_INLINE bool AnyLess(const Pack<F64, K>& a, double b) {
+#if defined(__AVX512F__)
+  unsigned any = 0;
+  const __m512d bv = _mm512_set1_pd(b);
+  for (std::size_t k = 0; k < K; ++k) {
+    any |= _mm512_cmp_pd_mask(reinterpret_cast<__m512d>(a.v[k]), bv, _CMP_LT_OQ);
+  }
+  return any != 0;
+#else
+  I64 any = a.v[0] < b;
+  for (std::size_t k = 1; k < K; ++k) any |= a.v[k] < b;
+  for (std::size_t l = 1; l < kVectorLanes; ++l) any[0] |= any[l];
+  return any[0] != 0;
+#endif
+}
+
+template <typename V, std::size_t K, typename E>
+FWUAV_SIMD_INLINE Pack<V, K> Load(const E* p) {
+  static_assert(sizeof(E) * kVectorLanes == sizeof(V));
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) std::memcpy(&r.v[k], p + k * kVectorLanes, sizeof(V));
+  return r;
+}
+template <typename V, std::size_t K, typename E>
+FWUAV_SIMD_INLINE void Store(E* p, const Pack<V, K>& a) {
+  static_assert(sizeof(E) * kVectorLanes == sizeof(V));
+  for (std::size_t k = 0; k < K; ++k) std::memcpy(p + k * kVectorLanes, &a.v[k], sizeof(V));
+}
+// The first `lanes` values from p, the others `pad`: a masked tail.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> LoadPartial(const double* p, std::size_t lanes, double pad) {
+  double buffer[K * kVectorLanes];
+  for (std::size_t l = 0; l < K * kVectorLanes; ++l) buffer[l] = l < lanes ? p[l] : pad;
+  return Load<F64, K>(buffer);
+}
+template <typename V, std::size_t K, typename E>
+FWUAV_SIMD_INLINE void StorePartial(E* p, const Pack<V, K>& a, std::size_t lanes) {
+  E buffer[K * kVectorLanes];
+  Store(buffer, a);
+  for (std::size_t l = 0; l < lanes; ++l) p[l] = buffer[l];
+}
+
+// Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Sqrt(const Pack<F64, K>& x) {
+#if defined(__AVX512F__)
+  Pack<F64, K> r;
+  for (std::size_t k = 0; k < K; ++k) {
+    r.v[k] = reinterpret_cast<F64>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x.v[k])));
+  }
+  return r;
+#else
+  double buffer[K * kVectorLanes];
+  Store(buffer, x);
+  for (double& b : buffer) b = __builtin_sqrt(b);
+  return Load<F64, K>(buffer);
+#endif
+}
+
+// log2(x) for positive normal x, in two parts: log2 x = k + ln_z * log2(e).
+// x = 2^k z with z in [sqrt(1/2), sqrt(2)) (exponent split as in musl's log), then
+//   ln z = 2 atanh(s) = 2 (s + s^3/3 + s^5/5 + ...),  s = (z - 1)/(z + 1),  |s| <= 0.17158,
+// summed to s^15: the remainder is <= 2 |s|^17 / 17 / (1 - s^2) = 1.17e-14 at the ends of the
+// range and falls as |s|^17 inside. z - 1 is exact (Sterbenz), z + 1 and the division round once
+// each; the polynomial in w = s^2 <= 0.0294 has positive terms only, so its Estrin evaluation
+// (for a short dependency chain) adds < 3u: |ln_z - ln z| <= 1.17e-14 + 6u |ln z|, |ln z| <=
+// 0.347.
+//
+// In two stages, so that callers can overlap the second stage (the polynomial) of one group with
+// the first (the division) of the next: Log2Split gives k and s, Log2Finish k + ln_z log2(e).
+template <std::size_t K>
+struct Log2Split {
+  Pack<F64, K> k, s;
+};
+template <std::size_t K>
+FWUAV_SIMD_INLINE Log2Split<K> Log2Start(const Pack<F64, K>& x) {
+  constexpr std::uint64_t kSqrtHalfBits = 0x3fe6a09e667f3bcdULL;
+  constexpr std::uint64_t kExponentMask = 0xfff0000000000000ULL;
+  const Pack<U64, K> ix = BitCast<U64>(x);
+  const Pack<U64, K> tmp = ix - kSqrtHalfBits;
+  const Pack<F64, K> z = BitCast<F64>(ix - (tmp & kExponentMask));
+  // Arithmetic shift: the floor of the exponent.
+  return {ToDouble(BitCast<I64>(tmp) >> 52), (z - 1.0) / (z + 1.0)};
+}
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> LnZ(const Pack<F64, K>& s) {
+  const Pack<F64, K> w = s * s;
+  const Pack<F64, K> w2 = w * w;
+  const Pack<F64, K> w4 = w2 * w2;
+  // 2/(2i+1), i = 0..7, correctly rounded.
+  const Pack<F64, K> a0 = w * 0x1.5555555555555p-1 + 0x1.0000000000000p+1;
+  const Pack<F64, K> a1 = w * 0x1.2492492492492p-2 + 0x1.999999999999ap-2;
+  const Pack<F64, K> a2 = w * 0x1.745d1745d1746p-3 + 0x1.c71c71c71c71cp-3;
+  const Pack<F64, K> a3 = w * 0x1.1111111111111p-3 + 0x1.3b13b13b13b14p-3;
+  const Pack<F64, K> b0 = a1 * w2 + a0;
+  const Pack<F64, K> b1 = a3 * w2 + a2;
+  return s * (b1 * w4 + b0);
+}
+// |Log2(x) - log2 x| <= 1.7e-14 + 2.3e-16 + u |log2 x| (1.44 times the bound of ln_z plus the
+// final rounding).
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Log2Finish(const Log2Split<K>& split) {
+  return split.k + LnZ(split.s) * 0x1.71547652b82fep+0;  // log2(e)
+}
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Log2(const Pack<F64, K>& x) {
+  return Log2Finish(Log2Start(x));
+}
+
+// atan(t) in radians, Cephes's atan (S. L. Moshier, Cephes Math Library): reduction to
+// |x| <= 0.66 by atan t = pi/2 + atan(-1/t) (t > tan 3pi/8) or pi/4 + atan((t-1)/(t+1))
+// (t > 0.66), then x + x^3 P(x^2)/Q(x^2) with Cephes's degree-4/5 coefficients (their own
+// error < 2.6e-18 on |x| <= 0.66, checked with 50-digit arithmetic; Cephes documents 1.8e-16
+// peak relative error for the whole function). Odd: the sign is restored at the end.
+template <std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64, K> Atan(const Pack<F64, K>& t) {
+  using P = Pack<F64, K>;
+  constexpr double kTan3Pi8 = 2.41421356237309504880;
+  constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
+  const auto negative = t < 0.0;
+  const P a = Select(negative, -t, t);
+  const auto big = a > kTan3Pi8;
+  const auto mid = a > 0.66;  // (and not big)
+  const P zero = Splat<F64, K>(0.0), one = Splat<F64, K>(1.0);
+  const P num = Select(big, -one, Select(mid, a - 1.0, a));
+  const P den = Select(big, a, Select(mid, a + 1.0, one));
+  const P x = num / den;
+  const P base = Select(big, Splat<F64, K>(1.57079632679489661923),
+                        Select(mid, Splat<F64, K>(0.78539816339744830962), zero));
+  const P more =
+      Select(big, Splat<F64, K>(kMoreBits), Select(mid, Splat<F64, K>(0.5 * kMoreBits), zero));
+  const P z = x * x;
+  P p = z * -8.750608600031904122785e-1 + -1.615753718733365076637e1;
+  p = p * z + -7.500855792314704667340e1;
+  p = p * z + -1.228866684490136173410e2;
+  p = p * z + -6.485021904942025371773e1;
+  P q = z + 2.485846490142306297962e1;
+  q = q * z + 1.650270098316988542046e2;
+  q = q * z + 4.328810604912902668951e2;
+  q = q * z + 4.853903996359136964868e2;
+  q = q * z + 1.945506571482613964425e2;
+  const P r = base + ((x * (z * p / q) + x) + more);
+  return Select(negative, -r, r);
+}
+
+}  // namespace fwuav::simd
+
+#pragma GCC diagnostic pop
+
+#endif  // FWUAV_MODEL_SIMD_MATH_H_
