@@ -14,7 +14,7 @@ from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 import numpy as np
 from gymnasium import spaces
 
-from . import _core
+from . import _core, render
 
 ConfigLike = Union[str, "os.PathLike[str]", "_core.Config", None]
 
@@ -215,3 +215,23 @@ def check_render_mode(render_mode: Optional[str]) -> Optional[str]:
 def copied(overrides: Any) -> Any:
     """A copy of an overrides dict (anything else as given, for build_config to refuse)."""
     return dict(overrides) if isinstance(overrides, Mapping) else overrides
+
+
+class SessionViews:
+    """What both PettingZoo envs offer over their ``_session`` and ``render_mode``: the global
+    state for centralised critics, rendering and closing."""
+
+    _session: Any
+    render_mode: Optional[str]
+
+    def state(self) -> np.ndarray:
+        """The global state (7 features per UAV, then t / T) for centralised critics."""
+        return self._session.state()
+
+    def render(self) -> Any:
+        if self.render_mode is None:
+            return None
+        return render.render(self._session, self.render_mode)
+
+    def close(self) -> None:
+        render.close()

@@ -9,13 +9,13 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import AECEnv
 
-from . import _common, _core, render
+from . import _common, _core
 from .parallel import steps_from
 
 AgentID = str
 
 
-class FwuavAECEnv(AECEnv):
+class FwuavAECEnv(_common.SessionViews, AECEnv):
     """U fixed-wing UAV access points deciding in turn, as in the paper (SPEC §7).
 
     Each timestep the UAVs decide in a fresh random order, drawn exactly as the C++ DDQN draws
@@ -138,18 +138,6 @@ class FwuavAECEnv(AECEnv):
             self._clear_rewards()
             self.agent_selection = self.possible_agents[self._session.current_agent]
         self._accumulate_rewards()
-
-    def state(self) -> np.ndarray:
-        """The global state (7 features per UAV, then t / T) for centralised critics."""
-        return self._session.state()
-
-    def render(self) -> Any:
-        if self.render_mode is None:
-            return None
-        return render.render(self._session, self.render_mode)
-
-    def close(self) -> None:
-        render.close()
 
 
 def _rebuild(kwargs: dict) -> FwuavAECEnv:

@@ -9,7 +9,7 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from . import _common, _core, render
+from . import _common, _core
 
 AgentID = str
 
@@ -25,7 +25,7 @@ def steps_from(steps: Optional[int], max_cycles: Optional[int]) -> Optional[int]
     return max_cycles + 1
 
 
-class FwuavParallelEnv(ParallelEnv):
+class FwuavParallelEnv(_common.SessionViews, ParallelEnv):
     """U fixed-wing UAV access points choosing their actions simultaneously.
 
     Each step every UAV in ``env.agents`` (``uav_0`` ... ``uav_{U-1}``) gives one action of
@@ -133,18 +133,6 @@ class FwuavParallelEnv(ParallelEnv):
         if done:
             self.agents = []
         return observations, reward_dict, terminations, truncations, infos
-
-    def state(self) -> np.ndarray:
-        """The global state (7 features per UAV, then t / T) for centralised critics."""
-        return self._session.state()
-
-    def render(self) -> Any:
-        if self.render_mode is None:
-            return None
-        return render.render(self._session, self.render_mode)
-
-    def close(self) -> None:
-        render.close()
 
 
 def _rebuild(kwargs: dict) -> FwuavParallelEnv:

@@ -21,6 +21,7 @@
 
 #include "model/antenna.h"
 #include "model/channel.h"
+#include "model/channel_test_util.h"
 #include "model/energy.h"
 #include "model/simd_math.h"
 
@@ -157,32 +158,17 @@ TEST(ChannelKernelTest, ReceivedPowersMatchScalarReferenceForEveryPattern) {
 
 // Whole steps for every pattern against the scalar association and rate.
 TEST(ChannelKernelTest, StepMatchesScalarReferenceForEveryPattern) {
+  const testing::Layout l = testing::RandomLayout(12, 203, 7, 2000.0);
   for (const Pattern& pattern : kPatterns) {
     const ChannelParams p = WithPattern(pattern);
-    std::mt19937_64 rng(12);
-    std::uniform_real_distribution<double> pos(0.0, 2000.0), height(20.0, 300.0);
-    const int n = 203, u = 7;
-    std::vector<double> ux(n), uy(n), vx(u), vy(u), vh(u);
-    for (int j = 0; j < n; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
-    for (int i = 0; i < u; ++i) vx[i] = pos(rng), vy[i] = pos(rng), vh[i] = height(rng);
     LinkWorkspace ws;
-    std::vector<double> bits(u);
-    std::vector<std::int32_t> served(u);
-    ChannelStep(p, 2.0, ux, uy, vx, vy, vh, ws, bits, served);
-    std::vector<double> expected(u, 0.0);
-    for (int j = 0; j < n; ++j) {
-      double best = -1.0, total = 0.0;
-      int arg = 0;
-      for (int i = 0; i < u; ++i) {
-        const double s = ReceivedPowerW(std::hypot(ux[j] - vx[i], uy[j] - vy[i]), vh[i], p);
-        total += s;
-        if (s > best) best = s, arg = i;
-      }
-      ASSERT_EQ(ws.serving[j], arg) << "user " << j;
-      expected[arg] += ThroughputBits(Sinr(best, total - best, p), 2.0, p);
-    }
-    for (int i = 0; i < u; ++i) {
-      EXPECT_NEAR(bits[i], expected[i], kRateBound * expected[i]) << "uav " << i;
+    std::vector<double> bits(7);
+    std::vector<std::int32_t> served(7);
+    ChannelStep(p, 2.0, l.ux, l.uy, l.vx, l.vy, l.vh, ws, bits, served);
+    const testing::ReferenceStep expected = testing::ScalarStep(p, 2.0, l);
+    for (int j = 0; j < 203; ++j) ASSERT_EQ(ws.serving[j], expected.serving[j]) << "user " << j;
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_NEAR(bits[i], expected.bits[i], kRateBound * expected.bits[i]) << "uav " << i;
     }
   }
 }

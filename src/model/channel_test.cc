@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "model/channel_test_util.h"
+
 namespace fwuav {
 namespace {
 
@@ -61,35 +63,18 @@ TEST(ChannelTest, TwoUavTwoUserStepAssociatesAndRates) {
 // The vectorised kernel against the scalar reference on a random layout.
 TEST(ChannelTest, KernelMatchesScalarReferenceOnRandomLayout) {
   const ChannelParams p;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> pos(0.0, 7000.0), height(20.0, 300.0);
   const int n = 257, u = 9;  // odd sizes exercise the vector loop remainders
-  std::vector<double> ux(n), uy(n), vx(u), vy(u), vh(u);
-  for (int j = 0; j < n; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
-  for (int i = 0; i < u; ++i) vx[i] = pos(rng), vy[i] = pos(rng), vh[i] = height(rng);
+  const testing::Layout l = testing::RandomLayout(7, n, u, 7000.0);
   LinkWorkspace ws;
   std::vector<double> bits(u);
   std::vector<std::int32_t> served(u);
-  ChannelStep(p, 2.0, ux, uy, vx, vy, vh, ws, bits, served);
-
-  std::vector<double> expected_bits(u, 0.0);
-  std::vector<int> expected_served(u, 0);
-  for (int j = 0; j < n; ++j) {
-    double best = -1.0, total = 0.0;
-    int arg = 0;
-    for (int i = 0; i < u; ++i) {
-      const double s = ReceivedPowerW(std::hypot(ux[j] - vx[i], uy[j] - vy[i]), vh[i], p);
-      total += s;
-      if (s > best) best = s, arg = i;
-    }
-    EXPECT_EQ(ws.serving[j], arg) << "user " << j;
-    expected_bits[arg] += ThroughputBits(Sinr(best, total - best, p), 2.0, p);
-    ++expected_served[arg];
-  }
+  ChannelStep(p, 2.0, l.ux, l.uy, l.vx, l.vy, l.vh, ws, bits, served);
+  const testing::ReferenceStep expected = testing::ScalarStep(p, 2.0, l);
+  for (int j = 0; j < n; ++j) EXPECT_EQ(ws.serving[j], expected.serving[j]) << "user " << j;
   int total_served = 0;
   for (int i = 0; i < u; ++i) {
-    EXPECT_NEAR(bits[i], expected_bits[i], 1e-7 * expected_bits[i] + 1e-6) << "uav " << i;
-    EXPECT_EQ(served[i], expected_served[i]);
+    EXPECT_NEAR(bits[i], expected.bits[i], 1e-7 * expected.bits[i] + 1e-6) << "uav " << i;
+    EXPECT_EQ(served[i], expected.served[i]);
     total_served += served[i];
   }
   EXPECT_EQ(total_served, n);

@@ -95,16 +95,8 @@ bool Session::Decide(int action) {
   observer_.Observe(env_, uav);
   observer_.Choose(uav, action);
   if (++position_ < uavs_) return false;
-  observer_.EndDecisions();
   std::copy(observer_.chosen().begin(), observer_.chosen().end(), actions_.begin());
-  env_.Step(actions_);
-  observer_.Measure(env_);
-  if (env_.done()) {
-    observer_.BeginFinal();
-  } else {
-    observer_.BeginDecisions();
-  }
-  position_ = 0;
+  ApplyJointAction(actions_);
   return true;
 }
 
@@ -117,6 +109,10 @@ void Session::Step(std::span<const int> actions) {
   }
   for (int i = 0; i < uavs_; ++i) CheckAction(i, actions[i]);
   for (int i = 0; i < uavs_; ++i) observer_.Choose(i, actions[i]);
+  ApplyJointAction(actions);
+}
+
+void Session::ApplyJointAction(std::span<const int> actions) {
   observer_.EndDecisions();
   env_.Step(actions);
   observer_.Measure(env_);

@@ -84,6 +84,9 @@ class Session {
   void PolicyActions(const std::string& name, std::span<int> out);
 
  private:
+  // Ends the timestep's decisions, applies `actions` together and measures the next timestep.
+  void ApplyJointAction(std::span<const int> actions);
+
   void RequireStarted() const;
   void CheckAction(int uav, int action) const;
   Policy& StartedPolicy(const std::string& name);
