@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "config/config_registry.h"
+#include "config/config_support.h"
 #include "util/files.h"
 #include "util/text.h"
 
@@ -27,22 +28,25 @@
 namespace fwuav {
 namespace {
 
+using config_internal::Assign;
 using config_internal::ConfigEntry;
 using config_internal::Entries;
+using config_internal::EntryOrFail;
+using config_internal::Fail;
+using config_internal::FailUnknownSection;
 using config_internal::FindEntry;
 using config_internal::FormatTomlValue;
 using config_internal::FormatValue;
+using config_internal::NarrowToInt;
+using config_internal::Quoted;
 using config_internal::Sections;
+using config_internal::Show;
 using config_internal::Value;
 using config_internal::ValueType;
 
 // Caps on the estimated replay memory and on the users a trial may expect (ValidateConfig).
 constexpr double kMaxReplayValues = 1e8;  // capacity x stack x features, per agent
 constexpr double kMaxUsersPerUav = 1e5;   // lambda_user / lambda_uav
-
-[[noreturn]] void Fail(const std::string& message) { throw ConfigError("config: " + message); }
-
-std::string Quoted(std::string_view text) { return "'" + OneLine(std::string(text)) + "'"; }
 
 // "path:line:col: " of a TOML node or key.
 std::string Where(const toml::source_region& source) {
@@ -53,26 +57,8 @@ std::string Where(const toml::source_region& source) {
   return where + ": ";
 }
 
-const ConfigEntry& EntryOrFail(std::string_view key, const std::string& where = "") {
-  const ConfigEntry* entry = FindEntry(key);
-  if (entry == nullptr) {
-    Fail(where + "unknown key " + Quoted(key) + config_internal::SuggestKey(key));
-  }
-  return *entry;
-}
-
-void FailUnknownSection(std::string_view name, const std::string& where = "") {
-  Fail(where + "unknown section " + Quoted(name) + config_internal::SuggestSection(name));
-}
-
 // ---------------------------------------------------------------------------------------
-// Values out of TOML and JSON documents. Each returns nullopt with `problem` set on a type
-// mismatch.
-
-std::optional<int> NarrowToInt(std::int64_t n) {
-  if (n < INT_MIN || n > INT_MAX) return std::nullopt;
-  return static_cast<int>(n);
-}
+// Values out of TOML documents: nullopt with `problem` set on a type mismatch.
 
 std::optional<Value> FromToml(ValueType type, const toml::node& node, std::string& problem) {
   switch (type) {
@@ -133,93 +119,6 @@ std::string TomlText(const toml::node& node) {
   return text;
 }
 
-std::optional<Value> FromJson(ValueType type, const nlohmann::json& json, std::string& problem) {
-  switch (type) {
-    case ValueType::kDouble:
-      if (json.is_number_integer() || json.is_number_float()) {
-        const double x = json.get<double>();
-        if (std::isfinite(x)) return Value(x);
-        problem = "expected a finite number";
-        return std::nullopt;
-      }
-      problem = "expected a number";
-      return std::nullopt;
-    case ValueType::kInt:
-    case ValueType::kIntList: {
-      const auto to_int = [](const nlohmann::json& j) -> std::optional<int> {
-        if (j.is_number_unsigned()) {
-          const auto n = j.get<std::uint64_t>();
-          if (n > static_cast<std::uint64_t>(INT_MAX)) return std::nullopt;
-          return static_cast<int>(n);
-        }
-        if (j.is_number_integer()) return NarrowToInt(j.get<std::int64_t>());
-        return std::nullopt;
-      };
-      if (type == ValueType::kInt) {
-        if (std::optional<int> n = to_int(json)) return Value(std::in_place_type<int>, *n);
-        problem = "expected an integer";
-        return std::nullopt;
-      }
-      problem = "expected an array of integers";
-      if (!json.is_array()) return std::nullopt;
-      std::vector<int> values;
-      for (const nlohmann::json& element : json) {
-        std::optional<int> n = to_int(element);
-        if (!n) return std::nullopt;
-        values.push_back(*n);
-      }
-      return Value(std::move(values));
-    }
-    case ValueType::kBool:
-      if (json.is_boolean()) return Value(json.get<bool>());
-      problem = "expected true or false";
-      return std::nullopt;
-    case ValueType::kString:
-      if (json.is_string()) return Value(json.get<std::string>());
-      // A bool reads as its name, for enum options that were bools (their aliases decide).
-      if (json.is_boolean()) return Value(std::string(json.get<bool>() ? "true" : "false"));
-      problem = "expected a string";
-      return std::nullopt;
-  }
-  return std::nullopt;
-}
-
-// Compact JSON of a value for a message, at most 8 levels deep (deeper ones as [...]): written out
-// level by level rather than by json::dump, whose recursion a hostile document nesting arrays
-// 100000 deep (e.g. the "config" metadata of a checkpoint) would take past the end of the stack.
-void AppendJsonText(const nlohmann::json& json, int depth, std::string& out) {
-  if (!json.is_structured()) {
-    out += json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    return;
-  }
-  const bool array = json.is_array();
-  if (depth >= 8) {
-    out += array ? "[...]" : "{...}";
-    return;
-  }
-  out += array ? '[' : '{';
-  for (auto it = json.begin(); it != json.end(); ++it) {
-    if (it != json.begin()) out += ',';
-    if (!array) {
-      out +=
-          nlohmann::json(it.key()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-      out += ':';
-    }
-    AppendJsonText(*it, depth + 1, out);
-  }
-  out += array ? ']' : '}';
-}
-
-std::string JsonText(const nlohmann::json& json) {
-  std::string out;
-  AppendJsonText(json, 0, out);
-  return out;
-}
-
-nlohmann::json ToJson(const Value& value) {
-  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
-}
-
 // ---------------------------------------------------------------------------------------
 // Sources.
 
@@ -229,16 +128,6 @@ std::string ReadConfigFile(const std::string& path) {
   } catch (const ReadError& e) {
     Fail(std::string(e.what()).replace(0, std::strlen("cannot read "), "cannot read config file "));
   }
-}
-
-// Stores `value` in `config`; an enum option's unknown name is refused here, since the enum
-// cannot hold it for ValidateConfig to see.
-void Assign(const ConfigEntry& entry, Config& config, const Value& value,
-            const std::string& where) {
-  if (entry.check_when_set && !entry.rule.allows(value)) {
-    Fail(where + entry.key + " = " + Quoted(FormatValue(value)) + ": must be " + entry.rule.text);
-  }
-  entry.set(config, value);
 }
 
 void ApplyToml(const toml::table& root, Config& config,
@@ -290,12 +179,6 @@ void ApplyOverride(std::string_view assignment, Config& config) {
 
 // ---------------------------------------------------------------------------------------
 // Validation helpers: "key = value".
-
-std::string Show(const Config& config, std::string_view key) {
-  const std::string value = GetConfigValue(config, key);
-  const bool is_string = EntryOrFail(key).type == ValueType::kString;
-  return std::string(key) + " = " + (is_string ? Quoted(value) : value);
-}
 
 void Require(bool ok, const std::string& message) {
   if (!ok) Fail(message);
@@ -421,44 +304,6 @@ void ValidateConfig(const Config& config) {
           Show(config, "ddqn.replay_capacity") + " x " + Show(config, "ddqn.state_stack") +
               " x (4 + 2 x " + Show(config, "trial.neighbours") + ") must be <= 1e8 stored " +
               "state values per agent");
-}
-
-nlohmann::json ConfigToJson(const Config& config) {
-  nlohmann::json json = nlohmann::json::object();
-  for (const config_internal::SectionInfo& section : Sections()) {
-    json[section.name] = nlohmann::json::object();
-  }
-  for (const ConfigEntry& entry : Entries()) {
-    json[entry.section][entry.name] = ToJson(entry.get(config));
-  }
-  return json;
-}
-
-Config ConfigFromJson(const nlohmann::json& json, std::string_view source) {
-  const std::string where = source.empty() ? "" : std::string(source) + ": ";
-  if (!json.is_object()) Fail(where + "expected an object of sections, got " + JsonText(json));
-  Config config;
-  for (const auto& [section, members] : json.items()) {
-    if (!config_internal::IsSection(section)) FailUnknownSection(section, where);
-    if (!members.is_object()) {
-      Fail(where + Quoted(section) + " must be an object, not " + JsonText(members));
-    }
-    for (const auto& [name, value] : members.items()) {
-      const ConfigEntry& entry = EntryOrFail(section + "." + name, where);
-      std::string problem;
-      const std::optional<Value> parsed = FromJson(entry.type, value, problem);
-      if (!parsed) Fail(where + entry.key + " = " + JsonText(value) + ": " + problem);
-      Assign(entry, config, *parsed, where);
-    }
-  }
-  try {
-    ValidateConfig(config);
-  } catch (const ConfigError& error) {
-    if (where.empty()) throw;
-    const std::string message = error.what();
-    throw ConfigError("config: " + where + message.substr(std::strlen("config: ")));
-  }
-  return config;
 }
 
 std::string ConfigReference() {
