@@ -67,13 +67,13 @@ def close(py: float, cpp: float) -> bool:
 @needs_binary
 def test_python_ci_equals_cpp_sweep_csv(sweep_dir: str) -> None:
     table = read_dicts(os.path.join(sweep_dir, "sweep.csv"))
-    # 2 fleet sizes x (ddqn + 4 heuristics + oracle) = 12 cells.
-    assert len(table) == len(FLEETS) * 6
+    # 2 fleet sizes x (ddqn + 4 heuristics + oracle-transit + oracle) = 14 cells.
+    assert len(table) == len(FLEETS) * 7
     dofs = set()
     for cell in table:
         u, s = int(cell["uavs"]), cell["strategy"]
         rows = [r for r in pooled_episodes(sweep_dir, u) if r["strategy"] == s]
-        n = SEEDS * (ORACLE_TRIALS if s == "oracle" else EVAL_EPISODES)
+        n = SEEDS * (ORACLE_TRIALS if s in ("oracle", "oracle-transit") else EVAL_EPISODES)
         assert len(rows) == n == int(cell["episodes"]), (u, s)
         dofs.add(n - 1)
         for m in METRICS:
@@ -126,7 +126,7 @@ def test_fwuav_report_end_to_end(sweep_dir: str) -> None:
     with open(os.path.join(sweep_dir, "report.md")) as f:
         text = f.read()
     assert "source: `sweep.csv`" in text
-    assert "Evaluation episodes per cell: 32 (oracle: 6)." in text
+    assert "Evaluation episodes per cell: 32 (oracle-transit: 6; oracle: 6)." in text
     # The ddqn cell at U = 2 is sweep.csv's mean and CI to 3 decimals.
     cell = [c for c in read_dicts(os.path.join(sweep_dir, "sweep.csv"))
             if c["uavs"] == "2" and c["strategy"] == "ddqn"][0]
