@@ -217,12 +217,42 @@ def copied(overrides: Any) -> Any:
     return dict(overrides) if isinstance(overrides, Mapping) else overrides
 
 
+def steps_from(steps: Optional[int], max_cycles: Optional[int]) -> Optional[int]:
+    """T from ``steps`` or PettingZoo's ``max_cycles`` (T = max_cycles + 1 measurements)."""
+    if max_cycles is None:
+        return steps
+    if steps is not None:
+        raise ValueError("steps and max_cycles: give one of them (T = max_cycles + 1)")
+    if isinstance(max_cycles, bool) or not isinstance(max_cycles, int) or max_cycles < 1:
+        raise ValueError(f"max_cycles = {max_cycles!r}: expected an integer >= 1")
+    return max_cycles + 1
+
+
 class SessionViews:
     """What both PettingZoo envs offer over their ``_session`` and ``render_mode``: the global
     state for centralised critics, rendering and closing."""
 
     _session: Any
     render_mode: Optional[str]
+
+    def _init_session(self, communication: str, uavs: Optional[int], steps: Optional[int],
+                      config: "ConfigLike", preset: Optional[str],
+                      overrides: Optional[Mapping[str, Any]], scenario: Any,
+                      render_mode: Optional[str], max_cycles: Optional[int]) -> None:
+        """The set-up both envs share: the factory arguments (kept for pickling), the validated
+        configuration, the trial source, the C++ session and the agent names. `communication`
+        is the neighbour-slot mode ("chosen" from the configuration, or "previous")."""
+        self._kwargs = dict(uavs=uavs, steps=steps, config=config, preset=preset,
+                            overrides=copied(overrides), scenario=scenario,
+                            render_mode=render_mode, max_cycles=max_cycles)
+        self.render_mode = check_render_mode(render_mode)
+        self.config = build_config(steps_from(steps, max_cycles), config, preset, overrides)
+        trial = load_scenario(scenario, self.config)
+        self.num_uavs = fleet_size(uavs, trial)
+        if communication == "config":
+            communication = self.config.get("ddqn.communication")
+        self._session = _core.Session(self.config, self.num_uavs, trial, communication)
+        self.possible_agents = [f"uav_{i}" for i in range(self.num_uavs)]
 
     def state(self) -> np.ndarray:
         """The global state (7 features per UAV, then t / T) for centralised critics."""

@@ -9,8 +9,7 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import AECEnv
 
-from . import _common, _core
-from .parallel import steps_from
+from . import _common
 
 AgentID = str
 
@@ -47,17 +46,8 @@ class FwuavAECEnv(_common.SessionViews, AECEnv):
         max_cycles: Optional[int] = None,
     ) -> None:
         super().__init__()
-        self._kwargs = dict(uavs=uavs, steps=steps, config=config, preset=preset,
-                            overrides=_common.copied(overrides),
-                            scenario=scenario, render_mode=render_mode, max_cycles=max_cycles)
-        self.render_mode = _common.check_render_mode(render_mode)
-        self.config = _common.build_config(steps_from(steps, max_cycles), config, preset,
-                                           overrides)
-        trial = _common.load_scenario(scenario, self.config)
-        self.num_uavs = _common.fleet_size(uavs, trial)
-        communication = self.config.get("ddqn.communication")
-        self._session = _core.Session(self.config, self.num_uavs, trial, communication)
-        self.possible_agents = [f"uav_{i}" for i in range(self.num_uavs)]
+        self._init_session("config", uavs, steps, config, preset, overrides, scenario,
+                           render_mode, max_cycles)
         self.agents = []
         self._obs_space = _common.observation_space(self._session.observation_size)
         self._act_space = spaces.Discrete(_common.NUM_ACTIONS)

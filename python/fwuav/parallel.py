@@ -9,20 +9,9 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from . import _common, _core
+from . import _common
 
 AgentID = str
-
-
-def steps_from(steps: Optional[int], max_cycles: Optional[int]) -> Optional[int]:
-    """T from ``steps`` or PettingZoo's ``max_cycles`` (T = max_cycles + 1 measurements)."""
-    if max_cycles is None:
-        return steps
-    if steps is not None:
-        raise ValueError("steps and max_cycles: give one of them (T = max_cycles + 1)")
-    if isinstance(max_cycles, bool) or not isinstance(max_cycles, int) or max_cycles < 1:
-        raise ValueError(f"max_cycles = {max_cycles!r}: expected an integer >= 1")
-    return max_cycles + 1
 
 
 class FwuavParallelEnv(_common.SessionViews, ParallelEnv):
@@ -60,16 +49,8 @@ class FwuavParallelEnv(_common.SessionViews, ParallelEnv):
         render_mode: Optional[str] = None,
         max_cycles: Optional[int] = None,
     ) -> None:
-        self._kwargs = dict(uavs=uavs, steps=steps, config=config, preset=preset,
-                            overrides=_common.copied(overrides),
-                            scenario=scenario, render_mode=render_mode, max_cycles=max_cycles)
-        self.render_mode = _common.check_render_mode(render_mode)
-        self.config = _common.build_config(steps_from(steps, max_cycles), config, preset,
-                                           overrides)
-        trial = _common.load_scenario(scenario, self.config)
-        self.num_uavs = _common.fleet_size(uavs, trial)
-        self._session = _core.Session(self.config, self.num_uavs, trial, "previous")
-        self.possible_agents = [f"uav_{i}" for i in range(self.num_uavs)]
+        self._init_session("previous", uavs, steps, config, preset, overrides, scenario,
+                           render_mode, max_cycles)
         self.agents: list = []
         self._obs_space = _common.observation_space(self._session.observation_size)
         self._act_space = spaces.Discrete(_common.NUM_ACTIONS)
