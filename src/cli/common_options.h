@@ -41,22 +41,10 @@ T IntegerOptionValue(const std::string& name, std::string_view text, T lo, T hi)
 // Declares integer option `name` on `cmd`, stored in `value` and checked by IntegerOptionValue
 // while the command line is parsed (a bad value throws the UsageError out of CLI::App::parse).
 // ->capture_default_str() shows `value`'s initial value in the help.
-template <typename T>
-CLI::Option* AddIntegerOption(CLI::App& cmd, const std::string& name, T& value,
-                              const std::string& help, T lo, T hi) {
-  return cmd
-      .add_option_function<std::string>(
-          name,
-          [&value, name, lo, hi](const std::string& text) {
-            value = IntegerOptionValue<T>(name, text, lo, hi);
-          },
-          help)
-      ->type_name("INT")
-      ->default_function([&value] { return std::to_string(value); });
-}
-template <typename T>
-CLI::Option* AddIntegerOption(CLI::App& cmd, const std::string& name, std::optional<T>& value,
-                              const std::string& help, T lo, T hi) {
+// V is T or std::optional<T> (an option without a default).
+template <typename T, typename V>
+CLI::Option* AddCheckedInteger(CLI::App& cmd, const std::string& name, V& value,
+                               const std::string& help, T lo, T hi) {
   return cmd
       .add_option_function<std::string>(
           name,
@@ -65,6 +53,18 @@ CLI::Option* AddIntegerOption(CLI::App& cmd, const std::string& name, std::optio
           },
           help)
       ->type_name("INT");
+}
+template <typename T>
+CLI::Option* AddIntegerOption(CLI::App& cmd, const std::string& name, T& value,
+                              const std::string& help, T lo, T hi) {
+  return AddCheckedInteger(cmd, name, value, help, lo, hi)->default_function([&value] {
+    return std::to_string(value);
+  });
+}
+template <typename T>
+CLI::Option* AddIntegerOption(CLI::App& cmd, const std::string& name, std::optional<T>& value,
+                              const std::string& help, T lo, T hi) {
+  return AddCheckedInteger(cmd, name, value, help, lo, hi);
 }
 
 // Options every run-producing command shares.
