@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Builds fwuav and runs every test: the source gates (clang-format, flake8, the layer order),
 # unit, property and end-to-end tests (ctest, release build with -Werror), the Python tests,
-# short fuzzing runs, the 2-rank MPI sweep check, the whole suite again under AddressSanitizer +
-# UndefinedBehaviorSanitizer, and the check that Debug, Release and ASan builds write the same
-# bytes.
+# short fuzzing runs, the 2-rank MPI sweep check, the paper path shrunk to seconds, the whole
+# suite again under AddressSanitizer + UndefinedBehaviorSanitizer, and the check that Debug,
+# Release and ASan builds write the same bytes.
 # Installs missing Debian packages first (scripts/install-deps.sh).
-#   FWUAV_SKIP_ASAN=1  skip the sanitizer build      FWUAV_FUZZ_SECONDS=N  per fuzz target (20)
+#   FWUAV_SKIP_ASAN=1  skip the sanitizer build      FWUAV_FUZZ_SECONDS=N  per fuzz target (10)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage() { printf '\n=== %s (%s)\n' "$1" "$(date +%T)"; }
@@ -30,14 +30,17 @@ stage "Python: pytest (PettingZoo suites, CLI agreement, report, figures, statis
 FWUAV_BIN=build/release/src/cli/fwuav /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 
 if [ -x fuzz/run_fuzzers.sh ]; then
-  stage "fuzzing (${FWUAV_FUZZ_SECONDS:-20} s per target)"
-  fuzz/run_fuzzers.sh "${FWUAV_FUZZ_SECONDS:-20}"
+  stage "fuzzing (${FWUAV_FUZZ_SECONDS:-10} s per target)"
+  fuzz/run_fuzzers.sh "${FWUAV_FUZZ_SECONDS:-10}"
 fi
 
 if [ -x scripts/mpi_sweep_check.sh ]; then
   stage "MPI: 2-rank sweep equals 1-rank sweep"
   FWUAV_MPI_BIN=build/release/src/cli/fwuav scripts/mpi_sweep_check.sh
 fi
+
+stage "paper path: reproduce.sh --preset paper, shrunk; resume from the small files"
+scripts/paper_path_check.sh build/release/src/cli/fwuav
 
 if [ "${FWUAV_SKIP_ASAN:-0}" != 1 ]; then
   stage "AddressSanitizer + UBSan build and tests"

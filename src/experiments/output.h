@@ -31,7 +31,7 @@ void EnsureDirectory(const std::string& dir);
 // The kernel drops the lock when the process dies, so a SIGKILLed run never leaves it stale.
 class DirectoryLock {
  public:
-  // Creates `dir` if needed. Throws std::invalid_argument (exit 2) if another process holds the
+  // Creates `dir` if needed. Throws InputError (exit 2) if another process holds the
   // lock, OutputError if the lock file cannot be created.
   explicit DirectoryLock(const std::string& dir);
   ~DirectoryLock();

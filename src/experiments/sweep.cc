@@ -14,6 +14,7 @@
 #include "experiments/train.h"
 #include "util/errors.h"
 #include "util/files.h"
+#include "util/machine.h"
 
 namespace fwuav {
 namespace {
@@ -60,8 +61,13 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
       options.train_progress(job, done, total, epsilon, recent);
     };
   }
+  const auto train_start = std::chrono::steady_clock::now();
+  const fs::path checkpoint_file = fs::path(job.dir) / kCheckpointFile;
+  const int resumed_from = fs::exists(checkpoint_file) ? LoadCheckpoint(job.dir).episodes_done : 0;
   RunTrain(config, train);
+  const double train_s = Seconds(train_start);
 
+  const auto eval_start = std::chrono::steady_clock::now();
   const Checkpoint checkpoint = LoadCheckpoint(job.dir);
   SimulateRequest eval;
   eval.strategies = SweepStrategies();
@@ -87,6 +93,20 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
     const SimulateResult steps = RunSimulate(config, logged);
     WriteFileAtomic((fs::path(job.dir) / "steps.csv").string(), StepsCsv(steps.steps));
   }
+  // What this job cost on this machine (not part of its results; not compared on resume). After
+  // an interruption the training figures cover the episodes trained in this run only.
+  const int trained_here = params.train_episodes - resumed_from;
+  const nlohmann::json timing = {
+      {"cpu", CpuModel()},
+      {"threads", options.threads},
+      {"train_episodes_run", trained_here},
+      {"resumed_from_episode", resumed_from},
+      {"train_s", train_s},
+      {"train_s_per_episode", trained_here > 0 ? train_s / trained_here : 0.0},
+      {"eval_s", Seconds(eval_start)},
+      {"eval_episodes", params.eval_episodes},
+      {"peak_rss_kib", PeakRssKib()}};
+  WriteFileAtomic((fs::path(job.dir) / "timing.json").string(), timing.dump(2) + "\n");
   // Last: its presence marks the job done.
   WriteFileAtomic((fs::path(job.dir) / "episodes.csv").string(), EpisodesCsv(result.episodes));
 }

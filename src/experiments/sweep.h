@@ -10,7 +10,8 @@
 //   config.json            the configuration and the sweep parameters (compared on resume)
 //   sweep.csv              uavs,strategy,episodes,norm_ee_mean,norm_ee_ci95,...
 //   u06/                   one job (seeds = 1): training.csv, checkpoint.safetensors,
-//                          config.json, episodes.csv [, steps.csv]
+//                          config.json, episodes.csv [, steps.csv], timing.json (wall
+//                          seconds, CPU model and the process's peak RSS so far: the cost)
 //   u06/seed0/, u06/seed1/ the jobs of U = 6 when seeds > 1
 //
 // Seeds. Job (U, k) trains with seed SweepTrainSeed(S, k) (S itself for k = 0, so with one seed
@@ -21,6 +22,8 @@
 //
 // Resume. A job whose episodes.csv exists is done (episodes.csv is written last, atomically);
 // any other job resumes its training from its checkpoint (or starts afresh) and evaluates.
+// Only the small files count: a copy of DIR without its checkpoints (as docs/data/paper/ keeps
+// the paper run) resumes as well, with the jobs that lack episodes.csv starting afresh.
 
 // The sweep's parts: sweep_plan.h (parameters, the [sweep] table, jobs, ranks),
 // sweep_results.h (DIR/config.json, sweep.csv) and this file (running the jobs). With

@@ -1,5 +1,7 @@
 #include "util/machine.h"
 
+#include <sys/resource.h>
+
 #include <fstream>
 
 #include "util/text.h"
@@ -15,6 +17,12 @@ std::string CpuModel() {
     if (colon != std::string::npos) return std::string(Trim(line.substr(colon + 1)));
   }
   return "unknown";
+}
+
+long PeakRssKib() {
+  rusage usage{};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return usage.ru_maxrss;  // KiB on Linux
 }
 
 const char* FwuavVersion() { return FWUAV_VERSION; }

@@ -9,6 +9,9 @@ namespace fwuav {
 // Recorded in every run's config.json: with -march=native, bit-identity holds per CPU.
 std::string CpuModel();
 
+// The peak resident set size of this process so far, in KiB (getrusage's ru_maxrss); 0 if unknown.
+long PeakRssKib();
+
 // fwuav's version (CMake's PROJECT_VERSION), as `fwuav --version` prints it.
 const char* FwuavVersion();
 
