@@ -4,6 +4,7 @@
   fig3_training    normalised EE per training episode (U = 10 or nearest)
   fig4_ee, fig5_throughput, fig6_energy
                    normalised EE / throughput / energy vs fleet size, mean +- 95 % CI
+  fig7_transit     mean orbit radius and height against t per strategy, from steps.csv
 
 Needs numpy and matplotlib (Agg backend). Each figure is written to a temporary file and
 renamed, so that no half-written figure is left behind.
@@ -23,7 +24,7 @@ from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-from fwuav.runs import METRIC_LABEL, SweepStats, Tracks, Training  # noqa: E402
+from fwuav.runs import METRIC_LABEL, SweepStats, Tracks, Training, Transit  # noqa: E402
 from fwuav.strategies import BASELINE, LEARNED, ORACLES, STRATEGY_ORDER  # noqa: E402
 from fwuav.strategies import seen_strategies  # noqa: E402
 
@@ -32,6 +33,8 @@ Style = Dict[str, Any]
 STYLE: Dict[str, Style] = {
     "ddqn": dict(color="#d62728", marker="o", ls="-", lw=1.6, ms=4.5, mfc=None,
                  label="DDQN (ours)", z=10),
+    "ddqn-improved": dict(color="#e08a00", marker="P", ls="-", lw=1.6, ms=4.5, mfc=None,
+                          label="DDQN, improved", z=9),
     "min-radius": dict(color="#000000", marker="s", ls="--", lw=1.0, ms=3.8, mfc="white",
                        label="Min-radius", z=5),
     "hover": dict(color="#707070", marker="^", ls=":", lw=1.1, ms=4.2, mfc="white",
@@ -46,8 +49,8 @@ STYLE: Dict[str, Style] = {
                            mfc="white", label="Oracle, from r_min", z=8),
 }
 _BUILTIN_STYLES = frozenset(STYLE)
-_EXTRA_COLORS = ["#e08a00", "#8c564b", "#17becf", "#bcbd22", "#e377c2"]
-_EXTRA_MARKERS = ["P", "X", "h", "p", "<"]
+_EXTRA_COLORS = ["#8c564b", "#17becf", "#bcbd22", "#e377c2"]
+_EXTRA_MARKERS = ["X", "h", "p", "<"]
 
 FIG_W, FIG_H = 3.5, 2.6   # inches
 FONT_PT = 8
@@ -329,3 +332,24 @@ def fig_sweep(stats: SweepStats, metric: str, outdir: str, name: str) -> List[st
               bbox_to_anchor=(0.5, 1.01), ncol=ncol, frameon=False, fontsize=FONT_PT - 0.5,
               handlelength=2.4, columnspacing=0.8)
     return save(fig, outdir, name)
+
+
+def fig_transit(transit: Transit, outdir: str) -> List[str]:
+    """Fig. 7 (beyond the paper): mean radius (top) and height (bottom) against t per
+    strategy, over every UAV and logged episode of ``transit`` (see runs.load_transit)."""
+    fig, axes = plt.subplots(2, 1, figsize=(FIG_W, 4.0), sharex=True)
+    for s in transit.strategies:
+        t, radius, height = transit.series[s]
+        kw = _plot_kw(s, markers=False)
+        axes[0].plot(t, radius, **kw)
+        axes[1].plot(t, height, **kw)
+    axes[0].set_ylabel("Mean radius (m)")
+    axes[1].set_ylabel("Mean height (m)")
+    axes[1].set_xlabel("Timestep t")
+    axes[0].set_title("U = %s, %d episode(s) logged" % (transit.uavs or "?", transit.episodes))
+    for ax in axes:
+        ax.grid(True, lw=0.3, color="#dddddd")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, frameon=False, ncol=3, loc="lower center")
+    fig.tight_layout(rect=(0, 0.02 + 0.035 * math.ceil(len(labels) / 3), 1, 1))
+    return save(fig, outdir, "fig7_transit")

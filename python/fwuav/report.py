@@ -10,6 +10,7 @@ Figures go to OUTDIR (default DIR/figures) as PNG (200 dpi) and PDF:
   fig3_training    normalised EE per training episode (U = 10 or nearest)
   fig4_ee, fig5_throughput, fig6_energy
                    normalised EE / throughput / energy vs fleet size, mean +- 95 % CI
+  fig7_transit     mean radius and height against t per strategy (steps.csv with ddqn rows)
 --report writes DIR/report.md: configuration, figures, sweep table, claims check.
 
 A figure whose input is absent is skipped with a warning on stderr. Exit status: 0 success;
@@ -64,6 +65,7 @@ def run(argv: List[str]) -> int:
     if tr is not None and not len(tr.episodes):
         tr = None
     stats = runs.load_sweep(layout)
+    transit = runs.load_transit(layout)
 
     if tracks and orbit_info:
         if orbit_info["strategy"] != LEARNED:
@@ -93,6 +95,11 @@ def run(argv: List[str]) -> int:
     else:
         warn("fig4_ee, fig5_throughput, fig6_energy skipped: no sweep.csv or episodes.csv "
              "under %s" % root)
+
+    if transit is not None:
+        figures["fig7_transit"] = fg.fig_transit(transit, outdir)
+    else:
+        warn("fig7_transit skipped: no steps.csv with ddqn rows under %s" % root)
 
     for name in figures:
         print(os.path.join(outdir, name + ".png"))

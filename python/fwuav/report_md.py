@@ -12,7 +12,8 @@ from fwuav.errors import InputError, warn
 from fwuav.runs import METRIC_LABEL, METRICS, ORBIT_U, Layout, SweepStats, Training, flatten, rel
 from fwuav.strategies import order_strategies
 
-FIGURE_NAMES = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy"]
+FIGURE_NAMES = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy",
+                "fig7_transit"]
 
 # Configuration keys listed in the report's short table (all are in the collapsed one).
 KEY_PARAM = re.compile(r"(^|\.)(seed|version|uavs|episodes|train_episodes|eval_episodes|"
@@ -91,6 +92,8 @@ def _figures(root: str, tr: Optional[Training], orbit_info: Optional[Dict[str, A
         "fig4_ee": "Fig. 4 - normalised EE vs fleet size (mean and 95 % CI)",
         "fig5_throughput": "Fig. 5 - normalised throughput vs fleet size (mean and 95 % CI)",
         "fig6_energy": "Fig. 6 - normalised energy vs fleet size (mean and 95 % CI)",
+        "fig7_transit": "Fig. 7 (beyond the paper) - mean orbit radius and height against t "
+                        "(the logged evaluation episodes)",
     }
     for name in FIGURE_NAMES:
         if name in figures:

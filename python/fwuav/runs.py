@@ -23,6 +23,7 @@ from fwuav.strategies import (BASELINE, ENERGY_SAVING, HOVER, LEARNED, ORACLE, O
 TRAIN_COLS = ["episode", "strategy", "norm_ee"]
 EP_COLS = ["strategy", "uavs", "norm_ee", "norm_throughput", "norm_energy"]
 STEPS_COLS = ["episode", "strategy", "t", "uav", "x_m", "y_m", "height_m"]
+TRANSIT_COLS = ["episode", "strategy", "t", "uav", "radius_m", "height_m"]
 SWEEP_COLS = ["uavs", "strategy", "episodes", "norm_ee_mean", "norm_ee_ci95",
               "norm_throughput_mean", "norm_throughput_ci95", "norm_energy_mean",
               "norm_energy_ci95"]
@@ -368,3 +369,46 @@ def load_orbits(layout: Layout) -> Tuple[Optional[Tracks], Optional[Dict[str, An
                 fallback = (tracks, info)
             break
     return fallback if fallback else (None, None)
+
+
+class Transit:
+    """Mean radius and height against t per strategy, over every UAV and logged episode."""
+
+    def __init__(self, series: Dict[str, Tuple[np.ndarray, np.ndarray, np.ndarray]],
+                 uavs: Optional[int], episodes: int, path: str) -> None:
+        self.series = series          # strategy -> (t, mean radius_m, mean height_m)
+        self.strategies = order_strategies(series)
+        self.uavs = uavs
+        self.episodes = episodes      # logged episodes of the first strategy
+        self.path = path
+
+
+def load_transit(layout: Layout) -> Optional[Transit]:
+    """Fig. 7's data from DIR's steps.csv, else the fleet folders' (U = 6 first): the first
+    file with rows of a learned strategy (ddqn*). The hovering quadcopter is left out (it has
+    no orbit). None if there is no such file."""
+    files: List[Tuple[Optional[int], str]] = []
+    if "steps.csv" in layout.top:
+        files.append((None, layout.top["steps.csv"]))
+    files += layout.leaves_with("steps.csv", ORBIT_U)
+    files += [x for x in layout.leaves_with("steps.csv") if x[0] != ORBIT_U]
+    for u, p in files:
+        t = read_csv(p, TRANSIT_COLS)
+        names = order_strategies(t["strategy"].tolist())
+        if not any(s.startswith(LEARNED) for s in names):
+            continue
+        series = {}
+        for s in names:
+            if s == HOVER:
+                continue
+            m = t["strategy"] == s
+            steps, slot = np.unique(t["t"][m], return_inverse=True)
+            count = np.bincount(slot)
+            radius = np.bincount(slot, weights=t["radius_m"][m]) / count
+            height = np.bincount(slot, weights=t["height_m"][m]) / count
+            series[s] = (steps, radius, height)
+        first = names[0]
+        episodes = len(set(t["episode"][t["strategy"] == first].tolist()))
+        uavs = u if u is not None else len(set(t["uav"].astype(int).tolist()))
+        return Transit(series, uavs, episodes, p)
+    return None

@@ -4,13 +4,15 @@ from typing import Iterable, List, Set
 
 BASELINE = "min-radius"       # the normalisation reference (SPEC §5)
 LEARNED = "ddqn"
+IMPROVED = "ddqn-improved"    # beyond the paper: configs/improved.toml's learner
 ORACLE = "oracle"             # beyond the paper: best static orbits, on a few trials
 ORACLE_TRANSIT = "oracle-transit"  # the oracle's orbits flown from r_min: a reachable reference
 ORACLES = (ORACLE_TRANSIT, ORACLE)  # references a learner is compared with, the headline first
 HOVER = "hover"
 ENERGY_SAVING = "energy-saving"
 RANDOM_WALK = "random-walk"
-STRATEGY_ORDER = [LEARNED, BASELINE, HOVER, RANDOM_WALK, ENERGY_SAVING, ORACLE_TRANSIT, ORACLE]
+STRATEGY_ORDER = [LEARNED, IMPROVED, BASELINE, HOVER, RANDOM_WALK, ENERGY_SAVING, ORACLE_TRANSIT,
+                  ORACLE]
 
 # Every strategy name passed to order_strategies so far; the figures give the names not in
 # STRATEGY_ORDER their colours from this set.

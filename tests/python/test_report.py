@@ -14,7 +14,8 @@ import pytest
 
 from conftest import Result, run_plot
 
-FIGURES = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy"]
+FIGURES = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy",
+           "fig7_transit"]
 
 
 def claims_table(report_text: str) -> Dict[str, Tuple[str, str, str, str]]:
@@ -75,7 +76,8 @@ def assert_figures(outdir: str, names: List[str]) -> None:
             assert f.read(5) == b"%PDF-"
         w, h = png_size(os.path.join(outdir, name + ".png"))
         assert w == 700, name                 # 3.5 in at 200 dpi
-        assert 500 <= h <= 600, (name, h)     # 2.5 .. 3 in high
+        tall = name == "fig7_transit"         # two panels: 4 in high
+        assert (h == 800) if tall else (500 <= h <= 600), (name, h)  # else 2.5 .. 3 in
     leftovers = [f for f in os.listdir(outdir) if ".tmp" in f]
     assert leftovers == []
 
@@ -262,6 +264,33 @@ def test_orbits_fallback_strategy(fake_runs: str, sweep: Tuple[str, Result]) -> 
     assert "showing strategy 'min-radius'" in err
 
 
+# -- fig7: transit --------------------------------------------------------------------------
+def test_transit_means_by_hand(tmp_path) -> None:
+    """load_transit averages radius and height over UAVs and episodes at each t; the hovering
+    quadcopter is left out."""
+    from fwuav import runs
+    rows = [  # episode, strategy, t, uav, radius, height
+        (0, "ddqn", 1, 0, 50, 100), (0, "ddqn", 1, 1, 50, 100),
+        (0, "ddqn", 2, 0, 60, 100), (0, "ddqn", 2, 1, 50, 95),
+        (1, "ddqn", 1, 0, 50, 100), (1, "ddqn", 1, 1, 50, 100),
+        (1, "ddqn", 2, 0, 60, 105), (1, "ddqn", 2, 1, 70, 100),
+        (0, "hover", 1, 0, 0, 100), (0, "min-radius", 1, 0, 50, 100),
+    ]
+    header = "episode,strategy,t,uav,x_m,y_m,radius_m,height_m,speed_mps,action"
+    (tmp_path / "steps.csv").write_text(header + "\n" + "".join(
+        "%d,%s,%d,%d,0,0,%g,%g,20,0\n" % r for r in rows))
+    tr = runs.load_transit(runs.Layout(str(tmp_path)))
+    assert tr is not None and tr.strategies == ["ddqn", "min-radius"] and tr.episodes == 2
+    t, radius, height = tr.series["ddqn"]
+    assert t.tolist() == [1, 2]
+    # t = 2: radius (60 + 50 + 60 + 70) / 4 = 60, height (100 + 95 + 105 + 100) / 4 = 100.
+    assert radius.tolist() == [50.0, 60.0] and height.tolist() == [100.0, 100.0]
+    no_learner = tmp_path / "no_learner"
+    no_learner.mkdir()
+    (no_learner / "steps.csv").write_text(header + "\n0,min-radius,1,0,0,0,50,100,20,0\n")
+    assert runs.load_transit(runs.Layout(str(no_learner))) is None
+
+
 # -- bad input -------------------------------------------------------------------------------
 def test_empty_dir_exits_2(fake_runs: str) -> None:
     root = os.path.join(fake_runs, "empty")
@@ -330,7 +359,7 @@ def test_unknown_strategies_get_distinct_styles() -> None:
     from fwuav.strategies import order_strategies
     order_strategies(["ddqn", "zeta-test", "beta-test", "alpha-test"])
     b, a = figures.style_for("beta-test"), figures.style_for("alpha-test")
-    assert (a["color"], a["marker"]) == ("#e08a00", "P")
-    assert (b["color"], b["marker"]) == ("#8c564b", "X")
-    assert figures.style_for("zeta-test")["color"] == "#17becf"
+    assert (a["color"], a["marker"]) == ("#8c564b", "X")  # ("#e08a00", "P") is ddqn-improved's
+    assert (b["color"], b["marker"]) == ("#17becf", "h")
+    assert figures.style_for("zeta-test")["color"] == "#bcbd22"
     assert figures.style_for("ddqn")["label"] == "DDQN (ours)"
