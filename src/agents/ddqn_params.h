@@ -1,6 +1,7 @@
 #ifndef FWUAV_AGENTS_DDQN_PARAMS_H_
 #define FWUAV_AGENTS_DDQN_PARAMS_H_
 
+#include <string>
 #include <vector>
 
 #include "nn/dqn_learner.h"
@@ -20,6 +21,8 @@ enum class Communication {
 
 // Multi-agent Dueling DQN settings (SPEC §7). Defaults are the paper's / SPEC's.
 struct DdqnParams {
+  // The learner's name: its strategy name in outputs and checkpoints ("ddqn" is the paper's).
+  std::string name = "ddqn";
   // Network.
   std::vector<int> trunk_layers = {64, 64, 64, 64};  // hidden sizes of the shared trunk
   std::vector<int> value_layers = {64, 64};          // hidden sizes of the value stream

@@ -69,7 +69,7 @@ class DdqnPolicy : public Policy {
   enum class Mode { kTrain, kGreedy };
   DdqnPolicy(DdqnFleet& fleet, Mode mode);
 
-  std::string name() const override { return "ddqn"; }
+  std::string name() const override { return fleet_.params().name; }
   EpisodeStart Start(const Trial& trial, std::uint64_t episode_seed) override;
   void Act(const Environment& env, std::span<int> actions) override;
   void Finish(const Environment& env) override;

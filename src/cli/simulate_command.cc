@@ -94,16 +94,17 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
   std::vector<std::string> strategies;
   if (o.strategy == "all") {
     strategies = HeuristicNames();
-    if (checkpoint) strategies.insert(strategies.begin(), "ddqn");
+    if (checkpoint) strategies.insert(strategies.begin(), checkpoint->config.ddqn.name);
     if (o.oracle_trials > 0) {
       strategies.insert(strategies.end(), OracleNames().begin(), OracleNames().end());
     }
   } else if (MakeHeuristic(o.strategy, config.flight) || IsOracle(o.strategy)) {
     strategies = {o.strategy};
-  } else if (o.strategy == "ddqn") {
+  } else if (o.strategy == "ddqn" || (checkpoint && o.strategy == checkpoint->config.ddqn.name)) {
+    // "ddqn" is whatever learner the checkpoint holds; its rows carry the learner's name.
     if (!checkpoint)
       throw UsageError("--strategy = 'ddqn': needs --checkpoint FILE_OR_TRAIN_FOLDER");
-    strategies = {"ddqn"};
+    strategies = {checkpoint->config.ddqn.name};
   } else {
     throw UsageError(
         "--strategy = '" + o.strategy +

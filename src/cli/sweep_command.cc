@@ -18,6 +18,7 @@
 #include "experiments/sweep.h"
 #include "util/errors.h"
 #include "util/files.h"
+#include "util/text.h"
 
 namespace fwuav {
 namespace {
@@ -104,6 +105,11 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
                    "Also evaluate the oracle (upper reference for static orbits; slow) on the "
                    "first K evaluation trials of each job [preset's, else 0]",
                    0, 100000000);
+  cmd->add_option("--learners", o.learners,
+                  "Learners to train and evaluate at every fleet size, a comma list: ddqn (this "
+                  "configuration's), a preset name (e.g. improved) or a TOML file, whose [ddqn] "
+                  "table is laid over this configuration; the first also evaluates the "
+                  "heuristics, the others go to uNN/NAME/ [preset's, else ddqn]");
   AddIntegerOption(*cmd, "--threads", o.threads,
                    "Worker threads per job (results do not depend on it); 0: the node's cores "
                    "divided by its MPI ranks",
@@ -146,6 +152,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   if (s.log_steps_uavs) params.log_steps_uavs = *s.log_steps_uavs;
   if (s.log_steps_episodes) params.log_steps_episodes = *s.log_steps_episodes;
   if (s.oracle_trials) params.oracle_trials = *s.oracle_trials;
+  if (s.learners) params.learners = *s.learners;
   if (o.uavs) params.uavs = ParseUavsSpec(*o.uavs);
   if (o.train_episodes) params.train_episodes = *o.train_episodes;
   if (o.eval_episodes) params.eval_episodes = *o.eval_episodes;
@@ -154,6 +161,13 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   if (o.log_steps_uavs) params.log_steps_uavs = *o.log_steps_uavs;
   if (o.log_steps_episodes) params.log_steps_episodes = *o.log_steps_episodes;
   if (o.oracle_trials) params.oracle_trials = *o.oracle_trials;
+  if (o.learners) {
+    params.learners.clear();
+    for (std::string_view l : Split(*o.learners, ',')) params.learners.emplace_back(Trim(l));
+    for (const std::string& l : params.learners) {
+      if (l.empty()) throw UsageError("--learners = '" + *o.learners + "': an empty entry");
+    }
+  }
 
   // 3. The ranks (MPI when launched by mpirun), and how this one runs its jobs.
   const std::unique_ptr<Communicator> comm = MakeCommunicator();

@@ -19,7 +19,8 @@ struct SweepCommandOptions {
   std::optional<int> train_episodes, eval_episodes, seeds, steps, log_steps_uavs,
       log_steps_episodes, oracle_trials;
   std::optional<std::uint64_t> seed;
-  int threads = 0;  // 0: this node's cores / this node's ranks
+  std::optional<std::string> learners;  // ddqn,improved,FILE.toml
+  int threads = 0;                      // 0: this node's cores / this node's ranks
   int checkpoint_every = 10;
   std::string out;
 };

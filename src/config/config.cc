@@ -219,6 +219,31 @@ Config LoadConfigText(std::string_view toml_text, const std::string& origin,
   return ApplyOverrides(std::move(config), overrides);
 }
 
+Config OverlayTable(Config base, std::string_view toml_text, const std::string& origin,
+                    std::string_view table, const std::vector<std::string>& foreign_tables) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, origin);
+  } catch (const toml::parse_error& error) {
+    Fail(Where(error.source()) + OneLine(std::string(error.description())));
+  }
+  toml::table only;
+  for (const auto& [key, node] : root) {
+    const std::string name(key.str());
+    if (std::find(foreign_tables.begin(), foreign_tables.end(), name) != foreign_tables.end()) {
+      continue;
+    }
+    if (name != table) {
+      Fail(Where(key.source()) + "[" + name + "]: only [" + std::string(table) +
+           "] may be set here (the other sections are the sweep's own)");
+    }
+    only.insert(key, node);
+  }
+  ApplyToml(only, base, {});
+  ValidateConfig(base);
+  return base;
+}
+
 namespace {
 struct Preset {
   const char* name;

@@ -59,6 +59,13 @@ Config LoadConfigText(std::string_view toml_text, const std::string& origin,
                       const std::vector<std::string>& overrides,
                       const std::vector<std::string>& foreign_tables = {});
 
+// `base` with the keys of one table of the TOML text (e.g. [ddqn]) applied on top, then
+// ValidateConfig: how a sweep's extra learner (a preset or a file) is laid over the sweep's
+// configuration. Tables named in `foreign_tables` are skipped; any other table is refused
+// (ConfigError naming it), so that a learner cannot change the world it is compared in.
+Config OverlayTable(Config base, std::string_view toml_text, const std::string& origin,
+                    std::string_view table, const std::vector<std::string>& foreign_tables = {});
+
 // The built-in presets, configs/<name>.toml compiled in: their names ("paper", "quick") and
 // the text of one (nullopt for an unknown name). A preset may hold a [sweep] table beside the
 // configuration sections: pass {"sweep"} as foreign_tables to load one as a run configuration.

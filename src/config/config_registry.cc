@@ -78,6 +78,24 @@ Rule LayerSizes(int max_count, int max_width) {
               "]"};
 }
 
+// A learner's name: "ddqn" or "ddqn-" followed by dash-separated words of [a-z0-9], at most 40
+// characters, so that it can never be a heuristic's or an oracle's name.
+Rule LearnerName() {
+  return {[](const Value& v) {
+            const auto* s = std::get_if<std::string>(&v);
+            if (s == nullptr || s->size() > 40 || s->rfind("ddqn", 0) != 0) return false;
+            char last = 'q';
+            for (std::size_t i = 4; i < s->size(); ++i) {
+              const char c = (*s)[i];
+              const bool word = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+              if (!(word || (c == '-' && last != '-'))) return false;
+              last = c;
+            }
+            return s->size() == 4 || ((*s)[4] == '-' && last != '-');
+          },
+          "ddqn or ddqn-WORD[-WORD...] with words of a-z, 0-9 (at most 40 characters)"};
+}
+
 // Size caps, so that no configuration can ask for unbounded memory or time.
 constexpr int kMaxLayerWidth = 1024;
 constexpr int kMaxLayers = 8;
@@ -262,6 +280,10 @@ Registry BuildRegistry() {
 
   const Rule layers = LayerSizes(kMaxLayers, kMaxLayerWidth);
   SectionBuilder<DdqnParams>(r, "ddqn", &Config::ddqn, "Multi-agent Dueling Double DQN (SPEC §7)")
+      .Add("name", &DdqnParams::name,
+           "the learner's name: its strategy name in every output and its checkpoint's "
+           "(ddqn: the paper's; configs/improved.toml names its ddqn-improved) [-]",
+           LearnerName())
       .Add("trunk_layers", &DdqnParams::trunk_layers,
            "hidden sizes of the shared trunk, ReLU [units]", layers)
       .Add("value_layers", &DdqnParams::value_layers,

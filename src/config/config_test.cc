@@ -97,6 +97,7 @@ const std::vector<std::string>& EveryKeyChanged() {
       "ddqn.warmup_transitions=200",
       "ddqn.target_period=50",
       "ddqn.loss=huber",
+      "ddqn.name=ddqn-fixture-2",
       "ddqn.huber_delta=2",
       "ddqn.epsilon_start=0.9",
       "ddqn.epsilon_decay=0.999",
@@ -272,6 +273,42 @@ TEST(ConfigTest, CommunicationAcceptsTheOldBoolsAsAliases) {
   EXPECT_EQ(c.ddqn.communication, Communication::kNone);
   EXPECT_EQ(ConfigToJson(c)["ddqn"]["communication"], "none");
   EXPECT_EQ(GetConfigValue(Config{}, "ddqn.communication"), "chosen");
+}
+
+TEST(ConfigTest, LearnerNamesStartWithDdqnAndAreDashSeparatedWords) {
+  for (const char* good : {"ddqn", "ddqn-improved", "ddqn-n3-polyak", "ddqn-2"}) {
+    EXPECT_EQ(LoadConfig(std::nullopt, {std::string("ddqn.name=") + good}).ddqn.name, good);
+  }
+  for (const char* bad : {"", "dqn", "ddqnx", "ddqn-", "ddqn--a", "ddqn-A", "ddqn_a", "min-radius",
+                          "ddqn-a b", "ddqn-012345678901234567890123456789012345"}) {
+    try {
+      LoadConfig(std::nullopt, {std::string("ddqn.name=") + bad});
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("ddqn.name")) << e.what();
+      EXPECT_THAT(e.what(), HasSubstr("ddqn or ddqn-WORD")) << e.what();
+    }
+  }
+}
+
+TEST(ConfigTest, OverlayTableSetsOnlyThatTable) {
+  const Config base = LoadConfig(std::nullopt, {"ddqn.batch_size=64", "flight.steps=30"});
+  const Config c = OverlayTable(base,
+                                "[sweep]\nuavs = [2]\n[ddqn]\nname = \"ddqn-b\"\n"
+                                "learning_rate = 1e-3\n",
+                                "b.toml", "ddqn", {"sweep"});
+  EXPECT_EQ(c.ddqn.name, "ddqn-b");
+  EXPECT_EQ(c.ddqn.learning_rate, 1e-3);
+  EXPECT_EQ(c.ddqn.batch_size, 64);  // the base's, kept
+  EXPECT_EQ(c.flight.steps, 30);
+  try {
+    OverlayTable(base, "[ddqn]\nname = \"ddqn-b\"\n[trial]\nneighbours = 3\n", "b.toml", "ddqn");
+    ADD_FAILURE() << "accepted [trial]";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("b.toml:3:2: [trial]: only [ddqn] may be set here"))
+        << e.what();
+  }
+  EXPECT_THROW(OverlayTable(base, "[ddqn]\nbatch_size = 0\n", "b.toml", "ddqn"), ConfigError);
 }
 
 TEST(ConfigErrorTest, TomlValuesOfTheWrongType) {

@@ -70,11 +70,11 @@ void RunSweepJob(const Config& config, const SweepParams& params, const SweepJob
   const auto eval_start = std::chrono::steady_clock::now();
   const Checkpoint checkpoint = LoadCheckpoint(job.dir);
   SimulateRequest eval;
-  eval.strategies = SweepStrategies();
-  if (params.oracle_trials > 0) {
-    eval.strategies.insert(eval.strategies.end(), OracleNames().begin(), OracleNames().end());
-  }
-  eval.oracle_trials = params.oracle_trials;
+  // The first learner's job evaluates the heuristics (and oracles) beside it; every other
+  // learner's job only itself, on the same trials.
+  eval.strategies = job.learner == 0 ? SweepStrategies({job.learner_name}, params.oracle_trials > 0)
+                                     : std::vector<std::string>{job.learner_name};
+  eval.oracle_trials = job.learner == 0 ? params.oracle_trials : 0;
   eval.uavs = job.uavs;
   eval.episodes = params.eval_episodes;
   eval.seed = job.eval_seed;
@@ -121,9 +121,12 @@ std::string RunSweep(const Config& config, const SweepParams& params,
   const auto log = [&](const std::string& line) {
     if (options.log) options.log(prefix + line);
   };
-  const std::vector<SweepJob> jobs = SweepJobs(params, options.out);
+  const std::vector<SweepLearner> learners = SweepLearners(config, params);
+  std::vector<std::string> learner_names;
+  for (const SweepLearner& l : learners) learner_names.push_back(l.name());
+  const std::vector<SweepJob> jobs = SweepJobs(params, options.out, learner_names);
   const std::vector<int> rank_of = AssignSweepJobs(jobs, params, comm.size());
-  const nlohmann::json wanted = SweepConfigJson(config, params, options);
+  const nlohmann::json wanted = SweepConfigJson(config, params, options, learners);
   const std::string config_path = (fs::path(options.out) / "config.json").string();
 
   // Runs `step` on this rank, then agrees with every rank on the worst outcome: 0 ok, 2 bad
@@ -172,7 +175,8 @@ std::string RunSweep(const Config& config, const SweepParams& params,
       const SweepJob& job = jobs[i];
       const std::string name = "job " + std::to_string(i + 1) + "/" + std::to_string(total) +
                                " U=" + std::to_string(job.uavs) + " seed " +
-                               std::to_string(job.seed_index);
+                               std::to_string(job.seed_index) +
+                               (learners.size() > 1 ? " " + job.learner_name : std::string());
       if (SweepJobDone(job)) {
         log("sweep: " + name + ": already done (" + job.dir + "/episodes.csv)");
         continue;
@@ -182,7 +186,7 @@ std::string RunSweep(const Config& config, const SweepParams& params,
           std::to_string(params.train_episodes) + " episodes, then evaluating " +
           std::to_string(params.eval_episodes) + " in " + job.dir + "; " +
           Fixed(Seconds(start), 0) + " s elapsed");
-      RunSweepJob(config, params, job, options);
+      RunSweepJob(learners[job.learner].config, params, job, options);
       log("sweep: " + name + ": done in " + Fixed(Seconds(job_start), 1) + " s; " +
           Fixed(Seconds(start), 0) + " s elapsed");
     }

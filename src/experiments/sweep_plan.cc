@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "agents/heuristics.h"
+#include "agents/oracle_transit.h"
 #include "util/errors.h"
+#include "util/files.h"
 #include "util/text.h"
 
 namespace fwuav {
@@ -159,11 +161,30 @@ SweepFileParams ParseSweepTable(const toml::table& table, const std::string& sou
       p.log_steps_episodes = static_cast<int>(TomlInteger(node, full, source, 0, kMaxEpisodes));
     } else if (key == "oracle_trials") {
       p.oracle_trials = static_cast<int>(TomlInteger(node, full, source, 0, kMaxEpisodes));
+    } else if (key == "learners") {
+      const toml::array* a = node.as_array();
+      std::vector<std::string> names;
+      if (a != nullptr) {
+        for (const toml::node& e : *a) {
+          if (!e.is_string()) {
+            names.clear();
+            break;
+          }
+          names.push_back(e.as_string()->get());
+        }
+      }
+      if (names.empty()) {
+        FailAt(source, node.source(),
+               full + " = " + TomlValueText(node) +
+                   ": expected a non-empty array of strings (\"ddqn\", preset names, files)");
+      }
+      p.learners = names;
     } else {
       FailAt(source, key_node.source(),
              "unknown key '" + full +
                  "' (the [sweep] table takes uavs, train_episodes, "
-                 "eval_episodes, seeds, seed, log_steps_uavs, log_steps_episodes, oracle_trials; "
+                 "eval_episodes, seeds, seed, log_steps_uavs, log_steps_episodes, oracle_trials, "
+                 "learners; "
                  "the episode length is [flight] steps)");
     }
   }
@@ -172,13 +193,44 @@ SweepFileParams ParseSweepTable(const toml::table& table, const std::string& sou
 
 }  // namespace
 
-const std::vector<std::string>& SweepStrategies() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = {"ddqn"};
-    for (const std::string& h : HeuristicNames()) n.push_back(h);
-    return n;
-  }();
+std::vector<std::string> SweepStrategies(const std::vector<std::string>& learner_names,
+                                         bool oracles) {
+  std::vector<std::string> names = learner_names;
+  for (const std::string& h : HeuristicNames()) names.push_back(h);
+  if (oracles) names.insert(names.end(), OracleNames().begin(), OracleNames().end());
   return names;
+}
+
+std::vector<SweepLearner> SweepLearners(const Config& base, const SweepParams& params) {
+  std::vector<SweepLearner> learners;
+  std::set<std::string> names;
+  for (const std::string& spec : params.learners) {
+    SweepLearner learner{spec, base};
+    if (spec != "ddqn") {
+      std::string text;
+      std::string origin = spec;
+      if (const std::optional<std::string_view> preset = PresetText(spec)) {
+        text = std::string(*preset);
+        origin = "configs/" + spec + ".toml";
+      } else {
+        try {
+          text = ReadFile(spec);
+        } catch (const ReadError& e) {
+          std::string presets;
+          for (const std::string& n : PresetNames()) presets += (presets.empty() ? "" : ", ") + n;
+          throw InputError("sweep.learners: '" + spec + "' is neither a preset (" + presets +
+                           ") nor a readable file: " + e.what());
+        }
+      }
+      learner.config = OverlayTable(base, text, origin, "ddqn", {"sweep"});
+    }
+    if (!names.insert(learner.name()).second) {
+      throw InputError("sweep.learners: two learners are named '" + learner.name() +
+                       "' (set ddqn.name in one of them)");
+    }
+    learners.push_back(std::move(learner));
+  }
+  return learners;
 }
 
 std::vector<int> ParseUavsSpec(std::string_view spec) { return ParseUavs(spec, "--uavs"); }
@@ -193,21 +245,28 @@ std::uint64_t SweepEvalSeed(std::uint64_t train_seed) {
   return DeriveSeed(train_seed, kSweepEvalStream, 0);
 }
 
-std::vector<SweepJob> SweepJobs(const SweepParams& params, const std::string& out) {
+std::vector<SweepJob> SweepJobs(const SweepParams& params, const std::string& out,
+                                const std::vector<std::string>& learner_names) {
   std::vector<int> uavs = params.uavs;
   std::sort(uavs.rbegin(), uavs.rend());
   std::vector<SweepJob> jobs;
   for (int u : uavs) {
     for (int k = 0; k < params.seeds; ++k) {
-      SweepJob job;
-      job.uavs = u;
-      job.seed_index = k;
-      job.train_seed = SweepTrainSeed(params.seed, k);
-      job.eval_seed = SweepEvalSeed(job.train_seed);
-      fs::path dir = fs::path(out) / JobName(u);
-      if (params.seeds > 1) dir /= "seed" + std::to_string(k);
-      job.dir = dir.string();
-      jobs.push_back(job);
+      for (std::size_t l = 0; l < learner_names.size(); ++l) {
+        SweepJob job;
+        job.uavs = u;
+        job.seed_index = k;
+        job.learner = static_cast<int>(l);
+        job.learner_name = learner_names[l];
+        // Every learner of (U, k) trains on the same trials and is evaluated on the same ones.
+        job.train_seed = SweepTrainSeed(params.seed, k);
+        job.eval_seed = SweepEvalSeed(job.train_seed);
+        fs::path dir = fs::path(out) / JobName(u);
+        if (l > 0) dir /= learner_names[l];
+        if (params.seeds > 1) dir /= "seed" + std::to_string(k);
+        job.dir = dir.string();
+        jobs.push_back(job);
+      }
     }
   }
   return jobs;

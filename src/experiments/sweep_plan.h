@@ -21,8 +21,10 @@ namespace fwuav {
 inline constexpr RngStream kSweepSeedStream = static_cast<RngStream>(0x5357'4545'5001ULL);
 inline constexpr RngStream kSweepEvalStream = static_cast<RngStream>(0x5357'4545'5002ULL);
 
-// Strategies in sweep.csv order.
-const std::vector<std::string>& SweepStrategies();
+// The strategies in sweep.csv order: the learners' names, the heuristics, then (with oracle
+// trials) the oracles.
+std::vector<std::string> SweepStrategies(const std::vector<std::string>& learner_names,
+                                         bool oracles);
 
 // The parameters that determine a sweep's results (with the Config): compared on resume.
 struct SweepParams {
@@ -34,15 +36,34 @@ struct SweepParams {
   int log_steps_uavs = 6;      // write steps.csv for this U's evaluation (0: none)
   int log_steps_episodes = 1;  // ... for its first this many evaluation episodes
   int oracle_trials = 0;       // evaluate the oracle on the first this many trials (0: none)
+  // The learners trained and evaluated at every (U, seed): "ddqn" is the sweep's configuration
+  // itself; any other entry is a preset name or a TOML file whose [ddqn] table is laid over it
+  // (OverlayTable), e.g. "improved" (configs/improved.toml). Names (ddqn.name) must differ.
+  std::vector<std::string> learners = {"ddqn"};
 };
 
-// One (U, seed index) job.
+// One learner of a sweep: its entry in SweepParams::learners and its configuration (the sweep's,
+// with the entry's [ddqn] table laid over it).
+struct SweepLearner {
+  std::string spec;
+  Config config;
+  const std::string& name() const { return config.ddqn.name; }
+};
+
+// Loads every entry of params.learners over `base`. Throws InputError for an unknown preset
+// or unreadable file, ConfigError for a bad [ddqn] table or any other table, InputError if two
+// learners share a name.
+std::vector<SweepLearner> SweepLearners(const Config& base, const SweepParams& params);
+
+// One (U, seed index, learner) job.
 struct SweepJob {
   int uavs = 0;
   int seed_index = 0;
+  int learner = 0;  // index into the sweep's learners
+  std::string learner_name = "ddqn";
   std::uint64_t train_seed = 0;
   std::uint64_t eval_seed = 0;
-  std::string dir;  // DIR/uNN or DIR/uNN/seedK
+  std::string dir;  // DIR/uNN or DIR/uNN/seedK; DIR/uNN/NAME[/seedK] for learners after the first
 };
 
 // How a sweep runs (not part of its results).
@@ -70,8 +91,10 @@ std::vector<int> ParseUavsSpec(std::string_view spec);
 std::uint64_t SweepTrainSeed(std::uint64_t seed, int seed_index);
 std::uint64_t SweepEvalSeed(std::uint64_t train_seed);
 
-// Every job of the sweep, largest fleet first (then seed index ascending).
-std::vector<SweepJob> SweepJobs(const SweepParams& params, const std::string& out);
+// Every job of the sweep, largest fleet first (then seed index, then learner ascending), for
+// learners of these names (SweepLearner::name, in params.learners order).
+std::vector<SweepJob> SweepJobs(const SweepParams& params, const std::string& out,
+                                const std::vector<std::string>& learner_names = {"ddqn"});
 
 // The rank that runs each job (same order as `jobs`): longest-processing-time-first over the
 // estimated cost U^2 x (train + eval episodes); ties go to the lowest rank. Deterministic.
@@ -80,12 +103,14 @@ std::vector<int> AssignSweepJobs(const std::vector<SweepJob>& jobs, const SweepP
 
 // A sweep config file: an ordinary config TOML file (LoadConfig) that may also hold a [sweep]
 // table with uavs (array or spec string), train_episodes, eval_episodes, seeds, seed,
-// log_steps_uavs, log_steps_episodes, oracle_trials. Unset members are nullopt.
+// log_steps_uavs, log_steps_episodes, oracle_trials, learners (an array of strings). Unset
+// members are nullopt.
 struct SweepFileParams {
   std::optional<std::vector<int>> uavs;
   std::optional<int> train_episodes, eval_episodes, seeds, log_steps_uavs, log_steps_episodes,
       oracle_trials;
   std::optional<std::uint64_t> seed;
+  std::optional<std::vector<std::string>> learners;
 };
 struct SweepConfigFile {
   SweepFileParams sweep;

@@ -35,7 +35,8 @@ int CsvInt(std::string_view text, const std::string& where) {
 bool SweepJobDone(const SweepJob& job) { return fs::exists(fs::path(job.dir) / "episodes.csv"); }
 
 nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
-                               const SweepRunOptions& options) {
+                               const SweepRunOptions& options,
+                               const std::vector<SweepLearner>& learners) {
   nlohmann::json run = options.extra.is_object() ? options.extra : nlohmann::json::object();
   run["threads"] = options.threads;
   run["checkpoint_every"] = options.checkpoint_every;
@@ -48,6 +49,15 @@ nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
                 {"log_steps_uavs", params.log_steps_uavs},
                 {"log_steps_episodes", params.log_steps_episodes},
                 {"oracle_trials", params.oracle_trials}};
+  // Only beyond the default, so that a sweep of the sweep's own learner compares as before.
+  if (params.learners != std::vector<std::string>{"ddqn"}) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const SweepLearner& l : learners) {
+      list.push_back(
+          {{"spec", l.spec}, {"name", l.name()}, {"ddqn", ConfigToJson(l.config)["ddqn"]}});
+    }
+    j["sweep"]["learners"] = list;
+  }
   return j;
 }
 
@@ -117,18 +127,20 @@ std::string SweepCsv(const SweepParams& params, const std::vector<SweepJob>& job
     for (const SweepJob& job : jobs) {
       if (job.uavs == u) of_u.push_back(&job);
     }
-    std::sort(of_u.begin(), of_u.end(),
-              [](const SweepJob* a, const SweepJob* b) { return a->seed_index < b->seed_index; });
+    std::sort(of_u.begin(), of_u.end(), [](const SweepJob* a, const SweepJob* b) {
+      return std::pair(a->learner, a->seed_index) < std::pair(b->learner, b->seed_index);
+    });
     std::vector<EpisodeResult> rows;
     for (const SweepJob* job : of_u) {
       std::vector<EpisodeResult> r =
           ReadEpisodesCsv((fs::path(job->dir) / "episodes.csv").string());
       rows.insert(rows.end(), r.begin(), r.end());
     }
-    std::vector<std::string> names = SweepStrategies();
-    if (params.oracle_trials > 0)
-      names.insert(names.end(), OracleNames().begin(), OracleNames().end());
-    for (const std::string& name : names) {
+    std::vector<std::string> learner_names;
+    for (const SweepJob& job : jobs) {
+      if (job.uavs == u && job.seed_index == 0) learner_names.push_back(job.learner_name);
+    }
+    for (const std::string& name : SweepStrategies(learner_names, params.oracle_trials > 0)) {
       std::vector<double> ee, tp, en;
       for (const EpisodeResult& r : rows) {
         if (r.strategy != name) continue;

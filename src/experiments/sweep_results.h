@@ -19,9 +19,11 @@ namespace fwuav {
 bool SweepJobDone(const SweepJob& job);
 
 // DIR/config.json's content: ConfigToJson, "seed", "version", "command" = "sweep", "sweep"
-// (the SweepParams) and "run" (options.extra and threads; not compared on resume).
+// (the SweepParams; with learners beyond the sweep's own, "learners": [{spec, name, ddqn}]) and
+// "run" (options.extra and threads; not compared on resume).
 nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
-                               const SweepRunOptions& options);
+                               const SweepRunOptions& options,
+                               const std::vector<SweepLearner>& learners = {});
 
 // Throws InputError if `existing` (DIR/config.json of an earlier run) describes a different
 // sweep than `wanted` (everything but "version" and "run" compared), naming the first differing
@@ -30,7 +32,8 @@ void CheckSameSweep(const nlohmann::json& existing, const nlohmann::json& wanted
                     const std::string& out);
 
 // sweep.csv from the episodes.csv of every job: one row per (U, strategy) over the evaluation
-// episodes of all seeds, U ascending, strategies in SweepStrategies() order.
+// episodes of all seeds, U ascending, strategies in SweepStrategies() order (the learners as
+// named by the jobs).
 std::string SweepCsv(const SweepParams& params, const std::vector<SweepJob>& jobs);
 
 inline constexpr const char* kSweepHeader =

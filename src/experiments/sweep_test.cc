@@ -204,6 +204,84 @@ TEST(SweepTest, SeveralSeedsPoolTheirEpisodes) {
   EXPECT_NE(ReadText(out / "u02/seed0/episodes.csv"), ReadText(out / "u02/seed1/episodes.csv"));
 }
 
+TEST(SweepTest, ExtraLearnersTrainBesideTheFirstWhoseFilesAreUnchanged) {
+  // A learner file: the sweep's configuration with one [ddqn] change and its own name.
+  const fs::path dir = FreshDir("learners");
+  fs::create_directories(dir);
+  const fs::path file = dir / "wide.toml";
+  std::ofstream(file)
+      << "[sweep]\nuavs = [9]\n[ddqn]\nname = \"ddqn-wide\"\nlearning_rate = 1e-3\n";
+  SweepParams params = TinyParams();
+  const std::string alone = Sweep(TinyConfig(), params, dir / "alone");
+  params.learners = {"ddqn", file.string()};
+  const std::string both = Sweep(TinyConfig(), params, dir / "both");
+  // The first learner's folders are byte-identical to a sweep without the second.
+  for (const char* f : {"u02/episodes.csv", "u02/training.csv", "u03/steps.csv"}) {
+    EXPECT_EQ(ReadText(dir / "alone" / f), ReadText(dir / "both" / f)) << f;
+  }
+  // The second trains in uNN/NAME/ with its [ddqn] laid over the sweep's and is evaluated alone,
+  // on the same trials.
+  const std::string job = ReadText(dir / "both" / "u02" / "ddqn-wide" / "config.json");
+  EXPECT_THAT(job, HasSubstr("\"learning_rate\": 0.001"));
+  EXPECT_THAT(job, HasSubstr("\"batch_size\": 16"));  // the sweep's, kept
+  const std::string eps = ReadText(dir / "both" / "u02" / "ddqn-wide" / "episodes.csv");
+  EXPECT_THAT(eps, HasSubstr(",ddqn-wide,"));
+  EXPECT_THAT(eps, ::testing::Not(HasSubstr(",min-radius,")));
+  EXPECT_TRUE(fs::exists(dir / "both" / "u03" / "ddqn-wide" / "steps.csv"));
+  // sweep.csv: the learners first, then the heuristics; the rows of `alone` unchanged.
+  const auto rows = CsvRows(both);
+  ASSERT_EQ(rows.size(), 1u + 2 * 6);  // header + 2 U x (2 learners + 4 heuristics)
+  EXPECT_EQ(rows[1][1], "ddqn");
+  EXPECT_EQ(rows[2][1], "ddqn-wide");
+  EXPECT_EQ(rows[3][1], "min-radius");
+  const auto alone_rows = CsvRows(alone);
+  EXPECT_EQ(alone_rows[1], rows[1]);
+  EXPECT_EQ(alone_rows[2], rows[3]);
+  EXPECT_NE(rows[1][3], rows[2][3]);  // another learning rate, another result
+  // Resuming with another learner list is refused, naming the key.
+  params.learners = {"ddqn"};
+  try {
+    Sweep(TinyConfig(), params, dir / "both");
+    ADD_FAILURE() << "resumed with other learners";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("sweep.learners"));
+  }
+}
+
+TEST(SweepLearnersTest, RefusesOtherTablesDuplicateNamesAndUnknownEntries) {
+  const fs::path dir = FreshDir("learner_files");
+  fs::create_directories(dir);
+  SweepParams params = TinyParams();
+  std::ofstream(dir / "world.toml") << "[ddqn]\nname = \"ddqn-x\"\n[flight]\nsteps = 9\n";
+  params.learners = {"ddqn", (dir / "world.toml").string()};
+  try {
+    SweepLearners(TinyConfig(), params);
+    ADD_FAILURE() << "a learner changed [flight]";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("[flight]: only [ddqn] may be set here"));
+  }
+  std::ofstream(dir / "same.toml") << "[ddqn]\nlearning_rate = 1e-3\n";  // still named ddqn
+  params.learners = {"ddqn", (dir / "same.toml").string()};
+  try {
+    SweepLearners(TinyConfig(), params);
+    ADD_FAILURE() << "two learners named ddqn";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("two learners are named 'ddqn'"));
+  }
+  params.learners = {"ddqn", "no-such-preset"};
+  try {
+    SweepLearners(TinyConfig(), params);
+    ADD_FAILURE() << "an unknown learner";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'no-such-preset' is neither a preset"));
+  }
+  EXPECT_EQ(
+      *LoadSweepConfig("[sweep]\nlearners = [\"ddqn\", \"a.toml\"]\n", "x", {}).sweep.learners,
+      (std::vector<std::string>{"ddqn", "a.toml"}));
+  EXPECT_THROW(LoadSweepConfig("[sweep]\nlearners = []\n", "x", {}), ConfigError);
+  EXPECT_THROW(LoadSweepConfig("[sweep]\nlearners = [1]\n", "x", {}), ConfigError);
+}
+
 TEST(LoadSweepConfigTest, TakesTheSweepTableOutAndKeepsLineNumbers) {
   const std::string text =
       "[sweep]\n"

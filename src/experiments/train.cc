@@ -201,7 +201,7 @@ PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const Config
     std::unique_ptr<DdqnFleet> fleet;
   };
   return [=](const std::string& name) -> std::unique_ptr<Policy> {
-    if (name != "ddqn") return baselines(name);
+    if (name != params.name) return baselines(name);
     auto fleet = std::make_unique<DdqnFleet>(params, uavs, seed);
     fleet->Load(*tensors);
     return std::make_unique<Owned>(std::move(fleet));

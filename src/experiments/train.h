@@ -59,8 +59,9 @@ Checkpoint LoadCheckpoint(const std::string& file_or_folder);
 // uninterrupted run. Returns the final checkpoint path.
 std::string RunTrain(const Config& config, const TrainRequest& request);
 
-// A factory of greedy ddqn policies (one fleet copy per call) from a checkpoint, plus the
-// baselines of BaselineFactory (heuristics and oracle), for RunSimulate.
+// A factory of greedy policies of the checkpoint's learner, named by its ddqn.name ("ddqn" for
+// the paper's; one fleet copy per call), plus the baselines of BaselineFactory (heuristics and
+// oracles), for RunSimulate.
 PolicyFactory CheckpointPolicyFactory(const Checkpoint& checkpoint, const Config& config);
 
 }  // namespace fwuav
