@@ -18,6 +18,12 @@ enum class Communication {
   kPrevious,  // the neighbours' actions of the previous timestep (-1 at t = 1): simultaneous moves
 };
 
+// What an agent is rewarded (config names "local-change", "difference").
+enum class Reward {
+  kLocalChange,  // the paper's (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 (SPEC §7)
+  kDifference,   // counterfactual: its own action at t vs keep, at t+1 (agents/difference_reward.h)
+};
+
 // Multi-agent Dueling DQN settings (SPEC §7). Defaults are the paper's / SPEC's.
 struct DdqnParams {
   // Network.
@@ -31,7 +37,8 @@ struct DdqnParams {
   DecisionOrder decision_order = DecisionOrder::kRandom;  // random permutation per timestep
   bool shared_parameters = false;                         // one network for all agents
   // Learning.
-  double learning_rate = 5e-5;  // Adam step size
+  Reward reward = Reward::kLocalChange;  // the paper's local change of EEloc
+  double learning_rate = 5e-5;           // Adam step size
   double adam_beta1 = 0.9;
   double adam_beta2 = 0.999;
   double adam_epsilon = 1e-7;

@@ -101,7 +101,7 @@ DdqnPolicy::DdqnPolicy(DdqnFleet& fleet, Mode mode)
       mode_(mode),
       uavs_(fleet.uavs()),
       observer_(fleet.uavs(), fleet.params().state_stack, fleet.params().communication,
-                fleet.params().decision_order) {
+                fleet.params().decision_order, fleet.params().reward) {
   exploration_.resize(static_cast<std::size_t>(uavs_));
   previous_stacked_.assign(static_cast<std::size_t>(uavs_),
                            std::vector<float>(observer_.observation_size()));

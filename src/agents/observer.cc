@@ -7,8 +7,13 @@
 
 namespace fwuav {
 
-Observer::Observer(int uavs, int state_stack, Communication communication, DecisionOrder order)
-    : uavs_(uavs), depth_(state_stack), communication_(communication), decision_order_(order) {
+Observer::Observer(int uavs, int state_stack, Communication communication, DecisionOrder order,
+                   Reward reward)
+    : uavs_(uavs),
+      depth_(state_stack),
+      communication_(communication),
+      decision_order_(order),
+      reward_kind_(reward) {
   if (uavs < 1 || state_stack < 1) {
     throw std::invalid_argument("observer: needs uavs >= 1 and state_stack >= 1, got " +
                                 std::to_string(uavs) + " and " + std::to_string(state_stack));
@@ -54,6 +59,10 @@ void Observer::Measure(const Environment& env) {
                        ? (local_ee_[i] - previous_local_ee_[i]) / first_local_ee_[i]
                        : 0.0;
     }
+  }
+  if (reward_kind_ == Reward::kDifference) {
+    if (!first) difference_.Compute(env, before_, first_local_ee_, reward_);
+    before_.Capture(env);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "agents/ddqn_params.h"
+#include "agents/difference_reward.h"
 #include "agents/state_encoder.h"
 #include "sim/environment.h"
 #include "util/rng.h"
@@ -27,7 +28,8 @@ namespace fwuav {
 // previous timestep (-1 at t = 1), which needs no order (simultaneous moves).
 class Observer {
  public:
-  Observer(int uavs, int state_stack, Communication communication, DecisionOrder order);
+  Observer(int uavs, int state_stack, Communication communication, DecisionOrder order,
+           Reward reward = Reward::kLocalChange);
 
   int uavs() const { return uavs_; }
   int observation_size() const { return depth_ * kStateFeatures; }
@@ -38,6 +40,8 @@ class Observer {
 
   // Reads EE_i^t and EEloc_i^t of the environment's current timestep and computes the rewards of
   // the decisions that led to it: rho_i^t = (EEloc_i^t - EEloc_i^{t-1}) / EEloc_i^1 (0 at t = 1).
+  // With Reward::kDifference, rho_i^t = D_i of difference_reward.h instead (0 at t = 1), from the
+  // fleet state kept at the previous Measure: call it once per timestep.
   void Measure(const Environment& env);
 
   // Draws this timestep's decision order (a Fisher-Yates permutation with the order generator,
@@ -71,6 +75,7 @@ class Observer {
   int depth_;
   Communication communication_;
   DecisionOrder decision_order_;
+  Reward reward_kind_;
   Rng order_rng_;
   std::vector<int> order_, chosen_, previous_action_;
   std::vector<char> observed_;
@@ -78,6 +83,8 @@ class Observer {
   std::vector<double> ee_change_, reward_;
   std::vector<StateStack> stacks_;
   std::vector<float> features_;
+  FleetState before_;  // Reward::kDifference: the fleet at the previous measurement
+  DifferenceReward difference_;
 };
 
 }  // namespace fwuav

@@ -284,6 +284,11 @@ Registry BuildRegistry() {
                {{"random", DecisionOrder::kRandom}, {"fixed", DecisionOrder::kFixed}})
       .Add("shared_parameters", &DdqnParams::shared_parameters,
            "one network shared by all agents [-]", Any())
+      .AddEnum("reward", &DdqnParams::reward,
+               "agent reward: local-change (the paper's (EEloc^{t+1} - EEloc^t) / EEloc^1) or "
+               "difference (EEloc^{t+1} minus EEloc^{t+1} had the agent kept its orbit, / "
+               "EEloc^1) [-]",
+               {{"local-change", Reward::kLocalChange}, {"difference", Reward::kDifference}})
       .Add("learning_rate", &DdqnParams::learning_rate, "Adam step size [-]", Above(0))
       .Add("adam_beta1", &DdqnParams::adam_beta1, "Adam first-moment decay [-]",
            Between(0, 1, false, /*hi_open=*/true))

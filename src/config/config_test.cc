@@ -258,6 +258,16 @@ TEST(ConfigErrorTest, ValuesThatDoNotParse) {
   EXPECT_EQ(SetError({"flight.steps="}), "config: flight.steps = '': expected an integer");
 }
 
+TEST(ConfigTest, RewardParsesAndDefaultsToTheLocalChange) {
+  EXPECT_EQ(Config{}.ddqn.reward, Reward::kLocalChange);
+  EXPECT_EQ(GetConfigValue(Config{}, "ddqn.reward"), "local-change");
+  const Config c = ApplyOverrides({}, {"ddqn.reward=difference"});
+  EXPECT_EQ(c.ddqn.reward, Reward::kDifference);
+  EXPECT_EQ(ConfigToJson(c)["ddqn"]["reward"], "difference");
+  EXPECT_EQ(SetError({"ddqn.reward=global"}),
+            "config: ddqn.reward = 'global': must be one of local-change, difference");
+}
+
 TEST(ConfigTest, CommunicationAcceptsTheOldBoolsAsAliases) {
   EXPECT_EQ(ApplyOverrides({}, {"ddqn.communication=true"}).ddqn.communication,
             Communication::kChosen);
