@@ -86,6 +86,7 @@ const std::vector<std::string>& EveryKeyChanged() {
       "ddqn.state_stack=2",
       "ddqn.communication=false",
       "ddqn.decision_order=fixed",
+      "ddqn.reward=difference",
       "ddqn.shared_parameters=true",
       "ddqn.learning_rate=1e-3",
       "ddqn.adam_beta1=0.8",
