@@ -43,7 +43,7 @@ EpisodeStart RandomStart(int uavs, const FlightParams& f, Rng& rng) {
 // (1) The fast D_i against a brute force: a copy of the environment at t stepped with UAV i's
 // action replaced by keep, every other action unchanged, and LocalEeBitsPerJ of both.
 TEST(DifferenceRewardTest, MatchesTheBruteForceCounterfactual) {
-  double worst_d = 0.0, worst_ee = 0.0;
+  double worst_d = 0.0, worst_ee = 0.0, worst_at = 0.0, smallest = 1.0;
   int compared = 0;
   for (int uavs : {2, 7, 12}) {
     for (int trial_index = 0; trial_index < 3; ++trial_index) {
@@ -87,7 +87,9 @@ TEST(DifferenceRewardTest, MatchesTheBruteForceCounterfactual) {
             EXPECT_EQ(d[i], 0.0);
           }
           if (reference != 0.0) {
-            worst_d = std::max(worst_d, std::abs(d[i] - reference) / std::abs(reference));
+            const double rel = std::abs(d[i] - reference) / std::abs(reference);
+            if (rel > worst_d) worst_d = rel, worst_at = reference;
+            smallest = std::min(smallest, std::abs(reference));
             ++compared;
           }
           worst_ee =
@@ -97,8 +99,10 @@ TEST(DifferenceRewardTest, MatchesTheBruteForceCounterfactual) {
     }
   }
   EXPECT_GT(compared, 100);
-  std::printf("compared %d non-zero D_i: max relative error of D %.3g, of EEloc_cf %.3g\n",
-              compared, worst_d, worst_ee);
+  std::printf(
+      "compared %d non-zero D_i (smallest |D| %.3g): max relative error of D %.3g (at D = %.3g), "
+      "of EEloc_cf %.3g\n",
+      compared, smallest, worst_d, worst_at, worst_ee);
 }
 
 // (2) A kept action, or one the bounds turn into keep, gives exactly 0.0.
