@@ -86,6 +86,7 @@ const std::vector<std::string>& EveryKeyChanged() {
       "ddqn.state_stack=2",
       "ddqn.communication=false",
       "ddqn.decision_order=fixed",
+      "ddqn.reward=difference",
       "ddqn.shared_parameters=true",
       "ddqn.learning_rate=1e-3",
       "ddqn.adam_beta1=0.8",
@@ -257,6 +258,16 @@ TEST(ConfigErrorTest, ValuesThatDoNotParse) {
   EXPECT_THAT(SetError({"ddqn.trunk_layers=64,x"}),
               StartsWith("config: ddqn.trunk_layers = '64,x': expected a list of integers"));
   EXPECT_EQ(SetError({"flight.steps="}), "config: flight.steps = '': expected an integer");
+}
+
+TEST(ConfigTest, RewardParsesAndDefaultsToTheLocalChange) {
+  EXPECT_EQ(Config{}.ddqn.reward, Reward::kLocalChange);
+  EXPECT_EQ(GetConfigValue(Config{}, "ddqn.reward"), "local-change");
+  const Config c = ApplyOverrides({}, {"ddqn.reward=difference"});
+  EXPECT_EQ(c.ddqn.reward, Reward::kDifference);
+  EXPECT_EQ(ConfigToJson(c)["ddqn"]["reward"], "difference");
+  EXPECT_EQ(SetError({"ddqn.reward=global"}),
+            "config: ddqn.reward = 'global': must be one of local-change, difference");
 }
 
 TEST(ConfigTest, CommunicationAcceptsTheOldBoolsAsAliases) {
