@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "agents/action_encoding.h"
 #include "nn/dqn_learner.h"
 
 namespace fwuav {
@@ -46,6 +47,8 @@ struct DdqnParams {
   double epsilon_start = 1.0;
   double epsilon_decay = 0.99995;  // multiplied after every timestep
   double epsilon_min = 0.001;
+  // State (continued).
+  ActionEncoding action_encoding = ActionEncoding::kScalar;  // actions as a / 4 or one-hot
 };
 
 // The network and learning settings of `params`; input_size = features per stacked state.

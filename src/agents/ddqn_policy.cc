@@ -17,7 +17,8 @@ double NextEpsilon(double epsilon, const DdqnParams& params) {
 namespace {
 
 LearnerConfig LearnerConfigFor(const DdqnParams& params) {
-  return LearnerConfigFromDdqnParams(params, params.state_stack * kStateFeatures, kNumActions);
+  return LearnerConfigFromDdqnParams(
+      params, params.state_stack * StateFeatures(params.action_encoding), kNumActions);
 }
 
 // Doubles in checkpoint metadata as hexadecimal floating point: exact round trip.
@@ -101,7 +102,7 @@ DdqnPolicy::DdqnPolicy(DdqnFleet& fleet, Mode mode)
       mode_(mode),
       uavs_(fleet.uavs()),
       observer_(fleet.uavs(), fleet.params().state_stack, fleet.params().communication,
-                fleet.params().decision_order) {
+                fleet.params().decision_order, fleet.params().action_encoding) {
   exploration_.resize(static_cast<std::size_t>(uavs_));
   previous_stacked_.assign(static_cast<std::size_t>(uavs_),
                            std::vector<float>(observer_.observation_size()));

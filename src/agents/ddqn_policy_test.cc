@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/scenario.h"
 
@@ -89,6 +92,69 @@ TEST(DdqnPolicyTest, GreedyModeIsDeterministicPerEpisodeSeed) {
   EXPECT_EQ(a, b);
   EXPECT_EQ(fleet.learner(0).replay().size(), 0);
   EXPECT_EQ(fleet.epsilon(), 1.0);
+}
+
+// Trains a one-hot fleet for a few short episodes, then plays one greedy episode; returns the
+// saved tensors and the greedy actions.
+std::pair<TensorMap, std::vector<int>> TrainOneHot(std::uint64_t seed) {
+  WorldParams w;
+  w.flight.steps = 12;
+  Environment env(w);
+  DdqnParams p = SmallParams();
+  p.action_encoding = ActionEncoding::kOneHot;
+  DdqnFleet fleet(p, 2, seed);
+  const Trial trial = TwoUavs();
+  std::vector<int> a(2);
+  {
+    DdqnPolicy train(fleet, DdqnPolicy::Mode::kTrain);
+    for (int e = 0; e < 3; ++e) {
+      env.Reset(trial, train.Start(trial, 10 + e));
+      while (!env.done()) {
+        train.Act(env, a);
+        env.Step(a);
+      }
+      train.Finish(env);
+    }
+  }
+  EXPECT_GT(fleet.learner(0).gradient_steps(), 0);
+  std::vector<int> greedy;
+  DdqnPolicy eval(fleet, DdqnPolicy::Mode::kGreedy);
+  env.Reset(trial, eval.Start(trial, 99));
+  while (!env.done()) {
+    eval.Act(env, a);
+    greedy.insert(greedy.end(), a.begin(), a.end());
+    env.Step(a);
+  }
+  TensorMap m;
+  fleet.Save(m);
+  return {std::move(m), greedy};
+}
+
+TEST(DdqnPolicyTest, OneHotTrainingAndEvaluationAreDeterministic) {
+  const auto [m1, greedy1] = TrainOneHot(5);
+  const auto [m2, greedy2] = TrainOneHot(5);
+  EXPECT_EQ(greedy1, greedy2);
+  EXPECT_EQ(SerializeSafetensors(m1), SerializeSafetensors(m2));
+  // The network input is state_stack x 44.
+  EXPECT_EQ(m1.tensors.at("agent0.replay.state").shape, (std::vector<std::int64_t>{64, 4 * 44}));
+}
+
+TEST(DdqnPolicyTest, OneHotCheckpointDoesNotLoadIntoAScalarFleet) {
+  DdqnParams one_hot = SmallParams();
+  one_hot.action_encoding = ActionEncoding::kOneHot;
+  TensorMap m;
+  DdqnFleet(one_hot, 2, 5).Save(m);
+  DdqnFleet scalar(SmallParams(), 2, 5);
+  try {
+    scalar.Load(m);
+    ADD_FAILURE() << "a one-hot checkpoint loaded into a scalar fleet";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("agent0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("176"), std::string::npos) << e.what();
+  }
+  DdqnFleet(SmallParams(), 2, 5).Save(m);
+  DdqnFleet again(one_hot, 2, 5);
+  EXPECT_THROW(again.Load(m), FormatError);
 }
 
 TEST(DdqnParams, LearnerConfigFromDefaultsIsThePapers) {

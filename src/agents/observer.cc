@@ -7,8 +7,13 @@
 
 namespace fwuav {
 
-Observer::Observer(int uavs, int state_stack, Communication communication, DecisionOrder order)
-    : uavs_(uavs), depth_(state_stack), communication_(communication), decision_order_(order) {
+Observer::Observer(int uavs, int state_stack, Communication communication, DecisionOrder order,
+                   ActionEncoding encoding)
+    : uavs_(uavs),
+      depth_(state_stack),
+      communication_(communication),
+      decision_order_(order),
+      encoding_(encoding) {
   if (uavs < 1 || state_stack < 1) {
     throw std::invalid_argument("observer: needs uavs >= 1 and state_stack >= 1, got " +
                                 std::to_string(uavs) + " and " + std::to_string(state_stack));
@@ -23,8 +28,8 @@ Observer::Observer(int uavs, int state_stack, Communication communication, Decis
                   &ee_change_, &reward_}) {
     v->assign(u, 0.0);
   }
-  stacks_.assign(u, StateStack(state_stack));
-  features_.resize(kStateFeatures);
+  stacks_.assign(u, StateStack(state_stack, state_features()));
+  features_.resize(static_cast<std::size_t>(state_features()));
 }
 
 void Observer::Start(std::uint64_t episode_seed) {
@@ -77,7 +82,7 @@ void Observer::Encode(const Environment& env, int uav) {
   const bool previous = communication_ == Communication::kPrevious;
   EncodeState(env, uav, ee_change_[uav], previous_action_[uav],
               previous ? previous_action_ : chosen_, communication_ != Communication::kNone,
-              features_);
+              features_, encoding_);
 }
 
 std::span<const float> Observer::Observe(const Environment& env, int uav) {
@@ -95,11 +100,11 @@ void Observer::Peek(const Environment& env, int uav, std::span<float> out) {
   }
   Encode(env, uav);
   std::copy(features_.begin(), features_.end(), out.begin());
+  const int n = state_features();
   for (int d = 1; d < depth_; ++d) {
     // The entry that Push would shift into slot d; an empty stack repeats the new state.
-    const float* from =
-        stacks_[uav].size() == 0 ? features_.data() : stacked.data() + (d - 1) * kStateFeatures;
-    std::copy(from, from + kStateFeatures, out.begin() + d * kStateFeatures);
+    const float* from = stacks_[uav].size() == 0 ? features_.data() : stacked.data() + (d - 1) * n;
+    std::copy(from, from + n, out.begin() + d * n);
   }
 }
 

@@ -27,10 +27,12 @@ namespace fwuav {
 // previous timestep (-1 at t = 1), which needs no order (simultaneous moves).
 class Observer {
  public:
-  Observer(int uavs, int state_stack, Communication communication, DecisionOrder order);
+  Observer(int uavs, int state_stack, Communication communication, DecisionOrder order,
+           ActionEncoding encoding = ActionEncoding::kScalar);
 
   int uavs() const { return uavs_; }
-  int observation_size() const { return depth_ * kStateFeatures; }
+  int state_features() const { return StateFeatures(encoding_); }  // per stacked state
+  int observation_size() const { return depth_ * state_features(); }
 
   // A new episode: seeds the decision order from DeriveSeed(episode_seed, kDecisionOrder, 0) (as
   // DdqnPolicy always has), empties the state stacks, forgets the previous actions.
@@ -71,6 +73,7 @@ class Observer {
   int depth_;
   Communication communication_;
   DecisionOrder decision_order_;
+  ActionEncoding encoding_;
   Rng order_rng_;
   std::vector<int> order_, chosen_, previous_action_;
   std::vector<char> observed_;

@@ -43,8 +43,8 @@ TEST(ObserverTest, PeekIsWhatObserveWillPushAndHasNoSideEffect) {
   EXPECT_TRUE(std::equal(peek.begin(), peek.end(), pushed.begin()));
   // After the first push all four stacked entries are the first state.
   for (int d = 1; d < 4; ++d) {
-    EXPECT_TRUE(std::equal(pushed.begin(), pushed.begin() + kStateFeatures,
-                           pushed.begin() + d * kStateFeatures));
+    EXPECT_TRUE(std::equal(pushed.begin(), pushed.begin() + kScalarStateFeatures,
+                           pushed.begin() + d * kScalarStateFeatures));
   }
 }
 
@@ -73,6 +73,43 @@ TEST(ObserverTest, NeighbourSlotsFollowTheCommunicationMode) {
     // UAV 0's closest neighbour is UAV 1 (previous action 2).
     EXPECT_FLOAT_EQ(s0[slot], c == Communication::kPrevious ? 0.5f : -1.0f);
   }
+}
+
+TEST(ObserverTest, OneHotStatesAreFortyFourFeaturesEachAndPeekStillAgrees) {
+  World w(4);
+  Observer o(3, 4, Communication::kChosen, DecisionOrder::kFixed, ActionEncoding::kOneHot);
+  EXPECT_EQ(o.state_features(), 44);
+  EXPECT_EQ(o.observation_size(), 4 * 44);
+  EXPECT_EQ(Observer(3, 4, Communication::kChosen, DecisionOrder::kFixed).observation_size(), 64);
+  o.Start(1);
+  o.Measure(w.env);
+  o.BeginDecisions();
+  o.Observe(w.env, 0);
+  o.Choose(0, 4);
+  std::vector<float> peek(o.observation_size());
+  o.Peek(w.env, 1, peek);
+  const auto s1 = o.Observe(w.env, 1);
+  ASSERT_EQ(s1.size(), 176u);
+  EXPECT_TRUE(std::equal(peek.begin(), peek.end(), s1.begin()));
+  // No previous action yet: all zeros; UAV 1's closest neighbour, UAV 0, chose 4.
+  for (int k = 3; k < 8; ++k) EXPECT_EQ(s1[k], 0.0f) << k;
+  const std::vector<float> block(s1.begin() + 14, s1.begin() + 19);
+  EXPECT_EQ(block, (std::vector<float>{0, 0, 0, 0, 1}));
+  for (int d = 1; d < 4; ++d) {
+    EXPECT_TRUE(std::equal(s1.begin(), s1.begin() + 44, s1.begin() + d * 44)) << d;
+  }
+  o.Choose(1, 2);
+  o.Choose(2, 0);
+  o.EndDecisions();
+  const std::vector<int> joint(o.chosen().begin(), o.chosen().end());
+  w.env.Step(joint);
+  o.Measure(w.env);
+  o.BeginDecisions();
+  const auto s0 = o.Observe(w.env, 0);
+  const std::vector<float> own(s0.begin() + 3, s0.begin() + 8);
+  EXPECT_EQ(own, (std::vector<float>{0, 0, 0, 0, 1}));  // its previous action 4
+  // The older stacked entries are the first state (previous action: none).
+  for (int k = 44 + 3; k < 44 + 8; ++k) EXPECT_EQ(s0[k], 0.0f) << k;
 }
 
 TEST(ObserverTest, RandomOrderIsASeededPermutation) {

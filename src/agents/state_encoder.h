@@ -4,20 +4,25 @@
 #include <span>
 #include <vector>
 
+#include "agents/action_encoding.h"
 #include "sim/environment.h"
 
 namespace fwuav {
 
-// The per-agent observation of SPEC §7, scaled to O(1) [decided]:
+// The per-agent observation of SPEC §7, scaled to O(1) [decided]; with ActionEncoding::kScalar
+// (the default, StateFeatures = 16):
 //   [0] r_i / r_max            [1] h_i / h_max
 //   [2] (EE_i^t - EE_i^{t-1}) / EE_i^{t-1}  (0 at t = 1 or when EE_i^{t-1} = 0)
 //   [3] a_i^{t-1} / 4          (-1 at t = 1: no previous action)
 //   [4..9]   ||u_k^t - c_i|| / (2 r_max) for the neighbours k in U_i, closest first; 0 padding
 //   [10..15] a_k^t / 4 for neighbours that already chose at t; -1 for "not chosen yet"/padding
+// With ActionEncoding::kOneHot (StateFeatures = 44) each action is a block of kNumActions
+// features, 1 at the action index, all 0 for "no action"/"not chosen yet"/padding:
+//   [0..2] as above            [3..7] one-hot a_i^{t-1}
+//   [8..13]  the distances as above
+//   [14 + 5 s .. 18 + 5 s] one-hot action of neighbour slot s = 0..5
 // The neighbour slots hold up to kStateNeighbours neighbours (the paper's six).
-inline constexpr int kStateNeighbours = 6;
-inline constexpr int kStateFeatures = 4 + 2 * kStateNeighbours;  // 16
-inline constexpr float kNoAction = -1.0f;
+inline constexpr float kNoAction = -1.0f;  // the scalar encoding's "no action"
 
 // Per-agent EE of the current timestep, EE_i^t = R_i^t / E_i^t [bits/J].
 double UavEeBitsPerJ(const Environment& env, int uav);
@@ -26,26 +31,30 @@ double UavEeBitsPerJ(const Environment& env, int uav);
 //   sum_k R_k / sum_k E_k  over k in U_i ∪ {i}.
 double LocalEeBitsPerJ(const Environment& env, int uav);
 
-// Writes the kStateFeatures features of `uav`. `chosen[k]` is the action UAV k already chose at
-// this timestep or -1; `previous_action` is a_i^{t-1} or -1; `ee_change` the relative change.
-// With `communication` false the neighbour actions are always -1.
+// Writes the StateFeatures(encoding) features of `uav`. `chosen[k]` is the action UAV k already
+// chose at this timestep or -1; `previous_action` is a_i^{t-1} or -1; `ee_change` the relative
+// change. With `communication` false the neighbour actions are always -1.
 void EncodeState(const Environment& env, int uav, double ee_change, int previous_action,
-                 std::span<const int> chosen, bool communication, std::span<float> out);
+                 std::span<const int> chosen, bool communication, std::span<float> out,
+                 ActionEncoding encoding = ActionEncoding::kScalar);
 
 // The stack of the current state and the previous (depth - 1) ones, newest first, as one input
-// vector of depth * kStateFeatures floats. At episode start the missing past entries repeat
-// the first state [decided].
+// vector of depth * features floats (features = StateFeatures(encoding) of the states pushed). At
+// episode start the missing past entries repeat the first state [decided].
 class StateStack {
  public:
-  explicit StateStack(int depth = 4) : depth_(depth), data_(depth * kStateFeatures, 0.0f) {}
+  explicit StateStack(int depth = 4, int features = kScalarStateFeatures)
+      : depth_(depth), features_(features), data_(depth * features, 0.0f) {}
   void Clear() { size_ = 0; }
   void Push(std::span<const float> state);
   std::span<const float> data() const { return data_; }
   int depth() const { return depth_; }
-  int size() const { return size_; }  // states pushed since Clear, at most depth
+  int features() const { return features_; }  // per state
+  int size() const { return size_; }          // states pushed since Clear, at most depth
 
  private:
   int depth_;
+  int features_;
   int size_ = 0;
   std::vector<float> data_;
 };

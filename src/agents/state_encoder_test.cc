@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "sim/scenario.h"
 
@@ -22,7 +23,7 @@ TEST(StateEncoderTest, HandMadeThreeUavStateWithPartialNeighbourActionsAndPaddin
   Environment env(WorldParams{});
   env.Reset(ThreeUavs());
   const int chosen[3] = {-1, 3, -1};  // B already chose height +5 m; C has not chosen yet
-  float s[kStateFeatures];
+  float s[kScalarStateFeatures];
   EncodeState(env, 0, 0.25, 2, chosen, true, s);
   EXPECT_FLOAT_EQ(s[0], 50.0f / 1000.0f);   // r / r_max
   EXPECT_FLOAT_EQ(s[1], 100.0f / 300.0f);   // h / h_max
@@ -41,6 +42,53 @@ TEST(StateEncoderTest, HandMadeThreeUavStateWithPartialNeighbourActionsAndPaddin
   EXPECT_EQ(s[3], -1.0f);
 }
 
+TEST(StateEncoderTest, OneHotEncodingOfTheSameHandMadeState) {
+  Environment env(WorldParams{});
+  env.Reset(ThreeUavs());
+  const int chosen[3] = {-1, 3, -1};  // B already chose height +5 m; C has not chosen yet
+  ASSERT_EQ(StateFeatures(ActionEncoding::kOneHot), 44);
+  std::vector<float> s(44, 7.0f);  // every feature must be written
+  EncodeState(env, 0, 0.25, 2, chosen, true, s, ActionEncoding::kOneHot);
+  const float d_b = 650.0f / 2000.0f;
+  const auto d_c = static_cast<float>(std::hypot(50.0, 800.0) / 2000.0);
+  const std::vector<float> expected = {
+      0.05f, 100.0f / 300.0f,
+      0.25f,  // r / r_max, h / h_max, relative EE change
+      0,     0,
+      1,     0,
+      0,  // previous action 2
+      d_b,   d_c,
+      0,     0,
+      0,     0,  // distances of B, C, then padding 0
+      0,     0,
+      0,     1,
+      0,  // B chose 3
+      0,     0,
+      0,     0,
+      0,  // C: not chosen yet
+      0,     0,
+      0,     0,
+      0,  // padding
+      0,     0,
+      0,     0,
+      0,  // padding
+      0,     0,
+      0,     0,
+      0,  // padding
+      0,     0,
+      0,     0,
+      0,  // padding
+  };
+  ASSERT_EQ(expected.size(), 44u);
+  for (int k = 0; k < 44; ++k) EXPECT_FLOAT_EQ(s[k], expected[k]) << k;
+
+  // No previous action and no communication: every action block is all zeros.
+  EncodeState(env, 0, 0.0, -1, chosen, false, s, ActionEncoding::kOneHot);
+  for (int k = 3; k < 8; ++k) EXPECT_EQ(s[k], 0.0f) << k;
+  for (int k = 14; k < 44; ++k) EXPECT_EQ(s[k], 0.0f) << k;
+  EXPECT_EQ(s[8], d_b);
+}
+
 TEST(StateEncoderTest, LocalEeSumsTheNeighbourhood) {
   Environment env(WorldParams{});
   env.Reset(ThreeUavs());
@@ -56,6 +104,7 @@ TEST(StateEncoderTest, LocalEeSumsTheNeighbourhood) {
 
 TEST(StateEncoderTest, StackIsNewestFirstAndRepeatsTheFirstState) {
   StateStack stack(4);
+  constexpr int kStateFeatures = kScalarStateFeatures;
   float a[kStateFeatures], b[kStateFeatures];
   std::fill(a, a + kStateFeatures, 1.0f);
   std::fill(b, b + kStateFeatures, 2.0f);
@@ -69,6 +118,24 @@ TEST(StateEncoderTest, StackIsNewestFirstAndRepeatsTheFirstState) {
   stack.Clear();
   stack.Push(b);
   EXPECT_EQ(stack.data()[3 * kStateFeatures], 2.0f);
+}
+
+TEST(StateEncoderTest, StackOfOneHotStatesHoldsDepthTimesFortyFour) {
+  StateStack stack(3, StateFeatures(ActionEncoding::kOneHot));
+  EXPECT_EQ(stack.features(), 44);
+  EXPECT_EQ(stack.data().size(), 3u * 44u);
+  std::vector<float> a(44), b(44);
+  for (int k = 0; k < 44; ++k) {
+    a[k] = static_cast<float>(k);
+    b[k] = static_cast<float>(100 + k);
+  }
+  stack.Push(a);
+  stack.Push(b);
+  for (int k = 0; k < 44; ++k) {
+    EXPECT_EQ(stack.data()[k], b[k]);
+    EXPECT_EQ(stack.data()[44 + k], a[k]);
+    EXPECT_EQ(stack.data()[88 + k], a[k]);
+  }
 }
 
 }  // namespace

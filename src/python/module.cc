@@ -82,7 +82,10 @@ class CheckpointPolicy {
     }
   }
   int uavs() const { return checkpoint_.uavs; }
-  int observation_size() const { return checkpoint_.config.ddqn.state_stack * kStateFeatures; }
+  int observation_size() const {
+    return checkpoint_.config.ddqn.state_stack *
+           StateFeatures(checkpoint_.config.ddqn.action_encoding);
+  }
   const Config& config() const { return checkpoint_.config; }
   int episodes_done() const { return checkpoint_.episodes_done; }
   std::uint64_t seed() const { return checkpoint_.seed; }
@@ -111,7 +114,7 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = FwuavVersion();
   m.attr("MEASUREMENT_NAMES") =
       std::vector<std::string>(kMeasurementNames, kMeasurementNames + kMeasurementFields);
-  m.attr("STATE_FEATURES") = kStateFeatures;
+  m.attr("STATE_FEATURES") = kScalarStateFeatures;  // per state, ddqn.action_encoding = scalar
   m.attr("STATE_NEIGHBOURS") = kStateNeighbours;
 
   py::class_<Config>(m, "Config", "A validated run configuration (as `fwuav config` prints it)")

@@ -36,7 +36,8 @@ Session::Session(const Config& config, int uavs, const std::optional<Trial>& sce
       uavs_(UavsOf(uavs, scenario)),
       scenario_(scenario),
       env_(world_),
-      observer_(uavs_, config.ddqn.state_stack, communication, config.ddqn.decision_order),
+      observer_(uavs_, config.ddqn.state_stack, communication, config.ddqn.decision_order,
+                config.ddqn.action_encoding),
       actions_(static_cast<std::size_t>(uavs_), 0) {}
 
 void Session::Reset(std::uint64_t seed, int episode, const std::string& strategy) {
