@@ -308,7 +308,11 @@ Registry BuildRegistry() {
       .Add("epsilon_decay", &DdqnParams::epsilon_decay,
            "factor applied to epsilon after every timestep [-]", Between(0, 1, /*lo_open=*/true))
       .Add("epsilon_min", &DdqnParams::epsilon_min, "floor of the exploration rate [-]",
-           Between(0, 1));
+           Between(0, 1))
+      .AddEnum("action_encoding", &DdqnParams::action_encoding,
+               "actions in the state (own previous, neighbours'): scalar (a/4, -1 for none; 16 "
+               "features per state) or one-hot (5 features each, all 0 for none; 44) [-]",
+               {{"scalar", ActionEncoding::kScalar}, {"one-hot", ActionEncoding::kOneHot}});
 
   return r;
 }

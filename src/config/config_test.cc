@@ -101,6 +101,7 @@ const std::vector<std::string>& EveryKeyChanged() {
       "ddqn.epsilon_start=0.9",
       "ddqn.epsilon_decay=0.999",
       "ddqn.epsilon_min=0.01",
+      "ddqn.action_encoding=one-hot",
       "mobility.model=random-waypoint",
       "mobility.speed_min_mps=10",
       "mobility.speed_max_mps=20",
@@ -272,6 +273,18 @@ TEST(ConfigTest, CommunicationAcceptsTheOldBoolsAsAliases) {
   EXPECT_EQ(c.ddqn.communication, Communication::kNone);
   EXPECT_EQ(ConfigToJson(c)["ddqn"]["communication"], "none");
   EXPECT_EQ(GetConfigValue(Config{}, "ddqn.communication"), "chosen");
+}
+
+TEST(ConfigTest, ActionEncodingParsesBothNamesAndRejectsOthers) {
+  EXPECT_EQ(Config{}.ddqn.action_encoding, ActionEncoding::kScalar);
+  EXPECT_EQ(GetConfigValue(Config{}, "ddqn.action_encoding"), "scalar");
+  EXPECT_EQ(ApplyOverrides({}, {"ddqn.action_encoding=scalar"}).ddqn.action_encoding,
+            ActionEncoding::kScalar);
+  const Config one_hot = ApplyOverrides({}, {"ddqn.action_encoding=one-hot"});
+  EXPECT_EQ(one_hot.ddqn.action_encoding, ActionEncoding::kOneHot);
+  EXPECT_EQ(ConfigToJson(one_hot)["ddqn"]["action_encoding"], "one-hot");
+  EXPECT_EQ(SetError({"ddqn.action_encoding=onehot"}),
+            "config: ddqn.action_encoding = 'onehot': must be one of scalar, one-hot");
 }
 
 TEST(ConfigErrorTest, TomlValuesOfTheWrongType) {
