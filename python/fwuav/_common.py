@@ -102,14 +102,24 @@ def load_scenario(path: Optional[Union[str, "os.PathLike[str]"]],
     return _core.load_scenario(os.fspath(path), cfg)
 
 
-def observation_space(size: int) -> spaces.Box:
-    """The stacked state of SPEC §7 (agents/state_encoder.h): per stacked entry
-    [r/r_max, h/h_max, dEE/EE, a_prev/4, 6 neighbour distances / (2 r_max), 6 neighbour
-    actions / 4 (-1: none)]."""
+def observation_space(size: int, encoding: str = "scalar") -> spaces.Box:
+    """The stacked state of SPEC §7 (agents/state_encoder.h) under ``ddqn.action_encoding``:
+    per stacked entry [r/r_max, h/h_max, dEE/EE, previous action, 6 neighbour distances /
+    (2 r_max), 6 neighbour actions]; an action is a/4 (-1: none) with "scalar", a block of 5
+    (all 0: none) with "one-hot"."""
     n = _core.STATE_NEIGHBOURS
-    low = np.array([0.0, 0.0, -1.0, -1.0] + [0.0] * n + [-1.0] * n, dtype=np.float32)
-    high = np.array([1.0, 1.0, np.inf, 1.0] + [np.inf] * n + [1.0] * n, dtype=np.float32)
+    if encoding == "one-hot":
+        a_low, a_high = [0.0] * NUM_ACTIONS, [1.0] * NUM_ACTIONS
+    elif encoding == "scalar":
+        a_low, a_high = [-1.0], [1.0]
+    else:
+        raise ValueError(f"ddqn.action_encoding = {encoding!r}: expected scalar or one-hot")
+    low = np.array([0.0, 0.0, -1.0] + a_low + [0.0] * n + a_low * n, dtype=np.float32)
+    high = np.array([1.0, 1.0, np.inf] + a_high + [np.inf] * n + a_high * n, dtype=np.float32)
     depth = size // low.size
+    if depth * low.size != size:
+        raise ValueError(f"observation size {size} is not a multiple of {low.size} "
+                         f"({encoding} states)")
     return spaces.Box(np.tile(low, depth), np.tile(high, depth), dtype=np.float32)
 
 

@@ -49,7 +49,8 @@ class FwuavAECEnv(_common.SessionViews, AECEnv):
         self._init_session("config", uavs, steps, config, preset, overrides, scenario,
                            render_mode, max_cycles)
         self.agents = []
-        self._obs_space = _common.observation_space(self._session.observation_size)
+        self._obs_space = _common.observation_space(self._session.observation_size,
+                                                    self.config.get("ddqn.action_encoding"))
         self._act_space = spaces.Discrete(_common.NUM_ACTIONS)
         self.observation_spaces = {a: self._obs_space for a in self.possible_agents}
         self.action_spaces = {a: self._act_space for a in self.possible_agents}

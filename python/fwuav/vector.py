@@ -58,7 +58,8 @@ class VectorEnv:
                                         int(threads))
         self.num_envs = int(num_envs)
         d = self._vec.observation_size
-        self.single_observation_space = _common.observation_space(d)
+        self.single_observation_space = _common.observation_space(
+            d, self.config.get("ddqn.action_encoding"))
         self.single_action_space = spaces.Discrete(_common.NUM_ACTIONS)
         self.observation_space = spaces.Box(
             np.broadcast_to(self.single_observation_space.low, (self.num_envs, self.num_uavs, d)),
