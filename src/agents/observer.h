@@ -29,10 +29,11 @@ namespace fwuav {
 class Observer {
  public:
   Observer(int uavs, int state_stack, Communication communication, DecisionOrder order,
-           Reward reward = Reward::kLocalChange);
+           Reward reward = Reward::kLocalChange, ActionEncoding encoding = ActionEncoding::kScalar);
 
   int uavs() const { return uavs_; }
-  int observation_size() const { return depth_ * kStateFeatures; }
+  int state_features() const { return StateFeatures(encoding_); }  // per stacked state
+  int observation_size() const { return depth_ * state_features(); }
 
   // A new episode: seeds the decision order from DeriveSeed(episode_seed, kDecisionOrder, 0) (as
   // DdqnPolicy always has), empties the state stacks, forgets the previous actions.
@@ -76,6 +77,7 @@ class Observer {
   Communication communication_;
   DecisionOrder decision_order_;
   Reward reward_kind_;
+  ActionEncoding encoding_;
   Rng order_rng_;
   std::vector<int> order_, chosen_, previous_action_;
   std::vector<char> observed_;
