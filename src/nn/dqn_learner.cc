@@ -99,6 +99,7 @@ std::string ConfigJson(const LearnerConfig& c) {
       {"replay_capacity", c.replay_capacity},
       {"warmup_transitions", c.warmup_transitions},
       {"target_period", c.target_period},
+      {"target_tau", c.target_tau},
       {"loss", c.loss == LossKind::kMse ? "mse" : "huber"},
       {"huber_delta", c.huber_delta},
   };
@@ -115,6 +116,7 @@ void LearnerConfig::Validate() const {
   Require(replay_capacity > 0, "replay_capacity", replay_capacity);
   Require(warmup_transitions >= 1, "warmup_transitions", warmup_transitions);
   Require(target_period > 0, "target_period", target_period);
+  Require(target_tau >= 0 && target_tau <= 1, "target_tau", target_tau);
   Require(huber_delta > 0 && std::isfinite(huber_delta), "huber_delta", huber_delta);
 }
 
@@ -225,13 +227,25 @@ std::optional<float> DqnLearner::Learn() {
   adam_.Step(online_.parameters(), online_.gradients());
 
   ++gradient_steps_;
-  if (gradient_steps_ % config_.target_period == 0) SyncTarget();
+  if (config_.target_tau > 0) {
+    PolyakTarget();
+  } else if (gradient_steps_ % config_.target_period == 0) {
+    SyncTarget();
+  }
   return static_cast<float>(loss / b);
 }
 
 void DqnLearner::SyncTarget() {
   target_ = online_;
   ++target_syncs_;
+}
+
+void DqnLearner::PolyakTarget() {
+  const float tau = static_cast<float>(config_.target_tau);
+  const float keep = 1.0f - tau;
+  const std::span<const float> online = online_.parameters();
+  const std::span<float> target = target_.parameters();
+  for (std::size_t k = 0; k < target.size(); ++k) target[k] = tau * online[k] + keep * target[k];
 }
 
 void DqnLearner::SaveTensors(const std::string& prefix, TensorMap& out) const {

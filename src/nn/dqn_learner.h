@@ -25,6 +25,9 @@ struct LearnerConfig {
   int replay_capacity = 5000;     // FIFO transitions
   int warmup_transitions = 1000;  // Learn() is a no-op until the buffer holds this many
   int target_period = 1000;       // gradient steps between hard target copies
+  // > 0: Polyak averaging target <- tau online + (1 - tau) target (in float) after every
+  // gradient step instead of the hard copies (target_period is then ignored). 0: hard copies.
+  double target_tau = 0.0;
   LossKind loss = LossKind::kMse;
   double huber_delta = 1.0;  // Huber: quadratic for |Q − y| <= delta, linear beyond
 
@@ -57,13 +60,17 @@ class DqnLearner {
   // One gradient step if the buffer holds >= warmup_transitions (else nullopt, nothing changes):
   // sample a batch uniformly with replacement, y = r + γ Q_target(s', argmax_a Q_online(s', a)),
   // loss = mean over the batch of MSE (or Huber) between Q_online(s, a_taken) and y, one Adam
-  // step; every target_period steps SyncTarget(). Returns the loss before the step. Allocation
-  // free after the first call.
+  // step; then PolyakTarget() if target_tau > 0, else SyncTarget() every target_period steps.
+  // Returns the loss before the step. Allocation free after the first call.
   std::optional<float> Learn();
 
   // --- Update the target --------------------------------------------------------------------
   // Hard copy online → target (deep copy of every parameter).
   void SyncTarget();
+  // Soft update target <- tau online + (1 - tau) target, parameter by parameter in float with
+  // tau = float(target_tau) (computed as tau * online + (1 - tau) * target, no fused multiply-add).
+  // Does not count as a target sync.
+  void PolyakTarget();
 
   // --- Checkpoints --------------------------------------------------------------------------
   // Every piece of state needed for a bit-identical resume, as tensors named `prefix.<name>`:
