@@ -11,11 +11,14 @@ LearnerConfig LearnerConfigFromDdqnParams(const DdqnParams& p, int input_size, i
   c.shape.num_actions = num_actions;
   c.shape.relu_stream_outputs = p.relu_stream_outputs;
   c.adam = {p.learning_rate, p.adam_beta1, p.adam_beta2, p.adam_epsilon};
-  c.discount = p.discount;
+  double bootstrap = p.discount;  // gamma^n by repeated multiplication: gamma itself for n = 1
+  for (int k = 1; k < p.n_step; ++k) bootstrap *= p.discount;
+  c.discount = bootstrap;
   c.batch_size = p.batch_size;
   c.replay_capacity = p.replay_capacity;
   c.warmup_transitions = p.warmup_transitions;
   c.target_period = p.target_period;
+  c.target_tau = p.target_tau;
   c.loss = p.loss;
   c.huber_delta = p.huber_delta;
   c.Validate();

@@ -18,6 +18,13 @@ enum class Communication {
   kPrevious,  // the neighbours' actions of the previous timestep (-1 at t = 1): simultaneous moves
 };
 
+// How many updates a shared learner takes (config names "one", "per-agent"); needs
+// shared_parameters (ValidateConfig refuses kPerAgent without).
+enum class SharedUpdates {
+  kOne,       // one gradient step per timestep, replay_capacity transitions (as SPEC §7's agent)
+  kPerAgent,  // U gradient steps per timestep, U x replay_capacity and U x warmup_transitions
+};
+
 // Multi-agent Dueling DQN settings (SPEC §7). Defaults are the paper's / SPEC's.
 struct DdqnParams {
   // Network.
@@ -30,16 +37,20 @@ struct DdqnParams {
   Communication communication = Communication::kChosen;   // neighbour-action slots
   DecisionOrder decision_order = DecisionOrder::kRandom;  // random permutation per timestep
   bool shared_parameters = false;                         // one network for all agents
+  SharedUpdates shared_updates = SharedUpdates::kOne;     // with shared_parameters
+  int action_repeat = 1;  // k: decide at t = 1, 1 + k, ...; hold the action in between
   // Learning.
   double learning_rate = 5e-5;  // Adam step size
   double adam_beta1 = 0.9;
   double adam_beta2 = 0.999;
   double adam_epsilon = 1e-7;
   double discount = 0.1;  // gamma
+  int n_step = 1;         // n-step returns over n decisions, bootstrapped with gamma^n
   int batch_size = 1000;
   int replay_capacity = 5000;      // transitions per agent (FIFO)
   int warmup_transitions = 1000;   // learn once the buffer holds this many
   int target_period = 1000;        // gradient steps between hard target copies
+  double target_tau = 0.0;         // > 0: Polyak target updates every step (period ignored)
   LossKind loss = LossKind::kMse;  // config names "mse", "huber"
   double huber_delta = 1.0;
   // Exploration.
@@ -48,7 +59,9 @@ struct DdqnParams {
   double epsilon_min = 0.001;
 };
 
-// The network and learning settings of `params`; input_size = features per stacked state.
+// The network and learning settings of `params`; input_size = features per stacked state. The
+// learner's discount is gamma^n_step (n-step returns bootstrap with gamma^n; exactly gamma for
+// n = 1). shared_updates is applied by DdqnFleet, which knows U.
 // Throws std::invalid_argument (naming the field) if they are not a valid LearnerConfig.
 LearnerConfig LearnerConfigFromDdqnParams(const DdqnParams& params, int input_size = 64,
                                           int num_actions = 5);

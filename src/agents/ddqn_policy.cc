@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -16,8 +17,24 @@ double NextEpsilon(double epsilon, const DdqnParams& params) {
 
 namespace {
 
-LearnerConfig LearnerConfigFor(const DdqnParams& params) {
-  return LearnerConfigFromDdqnParams(params, params.state_stack * kStateFeatures, kNumActions);
+bool PerAgentUpdates(const DdqnParams& params) {
+  return params.shared_parameters && params.shared_updates == SharedUpdates::kPerAgent;
+}
+
+// With shared per-agent updates the one learner holds the replay (and warm-up) of `uavs`.
+LearnerConfig LearnerConfigFor(const DdqnParams& params, int uavs) {
+  LearnerConfig c =
+      LearnerConfigFromDdqnParams(params, params.state_stack * kStateFeatures, kNumActions);
+  if (PerAgentUpdates(params)) {
+    if (uavs < 1 || c.replay_capacity > std::numeric_limits<int>::max() / uavs) {
+      throw std::invalid_argument("ddqn.shared_updates = per-agent: replay_capacity " +
+                                  std::to_string(c.replay_capacity) + " x " + std::to_string(uavs) +
+                                  " UAVs is too large");
+    }
+    c.replay_capacity *= uavs;
+    c.warmup_transitions *= uavs;
+  }
+  return c;
 }
 
 // Doubles in checkpoint metadata as hexadecimal floating point: exact round trip.
@@ -44,11 +61,18 @@ std::int64_t ParseInt(const std::string& s, const std::string& key) {
 }  // namespace
 
 DdqnFleet::DdqnFleet(const DdqnParams& params, int uavs, std::uint64_t seed)
-    : params_(params), uavs_(uavs), epsilon_(params.epsilon_start) {
+    : params_(params),
+      uavs_(uavs),
+      updates_per_timestep_(PerAgentUpdates(params) ? uavs : 1),
+      epsilon_(params.epsilon_start) {
+  if (params.shared_updates == SharedUpdates::kPerAgent && !params.shared_parameters) {
+    throw std::invalid_argument(
+        "ddqn.shared_updates = per-agent needs ddqn.shared_parameters = true");
+  }
   const int count = params.shared_parameters ? 1 : uavs;
   for (int i = 0; i < count; ++i) {
     learners_.push_back(std::make_unique<DqnLearner>(
-        LearnerConfigFor(params),
+        LearnerConfigFor(params, uavs),
         DeriveSeed(seed, RngStream::kAgents, static_cast<std::uint64_t>(i))));
   }
 }
@@ -57,6 +81,11 @@ std::vector<DqnLearner*> DdqnFleet::learners() {
   std::vector<DqnLearner*> out;
   for (auto& l : learners_) out.push_back(l.get());
   return out;
+}
+
+void DdqnFleet::Learn() {
+  const std::vector<DqnLearner*> all = learners();
+  for (int k = 0; k < updates_per_timestep_; ++k) LearnAll(all, threads);
 }
 
 void DdqnFleet::Save(TensorMap& out) const {
@@ -103,8 +132,13 @@ DdqnPolicy::DdqnPolicy(DdqnFleet& fleet, Mode mode)
       observer_(fleet.uavs(), fleet.params().state_stack, fleet.params().communication,
                 fleet.params().decision_order) {
   exploration_.resize(static_cast<std::size_t>(uavs_));
-  previous_stacked_.assign(static_cast<std::size_t>(uavs_),
-                           std::vector<float>(observer_.observation_size()));
+  const DdqnParams& p = fleet.params();
+  if (p.action_repeat < 1) {
+    throw std::invalid_argument("ddqn: action_repeat " + std::to_string(p.action_repeat) + " < 1");
+  }
+  pending_.assign(static_cast<std::size_t>(uavs_),
+                  NStepQueue(p.n_step, p.discount, observer_.observation_size()));
+  repeat_reward_.assign(static_cast<std::size_t>(uavs_), 0.0);
 }
 
 EpisodeStart DdqnPolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
@@ -119,6 +153,8 @@ EpisodeStart DdqnPolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
         DeriveSeed(episode_seed, RngStream::kAgents, static_cast<std::uint64_t>(i)));
   }
   observer_.Start(episode_seed);
+  for (NStepQueue& q : pending_) q.Clear();
+  repeat_rewards_ = 0;
   return {};
 }
 
@@ -129,28 +165,49 @@ int DdqnPolicy::ChooseAction(int uav, std::span<const float> stacked) {
   return fleet_.learner(uav).GreedyAction(stacked.data());
 }
 
-void DdqnPolicy::StoreAndLearn(int uav) {
-  fleet_.learner(uav).Store(previous_stacked_[uav], observer_.previous_action(uav),
-                            static_cast<float>(observer_.rewards()[uav]), observer_.stack(uav));
+void DdqnPolicy::AddRewards() {
+  // The first reward of a repeat is assigned, not added to 0: with action_repeat = 1 the
+  // stored reward is rho itself, bit for bit.
+  for (int i = 0; i < uavs_; ++i) {
+    const double r = observer_.rewards()[i];
+    repeat_reward_[i] = repeat_rewards_ == 0 ? r : repeat_reward_[i] + r;
+  }
+  ++repeat_rewards_;
+}
+
+void DdqnPolicy::CompleteDecision(int uav, std::span<const float> next_state) {
+  NStepQueue& q = pending_[uav];
+  if (q.Complete(repeat_reward_[uav])) {
+    fleet_.learner(uav).Store(q.oldest_state(), q.oldest_action(),
+                              static_cast<float>(q.oldest_return()), next_state);
+    q.Pop();
+  }
 }
 
 void DdqnPolicy::Act(const Environment& env, std::span<int> actions) {
   observer_.Measure(env);
-  const bool learning = mode_ == Mode::kTrain && env.t() > 1;
-  observer_.BeginDecisions();
-  for (int i : observer_.order()) {
-    const std::span<const float> stacked = observer_.Observe(env, i);
-    if (learning) StoreAndLearn(i);
-    observer_.Choose(i, ChooseAction(i, stacked));
+  const bool train = mode_ == Mode::kTrain;
+  const bool learning = train && env.t() > 1;
+  if (learning) AddRewards();
+  if ((env.t() - 1) % fleet_.params().action_repeat == 0) {
+    observer_.BeginDecisions();
+    for (int i : observer_.order()) {
+      const std::span<const float> stacked = observer_.Observe(env, i);
+      if (learning) CompleteDecision(i, stacked);
+      const int action = ChooseAction(i, stacked);
+      observer_.Choose(i, action);
+      if (train) pending_[i].Push(stacked, action);
+    }
+    repeat_rewards_ = 0;
+  } else {
+    // Between decisions (ddqn.action_repeat): no order drawn, every agent holds its action.
+    observer_.BeginFinal();
+    for (int i = 0; i < uavs_; ++i) observer_.Choose(i, observer_.previous_action(i));
   }
   observer_.EndDecisions();
-  for (int i = 0; i < uavs_; ++i) {
-    actions[i] = observer_.chosen()[i];
-    const std::span<const float> stacked = observer_.stack(i);
-    std::copy(stacked.begin(), stacked.end(), previous_stacked_[i].begin());
-  }
-  if (mode_ == Mode::kTrain) {
-    if (learning) LearnAll(fleet_.learners(), fleet_.threads);
+  for (int i = 0; i < uavs_; ++i) actions[i] = observer_.chosen()[i];
+  if (train) {
+    if (learning) fleet_.Learn();
     fleet_.set_epsilon(NextEpsilon(fleet_.epsilon(), fleet_.params()));
     fleet_.CountTimestep();
   }
@@ -159,12 +216,13 @@ void DdqnPolicy::Act(const Environment& env, std::span<int> actions) {
 void DdqnPolicy::Finish(const Environment& env) {
   observer_.Measure(env);
   if (mode_ != Mode::kTrain || env.t() < 2) return;
+  AddRewards();
   observer_.BeginFinal();
   for (int i = 0; i < uavs_; ++i) {
-    observer_.Observe(env, i);
-    StoreAndLearn(i);
+    CompleteDecision(i, observer_.Observe(env, i));
+    pending_[i].Clear();  // the last n - 1 decisions lack n successors: dropped
   }
-  LearnAll(fleet_.learners(), fleet_.threads);
+  fleet_.Learn();
 }
 
 }  // namespace fwuav

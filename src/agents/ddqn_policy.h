@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "agents/ddqn_params.h"
+#include "agents/n_step_queue.h"
 #include "agents/observer.h"
 #include "agents/policy.h"
 #include "agents/state_encoder.h"
@@ -22,7 +23,8 @@ double NextEpsilon(double epsilon, const DdqnParams& params);
 
 // The agents of a fleet of U UAVs, persisting across episodes (SPEC §7): one learner (network,
 // optimiser, replay buffer) per UAV, or one for all with shared parameters, and the exploration
-// rate, which carries across episodes.
+// rate, which carries across episodes. With shared parameters and shared_updates = per-agent the
+// one learner has U x the replay capacity and warm-up and takes U gradient steps per timestep.
 class DdqnFleet {
  public:
   // Agent i's network is initialised from DeriveSeed(seed, kAgents, i).
@@ -36,6 +38,10 @@ class DdqnFleet {
   void set_epsilon(double e) { epsilon_ = e; }
   std::int64_t timesteps() const { return timesteps_; }
   void CountTimestep() { ++timesteps_; }
+  // Gradient steps per learner per timestep: U with shared per-agent updates, else 1.
+  int updates_per_timestep() const { return updates_per_timestep_; }
+  // One timestep's training: updates_per_timestep() rounds of LearnAll over the learners.
+  void Learn();
   // Threads for the agents' training steps of one timestep (results do not depend on it).
   int threads = 1;
 
@@ -47,6 +53,7 @@ class DdqnFleet {
  private:
   DdqnParams params_;
   int uavs_;
+  int updates_per_timestep_;
   std::vector<std::unique_ptr<DqnLearner>> learners_;
   double epsilon_;
   std::int64_t timesteps_ = 0;
@@ -60,6 +67,15 @@ class DdqnFleet {
 // environments share. In training mode it explores epsilon-greedily, stores each transition (s_t,
 // a_t, rho_{t+1}, s_{t+1}) when it builds s_{t+1}, and takes one gradient step per agent per
 // timestep; in greedy mode it takes argmax actions and learns nothing.
+//
+// Learner options (DdqnParams): with action_repeat = k the agents decide at t = 1, 1 + k, ...
+// (the decision order drawn on those timesteps only) and hold their actions in between; a
+// decision's reward R_d is the undiscounted sum of the rewards of the timesteps it spans and its
+// next state the state at the next decision (or the final one). With n_step = n the transition
+// of decision d is (s_d, a_d, sum_{m<n} gamma^m R_{d+m}, s_{d+n}) (n counts decisions; the last
+// n - 1 decisions of an episode are dropped, see NStepQueue). Exploration still decays, and the
+// learners still learn, every timestep. The pending decisions live within an episode (Start
+// clears them), so checkpoints, taken between episodes, need nothing more.
 //
 // Reward: rho_i^{t+1} = (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 [decided scaling].
 // The state at the last measurement (t = T), used only as the final next state, has every
@@ -78,15 +94,18 @@ class DdqnPolicy : public Policy {
   std::span<const double> last_rewards() const { return observer_.rewards(); }
 
  private:
-  void StoreAndLearn(int uav);
+  void AddRewards();
+  void CompleteDecision(int uav, std::span<const float> next_state);
   int ChooseAction(int uav, std::span<const float> stacked);
 
   DdqnFleet& fleet_;
   Mode mode_;
   int uavs_ = 0;
   std::vector<Rng> exploration_;
-  Observer observer_;  // states, rewards and decision order (agents/observer.h)
-  std::vector<std::vector<float>> previous_stacked_;
+  Observer observer_;                  // states, rewards and decision order (agents/observer.h)
+  std::vector<NStepQueue> pending_;    // per agent: decisions waiting for their n-step return
+  std::vector<double> repeat_reward_;  // per agent: rewards since its last decision, summed
+  int repeat_rewards_ = 0;             // timesteps summed in repeat_reward_
 };
 
 }  // namespace fwuav
