@@ -295,6 +295,15 @@ void ValidateConfig(const Config& config) {
   Require(d.warmup_transitions <= d.replay_capacity,
           Show(config, "ddqn.warmup_transitions") +
               " must be <= " + Show(config, "ddqn.replay_capacity"));
+  Require(d.shared_updates == SharedUpdates::kOne || d.shared_parameters,
+          Show(config, "ddqn.shared_updates") + " needs ddqn.shared_parameters = true, not " +
+              Show(config, "ddqn.shared_parameters"));
+  // Decisions per episode: t = 1, 1 + k, ... <= T - 1; n_step needs n of them.
+  const int decisions = f.steps < 2 ? 0 : (f.steps - 2) / d.action_repeat + 1;
+  Require(d.n_step == 1 || d.n_step <= decisions,
+          Show(config, "ddqn.n_step") + " must be <= the decisions per episode, " +
+              std::to_string(decisions) + " (" + Show(config, "flight.steps") + ", " +
+              Show(config, "ddqn.action_repeat") + ")");
   Require(d.epsilon_min <= d.epsilon_start,
           Show(config, "ddqn.epsilon_min") + " must be <= " + Show(config, "ddqn.epsilon_start"));
   // Replay memory per agent: capacity x stacked input (4 + 2 |U_i| features per state, §7).

@@ -284,6 +284,13 @@ Registry BuildRegistry() {
                {{"random", DecisionOrder::kRandom}, {"fixed", DecisionOrder::kFixed}})
       .Add("shared_parameters", &DdqnParams::shared_parameters,
            "one network shared by all agents [-]", Any())
+      .AddEnum("shared_updates", &DdqnParams::shared_updates,
+               "gradient steps per timestep of the shared network: one, or per-agent (U steps, "
+               "U x replay_capacity and warmup_transitions) [-]",
+               {{"one", SharedUpdates::kOne}, {"per-agent", SharedUpdates::kPerAgent}})
+      .Add("action_repeat", &DdqnParams::action_repeat,
+           "k: decide every k timesteps, hold the action; rewards summed undiscounted [timesteps]",
+           Between(1, kMaxSteps))
       .Add("learning_rate", &DdqnParams::learning_rate, "Adam step size [-]", Above(0))
       .Add("adam_beta1", &DdqnParams::adam_beta1, "Adam first-moment decay [-]",
            Between(0, 1, false, /*hi_open=*/true))
@@ -291,6 +298,9 @@ Registry BuildRegistry() {
            Between(0, 1, false, /*hi_open=*/true))
       .Add("adam_epsilon", &DdqnParams::adam_epsilon, "Adam denominator offset [-]", Above(0))
       .Add("discount", &DdqnParams::discount, "gamma: discount factor [-]", Between(0, 1))
+      .Add("n_step", &DdqnParams::n_step,
+           "n-step returns over n decisions, bootstrap gamma^n, last n-1 dropped [decisions]",
+           Between(1, kMaxSteps))
       .Add("batch_size", &DdqnParams::batch_size, "transitions per gradient step [-]",
            Between(1, kMaxBatch))
       .Add("replay_capacity", &DdqnParams::replay_capacity,
@@ -300,6 +310,9 @@ Registry BuildRegistry() {
            Between(1, kMaxReplayCapacity))
       .Add("target_period", &DdqnParams::target_period,
            "gradient steps between hard target-network copies [-]", Between(1, 1'000'000'000))
+      .Add("target_tau", &DdqnParams::target_tau,
+           "tau: Polyak target <- tau online + (1 - tau) target every step; 0: hard copies [-]",
+           Between(0, 1))
       .AddEnum("loss", &DdqnParams::loss, "TD loss [-]",
                {{"mse", LossKind::kMse}, {"huber", LossKind::kHuber}})
       .Add("huber_delta", &DdqnParams::huber_delta, "threshold of the Huber loss [-]", Above(0))

@@ -22,7 +22,7 @@ TEST(ConfigRegistryTest, KeysAreUniqueAndWellFormed) {
     EXPECT_NE(entry.help.find('['), std::string::npos) << entry.key << ": help names no unit";
   }
   EXPECT_EQ(Sections().size(), 7u);
-  EXPECT_EQ(Entries().size(), 56u);
+  EXPECT_EQ(Entries().size(), 60u);
 }
 
 TEST(ConfigRegistryTest, EveryDefaultSatisfiesItsRule) {

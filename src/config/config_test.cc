@@ -87,15 +87,19 @@ const std::vector<std::string>& EveryKeyChanged() {
       "ddqn.communication=false",
       "ddqn.decision_order=fixed",
       "ddqn.shared_parameters=true",
+      "ddqn.shared_updates=per-agent",
+      "ddqn.action_repeat=2",
       "ddqn.learning_rate=1e-3",
       "ddqn.adam_beta1=0.8",
       "ddqn.adam_beta2=0.99",
       "ddqn.adam_epsilon=1e-8",
       "ddqn.discount=0.9",
+      "ddqn.n_step=3",
       "ddqn.batch_size=64",
       "ddqn.replay_capacity=2000",
       "ddqn.warmup_transitions=200",
       "ddqn.target_period=50",
+      "ddqn.target_tau=0.005",
       "ddqn.loss=huber",
       "ddqn.huber_delta=2",
       "ddqn.epsilon_start=0.9",
@@ -157,6 +161,10 @@ TEST(ConfigTest, DefaultsAreTheSpecValues) {
   EXPECT_EQ(c.ddqn.batch_size, 1000);
   EXPECT_EQ(c.ddqn.replay_capacity, 5000);
   EXPECT_EQ(c.ddqn.target_period, 1000);
+  EXPECT_EQ(c.ddqn.target_tau, 0.0);
+  EXPECT_EQ(c.ddqn.n_step, 1);
+  EXPECT_EQ(c.ddqn.action_repeat, 1);
+  EXPECT_EQ(c.ddqn.shared_updates, SharedUpdates::kOne);
   EXPECT_EQ(c.ddqn.loss, LossKind::kMse);
   EXPECT_EQ(c.ddqn.epsilon_start, 1.0);
   EXPECT_EQ(c.ddqn.epsilon_decay, 0.99995);
@@ -378,7 +386,19 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{{"ddqn.loss=l1"}, {"ddqn.loss = 'l1': must be one of mse, huber"}},
         RuleCase{{"ddqn.decision_order=sorted"},
                  {"ddqn.decision_order = 'sorted': must be one of random, fixed"}},
-        RuleCase{{"ddqn.adam_beta2=1"}, {"ddqn.adam_beta2 = 1.0: must be in [0, 1)"}}));
+        RuleCase{{"ddqn.adam_beta2=1"}, {"ddqn.adam_beta2 = 1.0: must be in [0, 1)"}},
+        RuleCase{{"ddqn.n_step=0"}, {"ddqn.n_step = 0: must be in [1, 10000000]"}},
+        RuleCase{{"flight.steps=4", "ddqn.n_step=4"},
+                 {"ddqn.n_step = 4 must be <= the decisions per episode, 3 (flight.steps = 4, "
+                  "ddqn.action_repeat = 1)"}},
+        RuleCase{{"ddqn.action_repeat=0"}, {"ddqn.action_repeat = 0: must be in [1, 10000000]"}},
+        RuleCase{{"ddqn.target_tau=1.5"}, {"ddqn.target_tau = 1.5: must be in [0, 1]"}},
+        RuleCase{{"ddqn.target_tau=-0.1"}, {"ddqn.target_tau = -0.1: must be in [0, 1]"}},
+        RuleCase{{"ddqn.shared_updates=all"},
+                 {"ddqn.shared_updates = 'all': must be one of one, per-agent"}},
+        RuleCase{{"ddqn.shared_updates=per-agent"},
+                 {"ddqn.shared_updates = 'per-agent' needs ddqn.shared_parameters = true, not "
+                  "ddqn.shared_parameters = false"}}));
 
 TEST(ConfigErrorTest, ValidateConfigRejectsNonFiniteValuesSetInCode) {
   Config c;
