@@ -71,11 +71,13 @@ class DdqnFleet {
 // Learner options (DdqnParams): with action_repeat = k the agents decide at t = 1, 1 + k, ...
 // (the decision order drawn on those timesteps only) and hold their actions in between; a
 // decision's reward R_d is the undiscounted sum of the rewards of the timesteps it spans and its
-// next state the state at the next decision (or the final one). With n_step = n the transition
-// of decision d is (s_d, a_d, sum_{m<n} gamma^m R_{d+m}, s_{d+n}) (n counts decisions; the last
-// n - 1 decisions of an episode are dropped, see NStepQueue). Exploration still decays, and the
-// learners still learn, every timestep. The pending decisions live within an episode (Start
-// clears them), so checkpoints, taken between episodes, need nothing more.
+// next state the state at the next decision (or the final one); the state stack holds the states
+// of the agent's decisions (the EE change and the previous action are the last timestep's). With
+// n_step = n the transition of decision d is (s_d, a_d, sum_{m<n} gamma^m R_{d+m}, s_{d+n}) (n
+// counts decisions; the last n - 1 decisions of an episode are dropped, see NStepQueue).
+// Exploration still decays, and the learners still learn, every timestep. The pending decisions
+// live within an episode (Start clears them), so checkpoints, taken between episodes, need nothing
+// more.
 //
 // Reward: rho_i^{t+1} = (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 [decided scaling].
 // The state at the last measurement (t = T), used only as the final next state, has every
