@@ -30,6 +30,21 @@ int CsvInt(std::string_view text, const std::string& where) {
   return *value;
 }
 
+// A sweep written by a build that lacked a configuration key ran with the key's default (a new
+// key's default keeps the old behaviour): absent keys of the configuration sections read as
+// their defaults, so that such a sweep still resumes.
+nlohmann::json WithDefaultKeys(nlohmann::json j) {
+  if (!j.is_object()) return j;
+  const nlohmann::json defaults = ConfigToJson(Config{});
+  for (const auto& [section, members] : defaults.items()) {
+    if (!j.contains(section) || !j[section].is_object()) continue;
+    for (const auto& [name, value] : members.items()) {
+      if (!j[section].contains(name)) j[section][name] = value;
+    }
+  }
+  return j;
+}
+
 }  // namespace
 
 bool SweepJobDone(const SweepJob& job) { return fs::exists(fs::path(job.dir) / "episodes.csv"); }
@@ -60,7 +75,7 @@ void CheckSameSweep(const nlohmann::json& existing, const nlohmann::json& wanted
     }
     return j;
   };
-  const nlohmann::json a = results_part(existing), b = results_part(wanted);
+  const nlohmann::json a = results_part(WithDefaultKeys(existing)), b = results_part(wanted);
   if (a == b) return;
   const nlohmann::json patch = nlohmann::json::diff(a, b);
   std::string what = "the configuration";

@@ -189,6 +189,18 @@ TEST(SweepTest, TinySweepResumesByteForByteAndRefusesOtherParameters) {
   EXPECT_EQ(ReadText(threaded / "u03/steps.csv"), ReadText(out / "u03/steps.csv"));
 }
 
+TEST(SweepTest, AnOlderSweepWithoutANewKeyStillResumes) {
+  const SweepRunOptions options;
+  const nlohmann::json wanted = SweepConfigJson(TinyConfig(), TinyParams(), options);
+  nlohmann::json older = wanted;
+  older["ddqn"].erase("n_step");  // as written before the key existed
+  EXPECT_NO_THROW(CheckSameSweep(older, wanted, "dir"));
+  Config changed = TinyConfig();
+  changed.ddqn.n_step = 2;
+  EXPECT_THROW(CheckSameSweep(older, SweepConfigJson(changed, TinyParams(), options), "dir"),
+               InputError);
+}
+
 TEST(SweepTest, SeveralSeedsPoolTheirEpisodes) {
   SweepParams params = TinyParams();
   params.uavs = {2};
