@@ -384,31 +384,39 @@ class Transit:
 
 
 def load_transit(layout: Layout) -> Optional[Transit]:
-    """Fig. 7's data from DIR's steps.csv, else the fleet folders' (U = 6 first): the first
-    file with rows of a learned strategy (ddqn*). The hovering quadcopter is left out (it has
-    no orbit). None if there is no such file."""
-    files: List[Tuple[Optional[int], str]] = []
+    """Fig. 7's data from DIR's steps.csv, else the fleet folders' (U = 6 first): the steps.csv
+    files of one fleet size (a sweep's learners each log their own: uNN/steps.csv,
+    uNN/ddqn-improved/steps.csv), each strategy from the first file that has it, for the first
+    fleet size with rows of a learned strategy (ddqn*). The hovering quadcopter is left out (it
+    has no orbit). None if there is no such file."""
+    groups: List[Tuple[Optional[int], List[str]]] = []
     if "steps.csv" in layout.top:
-        files.append((None, layout.top["steps.csv"]))
-    files += layout.leaves_with("steps.csv", ORBIT_U)
-    files += [x for x in layout.leaves_with("steps.csv") if x[0] != ORBIT_U]
-    for u, p in files:
-        t = read_csv(p, TRANSIT_COLS)
-        names = order_strategies(t["strategy"].tolist())
-        if not any(s.startswith(LEARNED) for s in names):
+        groups.append((None, [layout.top["steps.csv"]]))
+    sizes = [ORBIT_U] + sorted(u for u in layout.fleets if u != ORBIT_U)
+    for u in sizes:
+        files = [p for _, p in layout.leaves_with("steps.csv", u)]
+        if files:
+            groups.append((u, files))
+    for u, files in groups:
+        series: Dict[str, Tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        episodes: Dict[str, int] = {}
+        uav_ids = set()
+        for p in files:
+            t = read_csv(p, TRANSIT_COLS)
+            for s in order_strategies(t["strategy"].tolist()):
+                if s == HOVER or s in series:
+                    continue
+                m = t["strategy"] == s
+                steps, slot = np.unique(t["t"][m], return_inverse=True)
+                count = np.bincount(slot)
+                radius = np.bincount(slot, weights=t["radius_m"][m]) / count
+                height = np.bincount(slot, weights=t["height_m"][m]) / count
+                series[s] = (steps, radius, height)
+                episodes[s] = len(set(t["episode"][m].tolist()))
+                uav_ids.update(t["uav"][m].astype(int).tolist())
+        if not any(s.startswith(LEARNED) for s in series):
             continue
-        series = {}
-        for s in names:
-            if s == HOVER:
-                continue
-            m = t["strategy"] == s
-            steps, slot = np.unique(t["t"][m], return_inverse=True)
-            count = np.bincount(slot)
-            radius = np.bincount(slot, weights=t["radius_m"][m]) / count
-            height = np.bincount(slot, weights=t["height_m"][m]) / count
-            series[s] = (steps, radius, height)
-        first = names[0]
-        episodes = len(set(t["episode"][t["strategy"] == first].tolist()))
-        uavs = u if u is not None else len(set(t["uav"].astype(int).tolist()))
-        return Transit(series, uavs, episodes, p)
+        names = order_strategies(series)
+        return Transit({s: series[s] for s in names}, u if u is not None else len(uav_ids),
+                       episodes[names[0]], ", ".join(files))
     return None

@@ -289,6 +289,17 @@ def test_transit_means_by_hand(tmp_path) -> None:
     no_learner.mkdir()
     (no_learner / "steps.csv").write_text(header + "\n0,min-radius,1,0,0,0,50,100,20,0\n")
     assert runs.load_transit(runs.Layout(str(no_learner))) is None
+    # A sweep's learners log into their own folders of one U; the figure takes them all.
+    sweep = tmp_path / "sweep"
+    (sweep / "u06" / "ddqn-improved").mkdir(parents=True)
+    (sweep / "u06" / "steps.csv").write_text(header + "\n0,ddqn,1,0,0,0,50,100,20,0\n"
+                                             "0,min-radius,1,0,0,0,50,100,20,0\n")
+    (sweep / "u06" / "ddqn-improved" / "steps.csv").write_text(
+        header + "\n0,ddqn-improved,1,0,0,0,60,95,20,1\n")
+    tr = runs.load_transit(runs.Layout(str(sweep)))
+    assert tr is not None and tr.uavs == 6
+    assert tr.strategies == ["ddqn", "ddqn-improved", "min-radius"]
+    assert tr.series["ddqn-improved"][1].tolist() == [60.0]
 
 
 # -- bad input -------------------------------------------------------------------------------
