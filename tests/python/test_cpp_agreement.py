@@ -112,7 +112,8 @@ def test_report_aggregation_equals_cpp(sweep_dir: str, tmp_path: "os.PathLike[st
 def test_fwuav_report_end_to_end(sweep_dir: str) -> None:
     """`fwuav report DIR` (the binary runs scripts/fwuav_plot.py under /usr/bin/python3):
     every figure and report.md, with the sweep table taken from sweep.csv."""
-    figures = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy"]
+    figures = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "fig6_energy",
+               "fig7_transit"]
     env = dict(os.environ)
     env.pop("FWUAV_PLOT_SCRIPT", None)
     p = subprocess.run([BIN, "report", sweep_dir], capture_output=True, text=True,
