@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "agents/ddqn_policy.h"
+#include "agents/ddqn_test_util.h"
 #include "agents/n_step_queue.h"
 #include "sim/scenario.h"
 
@@ -25,14 +26,6 @@ Trial Uavs(int n) {
   return ParseScenario("{\"area_m\": " + std::to_string(1500 * n + 1000) + ", \"users\": [" +
                            users + "], \"uavs\": [" + uavs + "]}",
                        "t", FlightParams{}, TrialParams{});
-}
-
-DdqnParams SmallParams() {
-  DdqnParams p;
-  p.batch_size = 8;
-  p.warmup_transitions = 8;
-  p.replay_capacity = 64;
-  return p;
 }
 
 // Runs one training episode of `steps` measurements; returns the actions applied at t = 1..T-1

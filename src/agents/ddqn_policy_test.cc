@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "agents/ddqn_test_util.h"
 #include "sim/scenario.h"
 
 namespace fwuav {
@@ -16,14 +17,6 @@ Trial TwoUavs() {
   return ParseScenario(R"({"area_m": 3000, "users": [[550, 500], [2000, 550], [900, 900]],
       "uavs": [{"center": [500, 500]}, {"center": [2000, 500], "phase_rad": 1.5707963267948966}]})",
                        "t", FlightParams{}, TrialParams{});
-}
-
-DdqnParams SmallParams() {
-  DdqnParams p;
-  p.batch_size = 8;
-  p.warmup_transitions = 8;
-  p.replay_capacity = 64;
-  return p;
 }
 
 TEST(DdqnPolicyTest, EpsilonScheduleIsMultiplicativeWithAFloor) {
