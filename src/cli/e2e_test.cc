@@ -107,7 +107,8 @@ TEST_F(E2eTest, BadInputsExitTwoNamingTheCulpritAndWriteNothing) {
       {"simulate --strategy all --scenario " + bad_json.string(), "malformed JSON"},
       {"simulate --strategy all --scenario " + no_users.string(), "no users"},
       {"simulate --strategy all --set flight.radius_min_m=2000", "radius_min_m"},
-      {"simulate --strategy all --preset fast", "--preset = 'fast': expected one of paper, quick"},
+      {"simulate --strategy all --preset fast",
+       "--preset = 'fast': expected one of improved, paper, quick"},
       {"simulate --strategy all --set trial.user_density_per_km2=1e-9",
        "trial.user_density_per_km2 = 1e-9 must be >= trial.uav_density_per_km2 = 0.2"},
   };

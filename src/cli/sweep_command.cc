@@ -67,10 +67,10 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
       "Under `mpirun -np P` the jobs are spread over the ranks (build with FWUAV_WITH_MPI).");
   CLI::Option* preset =
       cmd->add_option("--preset", o.preset,
-                      "paper (SPEC §8 exactly: U = 2..20 step 2, 500 + 400 episodes, T = 250) or "
+                      "paper (SPEC §8 exactly: U = 2..20 step 2, 500 + 400 episodes, T = 250), "
                       "quick (scaled down to minutes; the default when none of --preset, --config, "
-                      "--uavs is given). The files are configs/paper.toml and configs/quick.toml")
-          ->check(CLI::IsMember({"paper", "quick"}));
+                      "--uavs is given) or another built-in configs/NAME.toml")
+          ->check(CLI::IsMember(PresetNames()));
   cmd->add_option("--config", o.config_path,
                   "TOML configuration file; may hold a [sweep] table like configs/quick.toml "
                   "(instead of --preset)")
@@ -130,7 +130,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   std::string text, source;
   if (preset) {
     const std::optional<std::string_view> t = PresetText(*preset);
-    if (!t) throw InputError("--preset = '" + *preset + "': expected paper or quick");
+    if (!t) throw InputError("--preset = '" + *preset + "': not a built-in preset");
     text = std::string(*t);
     source = "configs/" + *preset + ".toml";
   } else if (o.config_path) {

@@ -5,7 +5,7 @@ fwuav_layer(config
   LINK fwuav_agents nlohmann_json::nlohmann_json PRIVATE_LINK tomlplusplus::tomlplusplus)
 
 # The presets configs/*.toml, compiled in (PresetText).
-set(FWUAV_PRESETS paper quick)
+set(FWUAV_PRESETS improved paper quick)
 set(FWUAV_PRESETS_INC "")
 foreach(preset IN LISTS FWUAV_PRESETS)
   set(preset_file ${PROJECT_SOURCE_DIR}/configs/${preset}.toml)

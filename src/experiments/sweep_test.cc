@@ -287,6 +287,15 @@ TEST(SweepLearnersTest, RefusesOtherTablesDuplicateNamesAndUnknownEntries) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("'no-such-preset' is neither a preset"));
   }
+  // The built-in `improved` preset is a learner: its [ddqn] over the sweep's, named ddqn-improved.
+  params.learners = {"ddqn", "improved"};
+  const Config quick = LoadSweepConfig(*PresetText("quick"), "quick", {}).config;
+  const std::vector<SweepLearner> two = SweepLearners(quick, params);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].name(), "ddqn-improved");
+  EXPECT_EQ(two[1].config.ddqn.batch_size, quick.ddqn.batch_size);
+  EXPECT_EQ(ConfigToJson(two[1].config)["trial"], ConfigToJson(quick)["trial"]);
+  EXPECT_EQ(ConfigToJson(two[1].config)["flight"], ConfigToJson(quick)["flight"]);
   EXPECT_EQ(
       *LoadSweepConfig("[sweep]\nlearners = [\"ddqn\", \"a.toml\"]\n", "x", {}).sweep.learners,
       (std::vector<std::string>{"ddqn", "a.toml"}));

@@ -25,7 +25,7 @@ def test_config_errors_carry_the_cli_message(cli, tmp_path) -> None:
         fwuav.aec_env(overrides={"flight.steps": 2.5})
     with pytest.raises(ValueError, match="ddqn.communication = 'maybe'"):
         fwuav.aec_env(overrides={"ddqn.communication": "maybe"})
-    with pytest.raises(ValueError, match="preset = 'nope': expected one of paper, quick"):
+    with pytest.raises(ValueError, match="preset = 'nope': expected one of improved, paper, quick"):
         fwuav.parallel_env(preset="nope")
     with pytest.raises(ValueError, match="no such file"):
         fwuav.parallel_env(config=tmp_path / "missing.toml")
