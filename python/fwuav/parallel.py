@@ -22,11 +22,13 @@ class FwuavParallelEnv(_common.SessionViews, ParallelEnv):
     Observations are float32 arrays of the stacked state the C++ DDQN sees (SPEC §7); the
     neighbour-action slots hold the neighbours' actions of the previous timestep
     (``ddqn.communication = "previous"``; -1 at t = 1). Rewards are the paper's local reward
-    (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1. An episode has T measurements and T - 1 steps and
-    ends by truncation for every agent. ``infos[agent]`` holds the agent's measurement of the
-    new timestep under the steps.csv names (throughput_bits, energy_j, x_m, y_m, radius_m,
-    height_m, users_served) and t; ``reset`` returns the t = 1 measurement, so summing the
-    infos of reset and every step gives the episode's totals.
+    (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1, or with ``ddqn.reward = "difference"`` the
+    counterfactual difference reward (README, "Beyond the paper"). An episode has T
+    measurements and T - 1 steps and ends by truncation for every agent. ``infos[agent]``
+    holds the agent's measurement of the new timestep under the steps.csv names
+    (throughput_bits, energy_j, x_m, y_m, radius_m, height_m, users_served) and t; ``reset``
+    returns the t = 1 measurement, so summing the infos of reset and every step gives the
+    episode's totals.
 
     Seeds: ``reset(seed=s, options={"episode": k})`` flies the trial of episode k of
     ``fwuav simulate --seed s``; ``reset()`` goes on to the next episode of the same seed.
