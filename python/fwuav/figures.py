@@ -350,6 +350,7 @@ def fig_transit(transit: Transit, outdir: str) -> List[str]:
     for ax in axes:
         ax.grid(True, lw=0.3, color="#dddddd")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, frameon=False, ncol=3, loc="lower center")
-    fig.tight_layout(rect=(0, 0.02 + 0.035 * math.ceil(len(labels) / 3), 1, 1))
+    ncol = 3 if len(labels) <= 6 else 2  # "Oracle, from r_min" needs a wide column
+    fig.legend(handles, labels, frameon=False, ncol=ncol, loc="lower center")
+    fig.tight_layout(rect=(0, 0.02 + 0.035 * math.ceil(len(labels) / ncol), 1, 1))
     return save(fig, outdir, "fig7_transit")
