@@ -156,16 +156,18 @@ void ApplyToml(const toml::table& root, Config& config,
   }
 }
 
-void ApplyTomlText(std::string_view text, const std::string& origin, Config& config,
-                   const std::vector<std::string>& foreign_tables) {
-  toml::table root;
+toml::table ParseToml(std::string_view text, const std::string& origin) {
   try {
-    root = toml::parse(text, origin);
+    return toml::parse(text, origin);
   } catch (const toml::parse_error& error) {
     // The description quotes the offending character, which may be a newline.
     Fail(Where(error.source()) + OneLine(std::string(error.description())));
   }
-  ApplyToml(root, config, foreign_tables);
+}
+
+void ApplyTomlText(std::string_view text, const std::string& origin, Config& config,
+                   const std::vector<std::string>& foreign_tables) {
+  ApplyToml(ParseToml(text, origin), config, foreign_tables);
 }
 
 void ApplyOverride(std::string_view assignment, Config& config) {
@@ -221,12 +223,7 @@ Config LoadConfigText(std::string_view toml_text, const std::string& origin,
 
 Config OverlayTable(Config base, std::string_view toml_text, const std::string& origin,
                     std::string_view table, const std::vector<std::string>& foreign_tables) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, origin);
-  } catch (const toml::parse_error& error) {
-    Fail(Where(error.source()) + OneLine(std::string(error.description())));
-  }
+  const toml::table root = ParseToml(toml_text, origin);
   toml::table only;
   for (const auto& [key, node] : root) {
     const std::string name(key.str());
