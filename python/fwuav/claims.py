@@ -5,12 +5,13 @@ numbers come from the sweep table (means over evaluation episodes) and, for clai
 training curve of Fig. 3.
 """
 
-from typing import List, Optional, Tuple, Union
+from typing import Dict, List, Optional, Tuple, Union
 
 import numpy as np
 
 from fwuav.runs import SweepStats, Training
-from fwuav.strategies import ENERGY_SAVING, HOVER, LEARNED, ORACLE, ORACLES
+from fwuav.strategies import (ENERGY_SAVING, HOVER, IMPROVED, LEARNED, ORACLE, ORACLE_TRANSIT,
+                              ORACLES)
 
 # Thresholds (the paper's wording in the comment).
 TH_GAIN = (60.0, 80.0)        # (2) max EE gain over min-radius, % ("up to ~+70 %")
@@ -19,6 +20,7 @@ TH_ENERGY = (-50.0, -30.0)    # (4a) mean ddqn norm_energy - 1, % ("~-40 %")
 TH_THR = -5.0                 # (4b) mean ddqn norm_throughput - 1 >= this, % ("a couple")
 TH_HOVER = 0.5                # (5) hover EE < this x the weakest fixed-wing EE at every U
 TH_OVERTAKE = 150             # (7) overtaking episode <= this ("~100 episodes")
+TH_IMPROVED = 0.95            # (9, beyond the paper) ddqn-improved / oracle-transit >= this
 
 # (number, claim, our number, threshold, holds: yes / no / exceeds / partly / n/a)
 ClaimRow = Tuple[Union[int, str], str, str, str, str]
@@ -204,24 +206,27 @@ def claim_overtaking(tr: Optional[Training]) -> ClaimRow:
     return (7, c, num, th, "yes" if ov <= TH_OVERTAKE else "no")
 
 
-def _share_of(stats: SweepStats, reference: str) -> Tuple[List[str], str]:
-    """The per-U parts and the method of DDQN's share of `reference`'s EE."""
-    parts = []
-    ratio = stats.oracle_ratio.get(reference, {})
+def _share_of(stats: SweepStats, reference: str,
+              learner: str = LEARNED) -> Tuple[List[str], str, Dict[int, float]]:
+    """The per-U parts, the method and {U: mean} of `learner`'s share of `reference`'s EE."""
+    parts, means = [], {}
+    ratio = stats.oracle_ratio.get(reference, {}).get(learner, {})
     if ratio:
         for u in sorted(ratio):
             m, ci, n = ratio[u]
             parts.append("U = %d: %.1f %% ± %.1f" % (u, 100.0 * m, 100.0 * ci))
+            means[u] = m
         n = sum(v[2] for v in ratio.values())
-        how = ("mean over trials of EE_ddqn / EE_%s on the %d trials with an %s run, "
-               "± 95 %% CI" % (reference, n, reference))
+        how = ("mean over trials of EE_%s / EE_%s on the %d trials with an %s run, "
+               "± 95 %% CI" % (learner, reference, n, reference))
     else:
         for u in stats.fleets():
-            o, d = stats.mean(u, reference), stats.mean(u, LEARNED)
+            o, d = stats.mean(u, reference), stats.mean(u, learner)
             if np.isfinite(o) and np.isfinite(d) and o > 0:
                 parts.append("U = %d: %.1f %%" % (u, 100.0 * d / o))
+                means[u] = d / o
         how = "ratio of the sweep's mean normalised EEs"
-    return parts, how
+    return parts, how, means
 
 
 def claim_oracle_share(stats: SweepStats) -> Optional[ClaimRow]:
@@ -237,7 +242,7 @@ def claim_oracle_share(stats: SweepStats) -> Optional[ClaimRow]:
         return None
     texts, hows = [], []
     for reference in present:
-        parts, how = _share_of(stats, reference)
+        parts, how, _ = _share_of(stats, reference)
         label = "vs %s: " % reference if len(present) > 1 else ""
         texts.append(label + ("; ".join(parts) if parts else "n/a"))
         hows.append(how)
@@ -246,10 +251,30 @@ def claim_oracle_share(stats: SweepStats) -> Optional[ClaimRow]:
     return (8, claim, " — ".join(texts), "; ".join(dict.fromkeys(hows)), "n/a")
 
 
+def claim_improved_share(stats: SweepStats) -> Optional[ClaimRow]:
+    """(9, beyond the paper) the improved learner (configs/improved.toml) within
+    TH_IMPROVED of oracle-transit at every U; None without both in the data.
+
+    The per-trial mean of one sweep (one training seed, unless the sweep has several): the
+    criterion over training seeds, with a CI over seeds, is in docs/results.md."""
+    if not (stats.has(IMPROVED) and stats.has(ORACLE_TRANSIT)):
+        return None
+    parts, how, means = _share_of(stats, ORACLE_TRANSIT, IMPROVED)
+    c = ("%s reaches >= %.0f %% of the reachable oracle's EE (oracle-transit) at every U "
+         "(beyond the paper)" % (IMPROVED, 100.0 * TH_IMPROVED))
+    if not means:
+        return (9, c, "n/a", how, "n/a")
+    low = [str(u) for u, m in sorted(means.items()) if m < TH_IMPROVED]
+    ours = "; ".join(parts) + ("; below at U = %s" % ", ".join(low) if low else "")
+    return (9, c, ours, how + "; the mean >= %.0f %% at every U" % (100.0 * TH_IMPROVED),
+            "no" if low else "yes")
+
+
 def claims(stats: SweepStats, tr: Optional[Training]) -> List[ClaimRow]:
-    """One ClaimRow per claim of SPEC §8 (claim 8, the oracle, only with oracle data)."""
+    """One ClaimRow per claim of SPEC §8, then those beyond the paper that the data supports
+    (8: ddqn against the oracles; 9: ddqn-improved against oracle-transit)."""
     rows = [claim_best_everywhere(stats), claim_max_gain(stats), claim_gain_drop(stats),
             claim_energy(stats), claim_throughput(stats), claim_hover_far_below(stats),
             claim_energy_saving_small_fleets(stats), claim_overtaking(tr)]
-    oracle = claim_oracle_share(stats)
-    return rows + ([oracle] if oracle else [])
+    beyond = [claim_oracle_share(stats), claim_improved_share(stats)]
+    return rows + [r for r in beyond if r is not None]

@@ -5,6 +5,7 @@ Needs numpy. Bad input raises ``InputError`` (see ``fwuav.csvio``).
 """
 
 import glob
+import json
 import math
 import os
 import re
@@ -16,8 +17,7 @@ from fwuav.csvio import RowFilter, numeric_column, read_columns, read_json
 from fwuav.errors import InputError, warn
 from fwuav.stats import MeanCi, finite_mean_ci95
 from fwuav.strategies import (BASELINE, ENERGY_SAVING, HOVER, LEARNED, ORACLE, ORACLES,
-                              RANDOM_WALK,
-                              order_strategies)
+                              RANDOM_WALK, is_learner, order_strategies)
 
 # Columns read (the files may hold more; see SPEC §10 for the full headers).
 TRAIN_COLS = ["episode", "strategy", "norm_ee"]
@@ -157,10 +157,10 @@ class SweepStats:
     def __init__(self) -> None:
         self.stats: Dict[Tuple[int, str], Dict[str, MeanCi]] = {}
         self.source: Optional[str] = None
-        # oracle_ratio[reference][U] = MeanCi of EE_ddqn / EE_reference over the trials that
-        # have both, for each oracle strategy in the data (from the episodes.csv files; empty
-        # without them).
-        self.oracle_ratio: Dict[str, Dict[int, MeanCi]] = {}
+        # oracle_ratio[reference][learner][U] = MeanCi of EE_learner / EE_reference over the
+        # trials that have both, for each oracle strategy and learner (ddqn, ddqn-*) in the
+        # data (from the episodes.csv files; empty without them).
+        self.oracle_ratio: Dict[str, Dict[str, Dict[int, MeanCi]]] = {}
 
     def fleets(self) -> List[int]:
         return sorted({u for u, _ in self.stats})
@@ -178,21 +178,51 @@ class SweepStats:
         return any(k[1] == s for k in self.stats)
 
 
-def oracle_ratios(files: Sequence[str], reference: str = ORACLE) -> Dict[int, MeanCi]:
-    """{U: MeanCi} of EE_ddqn / EE_reference per trial, pairing the two strategies' rows of
-    the same episode in the same file (the oracles run on the first K trials only)."""
-    ratios: Dict[int, List[float]] = {}
+def _trial_key(path: str) -> Tuple[Any, ...]:
+    """What names the trials of an episodes.csv: the evaluation seed, the scenario and the
+    trial-shaping config of the config.json beside it (the same for a sweep job of each
+    learner, whose evaluation seeds agree), else the file itself (pairing within it only)."""
+    cfg_path = os.path.join(os.path.dirname(path), "config.json")
+    cfg = read_json(cfg_path) if os.path.isfile(cfg_path) else None
+    if isinstance(cfg, dict):
+        run = cfg.get("run") if isinstance(cfg.get("run"), dict) else {}
+        seed = run.get("eval_seed", cfg.get("seed"))
+        if seed is not None:
+            world = {k: v for k, v in cfg.items()
+                     if k not in ("run", "ddqn", "command", "seed", "version")}
+            return ("seed", str(seed), str(run.get("scenario", "")),
+                    json.dumps(world, sort_keys=True))
+    return ("file", os.path.abspath(path))
+
+
+def oracle_ratios(files: Sequence[str],
+                  reference: str = ORACLE) -> Dict[str, Dict[int, MeanCi]]:
+    """{learner: {U: MeanCi}} of EE_learner / EE_reference per trial, for every learner (ddqn,
+    ddqn-*) in the files, pairing its row with the reference's row of the same trial: the same
+    fleet size and episode of the same evaluation seed and world (``_trial_key``), in the same
+    file or in another (a sweep evaluates a second learner in uNN/NAME/, the oracles in uNN/).
+    The oracles run on the first K trials only."""
+    ref: Dict[Tuple[Any, ...], float] = {}
+    learned: List[Tuple[str, int, Tuple[Any, ...], float]] = []
     for p in files:
+        key = _trial_key(p)
         t = read_csv(p, ["episode", "strategy", "uavs", "ee_bits_per_j"])
-        ee = {}
         for i in range(len(t["strategy"])):
-            if t["strategy"][i] in (LEARNED, reference) and np.isfinite(t["uavs"][i]):
-                ee[(int(t["uavs"][i]), t["episode"][i], t["strategy"][i])] = t["ee_bits_per_j"][i]
-        for (u, e, s), v in ee.items():
-            o = ee.get((u, e, reference))
-            if s == LEARNED and o is not None and o > 0:
-                ratios.setdefault(u, []).append(v / o)
-    return {u: finite_mean_ci95(r) for u, r in ratios.items()}
+            s, u = t["strategy"][i], t["uavs"][i]
+            if not np.isfinite(u) or not np.isfinite(t["episode"][i]):
+                continue
+            k = key + (int(u), int(t["episode"][i]))
+            if s == reference:
+                ref[k] = t["ee_bits_per_j"][i]
+            elif is_learner(s):
+                learned.append((s, int(u), k, t["ee_bits_per_j"][i]))
+    ratios: Dict[str, Dict[int, List[float]]] = {}
+    for s, u, k, v in learned:
+        o = ref.get(k)
+        if o is not None and o > 0:
+            ratios.setdefault(s, {}).setdefault(u, []).append(v / o)
+    return {s: {u: finite_mean_ci95(r) for u, r in sorted(ratios[s].items())}
+            for s in order_strategies(ratios)}
 
 
 def load_sweep(layout: Layout) -> SweepStats:

@@ -27,6 +27,11 @@ def order_strategies(names: Iterable[str]) -> List[str]:
     return known + sorted(s for s in uniq if s not in STRATEGY_ORDER)
 
 
+def is_learner(name: str) -> bool:
+    """True for the paper's learner (ddqn) and the others the binary names ddqn-WORD..."""
+    return name == LEARNED or name.startswith(LEARNED + "-")
+
+
 def seen_strategies() -> Set[str]:
     """The names order_strategies has seen (a copy)."""
     return set(_seen)

@@ -204,6 +204,51 @@ def test_claim_8_headline_is_oracle_transit_and_shows_both(fake_runs: str) -> No
     assert "oracle" not in c["1"][1]
 
 
+# -- claim 9: ddqn-improved, evaluated in uNN/improved/, paired with uNN/'s oracle rows ----
+def _write_job(folder: str, eval_seed: int, rows: List[str]) -> None:
+    os.makedirs(folder, exist_ok=True)
+    header = ("episode,strategy,uavs,users,throughput_bits,energy_j,ee_bits_per_j,norm_ee,"
+              "norm_throughput,norm_energy\n")
+    with open(os.path.join(folder, "episodes.csv"), "w") as f:
+        f.write(header + "\n".join(rows) + "\n")
+    # A sweep job's config.json: its own train seed, the evaluation seed both learners share.
+    with open(os.path.join(folder, "config.json"), "w") as f:
+        f.write('{"command": "sweep", "seed": 5, "flight": {"steps": 250}, '
+                '"run": {"eval_seed": %d, "uavs": 4}}' % eval_seed)
+
+
+def test_claim_9_pairs_the_improved_learner_across_folders(fake_runs: str) -> None:
+    root = os.path.join(fake_runs, "improved_sweep")
+    # U = 4 and U = 6, trials 0 and 1. oracle-transit EE 10 / 20 in u04/ (with ddqn 9 / 16);
+    # u04/improved/ has ddqn-improved 9.8 / 19 on the same evaluation seed: per trial 0.98,
+    # 0.95, mean 96.5 %, half-width t(1) s / sqrt(2) = 12.706 * 0.021213 / 1.41421 = 0.1906
+    # (19.1 points). U = 6: oracle-transit 10 / 10, ddqn-improved 9 / 9.2 -> 0.90, 0.92:
+    # mean 91.0 % < 95 %, so the claim fails at U = 6 only.
+
+    def rows(u: int, pairs: List[Tuple[str, List[float]]]) -> List[str]:
+        out = []
+        for s, ee in pairs:
+            out += ["%d,%s,%d,10,1,1,%g,%g,1,1" % (e, s, u, v, v) for e, v in enumerate(ee)]
+        return out + ["%d,min-radius,%d,10,1,1,1,1,1,1" % (e, u) for e in range(2)]
+    _write_job(os.path.join(root, "u04"), 77,
+               rows(4, [("ddqn", [9, 16]), ("oracle-transit", [10, 20])]))
+    _write_job(os.path.join(root, "u04", "improved"), 77, rows(4, [("ddqn-improved", [9.8, 19])]))
+    _write_job(os.path.join(root, "u06"), 78,
+               rows(6, [("ddqn", [8, 8]), ("oracle-transit", [10, 10])]))
+    _write_job(os.path.join(root, "u06", "improved"), 78, rows(6, [("ddqn-improved", [9, 9.2])]))
+    # Another evaluation seed's trials are not the oracle's: this folder must not be paired
+    # (its ratio would be 5 / 10 = 50 %, pulling U = 4 down).
+    _write_job(os.path.join(root, "u04", "other"), 79, rows(4, [("ddqn-other", [5, 5])]))
+    rc, out, err = run_plot(root, "--report")
+    assert rc == 0, err
+    c = claims_table(read_report(root))
+    assert c["9"][1] == "U = 4: 96.5 % ± 19.1; U = 6: 91.0 % ± 12.7; below at U = 6"
+    assert c["9"][3] == "no"
+    # Claim 8 stays the paper's ddqn: 9 / 10, 16 / 20 -> 85 % at U = 4.
+    assert "U = 4: 85.0 %" in c["8"][1]
+    assert "ddqn-other" not in read_report(root).split("| 9 |")[1]
+
+
 # -- train folder only -------------------------------------------------------------------
 def test_train_folder(fake_runs: str) -> None:
     root = os.path.join(fake_runs, "one", "train10")
