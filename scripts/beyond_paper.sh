@@ -60,7 +60,7 @@ done
 vehicle=(--set mobility.model=random-waypoint --set mobility.speed_min_mps=10
          --set mobility.speed_max_mps=20)
 log "mobility: trained on vehicle-speed users"
-timed mobility_train_vehicle "$bin" sweep --preset quick --uavs 10 --oracle-trials 0 \
+timed mobility_train_vehicle "$bin" sweep --preset quick --learners ddqn --uavs 10 --oracle-trials 0 \
   "${vehicle[@]}" --out "$out/mobility/train-vehicle"
 rm -rf "$out/mobility/vehicle-trained"
 timed mobility_vehicle_trained "$bin" evaluate --checkpoint "$out/mobility/train-vehicle/u10" \
@@ -71,7 +71,7 @@ timed mobility_vehicle_trained "$bin" evaluate --checkpoint "$out/mobility/train
 ablate() {
   local name=$1; shift
   log "ablation: $name ($seeds seeds)"
-  timed "ablation_$name" "$bin" sweep --preset quick --uavs 10 --seeds "$seeds" --oracle-trials 0 "$@" \
+  timed "ablation_$name" "$bin" sweep --preset quick --learners ddqn --uavs 10 --seeds "$seeds" --oracle-trials 0 "$@" \
     --out "$out/ablation/$name"
 }
 ablate paper

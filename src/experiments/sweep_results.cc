@@ -45,6 +45,25 @@ nlohmann::json WithDefaultKeys(nlohmann::json j) {
   return j;
 }
 
+// The learners of a sweep's config.json as SweepConfigJson lists them, each one's [ddqn] with
+// the keys an older file lacks at their defaults; absent (the default), the sweep's own ddqn.
+nlohmann::json LearnerList(const nlohmann::json& j) {
+  const nlohmann::json own = j.is_object() && j.contains("ddqn") ? j["ddqn"] : nlohmann::json();
+  nlohmann::json list =
+      j.is_object() && j.contains("sweep") && j["sweep"].is_object() &&
+              j["sweep"].contains("learners")
+          ? j["sweep"]["learners"]
+          : nlohmann::json::array({{{"spec", "ddqn"}, {"name", "ddqn"}, {"ddqn", own}}});
+  const nlohmann::json defaults = ConfigToJson(Config{})["ddqn"];
+  for (nlohmann::json& l : list) {
+    if (!l.is_object() || !l.contains("ddqn") || !l["ddqn"].is_object()) continue;
+    for (const auto& [name, value] : defaults.items()) {
+      if (!l["ddqn"].contains(name)) l["ddqn"][name] = value;
+    }
+  }
+  return list;
+}
+
 }  // namespace
 
 bool SweepJobDone(const SweepJob& job) { return fs::exists(fs::path(job.dir) / "episodes.csv"); }
@@ -85,7 +104,15 @@ void CheckSameSweep(const nlohmann::json& existing, const nlohmann::json& wanted
     }
     return j;
   };
-  const nlohmann::json a = results_part(WithDefaultKeys(existing)), b = results_part(wanted);
+  nlohmann::json a = results_part(WithDefaultKeys(existing)), b = results_part(wanted);
+  // A sweep may grow by learners appended to its list: each learner's jobs are trained and
+  // evaluated apart, so those of the learners it has stay valid and only the new ones run.
+  const nlohmann::json have = LearnerList(a), want = LearnerList(b);
+  if (have.size() <= want.size() && std::equal(have.begin(), have.end(), want.begin())) {
+    for (nlohmann::json* j : {&a, &b}) {
+      if (j->contains("sweep") && (*j)["sweep"].is_object()) (*j)["sweep"].erase("learners");
+    }
+  }
   if (a == b) return;
   const nlohmann::json patch = nlohmann::json::diff(a, b);
   std::string what = "the configuration";

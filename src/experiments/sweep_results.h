@@ -28,7 +28,8 @@ nlohmann::json SweepConfigJson(const Config& config, const SweepParams& params,
 // Throws InputError if `existing` (DIR/config.json of an earlier run) describes a different
 // sweep than `wanted` (everything but "version" and "run" compared), naming the first differing
 // key and both values. Configuration keys absent from `existing` (written by a build without
-// them) count as their defaults.
+// them) count as their defaults. A sweep may grow: `wanted` may append learners to the
+// existing sweep's list (sweep.learners, absent = the sweep's own ddqn), whose jobs stay valid.
 void CheckSameSweep(const nlohmann::json& existing, const nlohmann::json& wanted,
                     const std::string& out);
 

@@ -201,6 +201,28 @@ TEST(SweepTest, AnOlderSweepWithoutANewKeyStillResumes) {
                InputError);
 }
 
+TEST(SweepTest, ASweepGrowsByAppendedLearnersOnly) {
+  const SweepRunOptions options;
+  const Config config = TinyConfig();
+  const SweepParams one = TinyParams();
+  SweepParams two = TinyParams();
+  two.learners = {"ddqn", "improved"};
+  const nlohmann::json of_one = SweepConfigJson(config, one, options, SweepLearners(config, one));
+  const nlohmann::json of_two = SweepConfigJson(config, two, options, SweepLearners(config, two));
+  ASSERT_TRUE(of_two["sweep"].contains("learners"));
+  // The ddqn-only sweep's jobs are those of the two-learner sweep's first learner.
+  EXPECT_NO_THROW(CheckSameSweep(of_one, of_two, "dir"));
+  // Not the other way round (the sweep.csv would lose a learner), nor another first learner.
+  EXPECT_THROW(CheckSameSweep(of_two, of_one, "dir"), InputError);
+  SweepParams swapped = TinyParams();
+  swapped.learners = {"improved", "ddqn"};
+  EXPECT_THROW(CheckSameSweep(of_one,
+                              SweepConfigJson(config, swapped, options,
+                                              SweepLearners(config, swapped)),
+                              "dir"),
+               InputError);
+}
+
 TEST(SweepTest, SeveralSeedsPoolTheirEpisodes) {
   SweepParams params = TinyParams();
   params.uavs = {2};

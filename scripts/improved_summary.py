@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Markdown tables of scripts/improved_eval.sh's runs (issue 12): the improved learner and the
+paper's ddqn against the reachable oracle (oracle-transit), with 95 % CIs over training seeds.
+
+Usage: improved_summary.py OUT_DIR > OUT_DIR/summary.md   (standard library only)
+
+Per (learner, U, training seed): the mean over the shared evaluation trials of
+EE_learner / EE_oracle-transit, paired per trial. The tables give the mean of those per-seed
+values with its Student-t 95 % CI over the seeds (not over trials), every per-seed value, the
+difference improved - ddqn with its Welch CI, and the training wall time per episode of the
+two learners from OUT/times.txt (each (U, seed) pair trained side by side). Exit status 2 with
+a one-line message naming the path on bad input; nothing is printed then.
+"""
+import glob
+import os
+import re
+import sys
+from typing import Dict, List, Tuple
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+
+from fwuav.csvio import read_records  # noqa: E402
+from fwuav.errors import InputError, error_line  # noqa: E402
+from fwuav.stats import MeanCi, mean_ci95, sample_mean, welch_diff_ci95  # noqa: E402
+
+PROG = "improved_summary"
+TARGET = 0.95            # issue 12: improved >= 95 % of oracle-transit at every U
+REFERENCE = "oracle-transit"
+MAIN = ("quick", "improved")           # folder names: the paper's ddqn (quick preset), improved
+LABEL = {"quick": "ddqn", "improved": "ddqn-improved"}
+ABLATION = ("minus-difference", "minus-shared", "minus-repeat", "minus-nstep", "minus-polyak",
+            "plus-onehot")
+ABLATION_TEXT = {"minus-difference": "- difference reward (the paper's local-change reward)",
+                 "minus-shared": "- shared parameters (one network per UAV, as the paper)",
+                 "minus-repeat": "- action repeat (a decision every timestep)",
+                 "minus-nstep": "- n-step returns (1-step targets)",
+                 "minus-polyak": "- Polyak averaging (hard target copies every 1000 steps)",
+                 "plus-onehot": "+ one-hot action encoding"}
+EPISODES = 150           # training episodes of every job (improved_eval.sh)
+
+Ratios = Dict[str, Dict[int, Dict[int, float]]]  # variant -> U -> seed -> mean ratio
+
+
+def episodes(path: str) -> List[Dict[str, object]]:
+    return read_records(path, ["episode", "strategy", "ee_bits_per_j"], ["ee_bits_per_j"])
+
+
+def oracle_ee(out: str) -> Dict[int, Dict[str, float]]:
+    """{U: {episode: EE of oracle-transit}} from OUT/oracle/uNN/episodes.csv."""
+    ref: Dict[int, Dict[str, float]] = {}
+    for p in sorted(glob.glob(os.path.join(out, "oracle", "u[0-9]*", "episodes.csv"))):
+        u = int(re.fullmatch(r"u(\d+)", os.path.basename(os.path.dirname(p))).group(1))
+        ref[u] = {str(r["episode"]): float(r["ee_bits_per_j"]) for r in episodes(p)
+                  if r["strategy"] == REFERENCE}
+    return ref
+
+
+def learner_ratios(out: str, ref: Dict[int, Dict[str, float]]) -> Tuple[Ratios, Ratios]:
+    """(ratio to oracle-transit, normalised EE): variant -> U -> seed -> per-trial mean."""
+    ratios: Ratios = {}
+    norm: Ratios = {}
+    pattern = os.path.join(out, "*", "u[0-9]*", "s[0-9]*", "eval", "episodes.csv")
+    for p in sorted(glob.glob(pattern)):
+        parts = p.split(os.sep)
+        variant, u, seed = parts[-5], int(parts[-4][1:]), int(parts[-3][1:])
+        if u not in ref:
+            raise InputError("%s: no %s run for U = %d in %s" % (
+                p, REFERENCE, u, os.path.join(out, "oracle")))
+        rows = read_records(p, ["episode", "strategy", "ee_bits_per_j", "norm_ee"],
+                            ["ee_bits_per_j", "norm_ee"])
+        learned = [r for r in rows if str(r["strategy"]).startswith("ddqn")]
+        missing = [str(r["episode"]) for r in learned if str(r["episode"]) not in ref[u]]
+        if not learned or missing:
+            raise InputError("%s: trials %s have no %s row (the evaluation seed or the number "
+                             "of trials differs)" % (p, ",".join(missing) or "(none)", REFERENCE))
+        ratios.setdefault(variant, {}).setdefault(u, {})[seed] = sample_mean(
+            [float(r["ee_bits_per_j"]) / ref[u][str(r["episode"])] for r in learned])
+        norm.setdefault(variant, {}).setdefault(u, {})[seed] = sample_mean(
+            [float(r["norm_ee"]) for r in learned])
+    return ratios, norm
+
+
+def train_seconds(out: str) -> Dict[Tuple[str, int, int], float]:
+    """{(variant, U, seed): training wall seconds} from OUT/times.txt (the last line wins)."""
+    path = os.path.join(out, "times.txt")
+    times: Dict[Tuple[str, int, int], float] = {}
+    if not os.path.isfile(path):
+        return times
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            w = line.split()
+            if len(w) >= 4 and w[3] == "train_s":
+                try:
+                    times[(w[0], int(w[1]), int(w[2]))] = float(w[4])
+                except (ValueError, IndexError):
+                    raise InputError("%s:%d: expected 'NAME U SEED train_s X ...'" % (path, n))
+    return times
+
+
+def pc(m: MeanCi) -> str:
+    return "%.1f ± %.1f" % (100 * m.mean, 100 * m.ci95) if m.n else "n/a"
+
+
+def main_table(ratios: Ratios, norm: Ratios,
+               times: Dict[Tuple[str, int, int], float]) -> List[str]:
+    q, i = ratios.get("quick", {}), ratios.get("improved", {})
+    fleets = sorted(set(q) | set(i))
+    lines = ["| U | seeds | ddqn % of oracle-transit | ddqn-improved % | improved − ddqn, points "
+             "(Welch CI) | ≥ 95 %? | above ddqn beyond CI? | norm. EE ddqn / improved "
+             "| train s/episode ddqn / improved (ratio) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for u in fleets:
+        a, b = list(q.get(u, {}).values()), list(i.get(u, {}).values())
+        ma, mb = mean_ci95(a), mean_ci95(b)
+        if len(a) >= 2 and len(b) >= 2:
+            d = welch_diff_ci95(b, a)
+            diff = "%+.1f ± %.1f" % (100 * d.diff, 100 * d.ci95)
+            beyond = "yes" if d.diff - d.ci95 > 0 else "no"
+        else:
+            diff, beyond = "n/a", "n/a"
+        meets = "n/a" if not mb.n else ("yes" if mb.mean >= TARGET else
+                                        "no (%.1f points short)" % (100 * (TARGET - mb.mean)))
+        na = mean_ci95(list(norm.get("quick", {}).get(u, {}).values()))
+        nb = mean_ci95(list(norm.get("improved", {}).get(u, {}).values()))
+        seeds = sorted(set(q.get(u, {})) & set(i.get(u, {})))
+        ta = [times[("quick", u, s)] / EPISODES for s in seeds if ("quick", u, s) in times
+              and ("improved", u, s) in times]
+        tb = [times[("improved", u, s)] / EPISODES for s in seeds if ("quick", u, s) in times
+              and ("improved", u, s) in times]
+        cost = ("%.2f / %.2f (%.2f)" % (sample_mean(ta), sample_mean(tb),
+                                        sample_mean(tb) / sample_mean(ta)) if ta else "n/a")
+        lines.append("| %d | %d / %d | %s | %s | %s | %s | %s | %.3f / %.3f | %s |" % (
+            u, ma.n, mb.n, pc(ma), pc(mb), diff, meets, beyond, na.mean, nb.mean, cost))
+    return lines
+
+
+def seed_table(ratios: Ratios) -> List[str]:
+    seeds = sorted({s for v in MAIN for u in ratios.get(v, {}) for s in ratios[v][u]})
+    lines = ["| U | learner | " + " | ".join("seed %d" % s for s in seeds) + " |",
+             "|---|---|" + "---|" * len(seeds)]
+    for u in sorted({u for v in MAIN for u in ratios.get(v, {})}):
+        for v in MAIN:
+            per = ratios.get(v, {}).get(u, {})
+            lines.append("| %d | %s | %s |" % (u, LABEL[v], " | ".join(
+                "%.1f" % (100 * per[s]) if s in per else "–" for s in seeds)))
+    return lines
+
+
+def ablation_table(ratios: Ratios, u: int) -> List[str]:
+    base = list(ratios.get("improved", {}).get(u, {}).values())
+    lines = ["| variant (from ddqn-improved) | seeds | % of oracle-transit | change, points "
+             "(Welch CI) |", "|---|---|---|---|"]
+    lines.append("| ddqn-improved | %d | %s | — |" % (len(base), pc(mean_ci95(base))))
+    for v in ABLATION:
+        vals = list(ratios.get(v, {}).get(u, {}).values())
+        if not vals:
+            continue
+        d = ("%+.1f ± %.1f" % (100 * welch_diff_ci95(vals, base).diff,
+                               100 * welch_diff_ci95(vals, base).ci95)
+             if len(vals) >= 2 and len(base) >= 2 else "n/a")
+        lines.append("| %s | %d | %s | %s |" % (ABLATION_TEXT[v], len(vals),
+                                                pc(mean_ci95(vals)), d))
+    paper = list(ratios.get("quick", {}).get(u, {}).values())
+    if paper:
+        lines.append("| the paper's ddqn (all removed) | %d | %s | %s |" % (
+            len(paper), pc(mean_ci95(paper)),
+            "%+.1f ± %.1f" % (100 * welch_diff_ci95(paper, base).diff,
+                              100 * welch_diff_ci95(paper, base).ci95)
+            if len(paper) >= 2 and len(base) >= 2 else "n/a"))
+    return lines
+
+
+def summary(out: str) -> str:
+    if not os.path.isdir(out):
+        raise InputError("%s: no such folder" % out)
+    ref = oracle_ee(out)
+    if not ref:
+        raise InputError("%s: no oracle/uNN/episodes.csv (run scripts/improved_eval.sh)" % out)
+    ratios, norm = learner_ratios(out, ref)
+    if not any(v in ratios for v in MAIN):
+        raise InputError("%s: no quick/ or improved/ evaluations" % out)
+    trials = max(len(v) for v in ref.values())
+    text = ["## ddqn-improved and ddqn against oracle-transit (%d shared trials per U)" % trials,
+            "", "Mean over training seeds of the per-seed mean over trials of EE / EE of "
+            "oracle-transit (paired per trial), ± Student-t 95 % CI over the seeds.", ""]
+    text += main_table(ratios, norm, train_seconds(out))
+    text += ["", "### Per training seed (% of oracle-transit)", ""] + seed_table(ratios)
+    abl_u = sorted({u for v in ABLATION for u in ratios.get(v, {})})
+    for u in abl_u:
+        text += ["", "### Ablation at U = %d" % u, ""] + ablation_table(ratios, u)
+    return "\n".join(text) + "\n"
+
+
+def main(argv: List[str]) -> int:
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        return 2 if len(argv) != 2 else 0
+    try:
+        text = summary(argv[1])
+    except InputError as e:
+        sys.stderr.write(error_line(e, PROG))
+        return 2
+    sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
