@@ -56,7 +56,8 @@ def test_ratios_cis_over_seeds_and_cost(tmp_path) -> None:
 def test_a_trial_without_oracle_row_exits_2(tmp_path) -> None:
     root = str(tmp_path)
     make(root)
-    write(os.path.join(root, "oracle", "u04", "episodes.csv"), ["0,oracle-transit,4,9,1,1,10,2,1,1"])
+    write(os.path.join(root, "oracle", "u04", "episodes.csv"),
+          ["0,oracle-transit,4,9,1,1,10,2,1,1"])
     rc, out, err = run_cmd([sys.executable, SUMMARY, root])
     assert rc == 2 and out == ""
     assert err.count("\n") == 1 and "trials 1 have no oracle-transit row" in err
