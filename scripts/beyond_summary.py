@@ -16,10 +16,11 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 
 from fwuav.csvio import read_records  # noqa: E402
-from fwuav.errors import InputError, error_line  # noqa: E402
+from fwuav.errors import InputError, summary_main  # noqa: E402
 from fwuav.stats import mean_ci95, sample_mean, welch_diff_ci95  # noqa: E402
 
 PROG = "beyond_summary"
+USAGE = "beyond_summary.py OUT_DIR [QUICK_DIR]"
 EP_COLS = ["episode", "strategy", "users", "ee_bits_per_j", "norm_ee", "norm_throughput",
            "norm_energy"]
 EP_NUMERIC = ["users", "ee_bits_per_j", "norm_ee", "norm_throughput", "norm_energy"]
@@ -250,18 +251,5 @@ def summary(out: str, quick: Optional[str] = None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main(argv: Sequence[str]) -> int:
-    if len(argv) not in (1, 2):
-        sys.stderr.write("usage: beyond_summary.py OUT_DIR [QUICK_DIR]\n")
-        return 2
-    try:
-        text = summary(*argv)
-    except InputError as exc:
-        sys.stderr.write(error_line(exc, PROG))
-        return 2
-    sys.stdout.write(text)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(summary_main(PROG, USAGE, summary, sys.argv[1:], 1, 2))

@@ -20,10 +20,11 @@ from typing import Dict, List, Tuple
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 
 from fwuav.csvio import read_records  # noqa: E402
-from fwuav.errors import InputError, error_line  # noqa: E402
+from fwuav.errors import InputError, summary_main  # noqa: E402
 from fwuav.stats import MeanCi, mean_ci95, sample_mean, welch_diff_ci95  # noqa: E402
 
 PROG = "improved_summary"
+USAGE = "improved_summary.py OUT_DIR > OUT_DIR/summary.md"
 TARGET = 0.95            # issue 12: improved >= 95 % of oracle-transit at every U
 REFERENCE = "oracle-transit"
 MAIN = ("quick", "improved")           # folder names: the paper's ddqn (quick preset), improved
@@ -191,18 +192,5 @@ def summary(out: str) -> str:
     return "\n".join(text) + "\n"
 
 
-def main(argv: List[str]) -> int:
-    if len(argv) != 2 or argv[1] in ("-h", "--help"):
-        print(__doc__.strip().splitlines()[2], file=sys.stderr)
-        return 2 if len(argv) != 2 else 0
-    try:
-        text = summary(argv[1])
-    except InputError as e:
-        sys.stderr.write(error_line(e, PROG))
-        return 2
-    sys.stdout.write(text)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(summary_main(PROG, USAGE, summary, sys.argv[1:], 1, 1))

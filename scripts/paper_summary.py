@@ -19,12 +19,13 @@ from typing import Any, Dict, List, Optional, Tuple
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 
 from fwuav.csvio import read_json  # noqa: E402
-from fwuav.errors import InputError, error_line  # noqa: E402
+from fwuav.errors import InputError, summary_main  # noqa: E402
 from fwuav.runs import Layout, SweepStats, load_sweep, oracle_ratios  # noqa: E402
 from fwuav.strategies import (ENERGY_SAVING, IMPROVED, LEARNED, ORACLE,  # noqa: E402
                               ORACLE_TRANSIT, RANDOM_WALK)
 
 PROG = "paper_summary"
+USAGE = "paper_summary.py PAPER_DIR [QUICK_DIR] > summary.md"
 TIMING_KEYS = ("cpu", "threads", "train_s", "train_s_per_episode", "eval_s",
                "train_episodes_run", "resumed_from_episode", "peak_rss_kib")
 
@@ -117,7 +118,7 @@ def quick_cost(quick_dir: str) -> List[str]:
             for k, v in sorted(per.items())]
 
 
-def summary(paper_dir: str, quick_dir: Optional[str]) -> str:
+def summary(paper_dir: str, quick_dir: Optional[str] = None) -> str:
     for d in [paper_dir] + ([quick_dir] if quick_dir else []):
         if not os.path.isdir(d):
             raise InputError("%s: no such folder" % d)
@@ -138,18 +139,5 @@ def summary(paper_dir: str, quick_dir: Optional[str]) -> str:
     return "\n".join(text) + "\n"
 
 
-def main(argv: List[str]) -> int:
-    if len(argv) not in (2, 3) or argv[1] in ("-h", "--help"):
-        print(__doc__.strip().splitlines()[2], file=sys.stderr)
-        return 0 if len(argv) > 1 and argv[1] in ("-h", "--help") else 2
-    try:
-        text = summary(argv[1], argv[2] if len(argv) == 3 else None)
-    except InputError as e:
-        sys.stderr.write(error_line(e, PROG))
-        return 2
-    sys.stdout.write(text)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(summary_main(PROG, USAGE, summary, sys.argv[1:], 1, 2))
