@@ -16,7 +16,7 @@ FIGURE_NAMES = ["fig2_orbits", "fig3_training", "fig4_ee", "fig5_throughput", "f
                 "fig7_transit"]
 
 # Configuration keys listed in the report's short table (all are in the collapsed one).
-KEY_PARAM = re.compile(r"(^|\.)(seed|version|uavs|episodes|train_episodes|eval_episodes|"
+KEY_PARAM = re.compile(r"(^|\.)(seed|version|name|uavs|episodes|train_episodes|eval_episodes|"
                        r"steps|timestep_s|learning_rate|discount|gamma|batch_size|"
                        r"replay_capacity|epsilon_\w+|target_period|loss|seeds|strategy|"
                        r"\w*density\w*|radius_(min|max)_m|height_(min|max)_m|"

@@ -105,11 +105,16 @@ class Layout:
 
 
 def flatten(obj: Any, prefix: str = "") -> List[Tuple[str, Any]]:
-    """[(dotted key, leaf value)] of a parsed JSON value."""
+    """[(dotted key, leaf value)] of a parsed JSON value. A list of objects is flattened item by
+    item, each under ``prefix[NAME]`` (its "name" member, else its index): a sweep's
+    ``sweep.learners[ddqn-improved].ddqn.reward``; other lists are leaves."""
     out: List[Tuple[str, Any]] = []
     if isinstance(obj, dict):
         for k, v in obj.items():
             out += flatten(v, "%s.%s" % (prefix, k) if prefix else str(k))
+    elif isinstance(obj, list) and obj and all(isinstance(v, dict) for v in obj):
+        for i, v in enumerate(obj):
+            out += flatten(v, "%s[%s]" % (prefix, v.get("name", i)))
     else:
         out.append((prefix, obj))
     return out

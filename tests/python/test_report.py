@@ -419,3 +419,14 @@ def test_unknown_strategies_get_distinct_styles() -> None:
     assert (b["color"], b["marker"]) == ("#17becf", "h")
     assert figures.style_for("zeta-test")["color"] == "#bcbd22"
     assert figures.style_for("ddqn")["label"] == "DDQN (ours)"
+
+
+def test_flatten_names_the_items_of_a_list_of_objects() -> None:
+    from fwuav.runs import flatten
+    cfg = {"sweep": {"uavs": [2, 4], "learners": [{"name": "ddqn", "ddqn": {"reward": "a"}},
+                                                  {"spec": "x", "ddqn": {"n_step": 3}}]}}
+    assert flatten(cfg) == [("sweep.uavs", [2, 4]),
+                            ("sweep.learners[ddqn].name", "ddqn"),
+                            ("sweep.learners[ddqn].ddqn.reward", "a"),
+                            ("sweep.learners[1].spec", "x"),
+                            ("sweep.learners[1].ddqn.n_step", 3)]
