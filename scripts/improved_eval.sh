@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Issue 12's evaluation of the improved learner (configs/improved.toml) against the paper's ddqn
 # and the reachable oracle: fresh training seeds, one shared set of evaluation trials.
-#   scripts/improved_eval.sh [OUT=runs/improved-eval] [main|ablation|all]
+#   scripts/improved_eval.sh [OUT=runs/improved-eval] [main|ablation|all|sync [DEST]]
 #   main:     for every U: oracle-transit on the trials; `ddqn` (--preset quick) and
 #             `improved` (--preset improved) trained on each seed and evaluated greedily on them
 #   ablation: at ABLATION_U, each component removed from / added to the improved learner
+#   sync:     copies the small outputs (eval/, the training config.json, the oracle runs,
+#             times.txt, summary.md; not checkpoints or training.csv) to DEST
+#             (docs/data/improved/eval), to be committed
 # then:      python3 scripts/improved_summary.py OUT > OUT/summary.md
 # Environment: SEEDS ("201 202 203 204 205"; the tuning used 101), EVAL_SEED (3031; the tuning
 # used 2027), TRIALS (20), UAVS ("20 2 10 6 14 4 16 8 12 18": an order that covers the range
@@ -24,7 +27,16 @@ uavs=${UAVS:-20 2 10 6 14 4 16 8 12 18}
 ablation_u=${ABLATION_U:-10}
 jobs=${JOBS:-2}
 [ -x "$bin" ] || { echo "improved_eval: build first (cmake --preset release && cmake --build --preset release)" >&2; exit 2; }
-case $what in main | ablation | all) ;; *) echo "improved_eval: unknown part '$what' (main, ablation, all)" >&2; exit 2 ;; esac
+case $what in main | ablation | all | sync) ;; *) echo "improved_eval: unknown part '$what' (main, ablation, all, sync)" >&2; exit 2 ;; esac
+if [ "$what" = sync ]; then
+  dest=$(realpath -m "${3:-docs/data/improved/eval}")
+  [ -d "$out" ] || { echo "improved_eval: no folder $out" >&2; exit 2; }
+  mkdir -p "$dest"
+  (cd "$out" && find . -type f ! -name '*.log' \( -path '*/eval/*' -o -path '*/train/config.json' \
+    -o -path './oracle/*' -o -name times.txt -o -name summary.md \) -exec cp --parents {} "$dest/" \;)
+  echo "improved_eval: copied the small outputs of $out to $dest" >&2
+  exit 0
+fi
 mkdir -p "$out"
 
 # The variants: NAME|fwuav options. quick = the paper's ddqn at the quick budget.
