@@ -195,8 +195,8 @@ def claim_overtaking(tr: Optional[Training]) -> ClaimRow:
         return (7, c, "n/a (no training.csv with ddqn)", th, "n/a")
     ov = tr.overtake_episode()
     uu = "U = %d" % tr.uavs if tr.uavs is not None else "U = ?"
-    if len(tr.files) > 1:
-        uu += ", mean of %d seeds" % len(tr.files)
+    if tr.seeds > 1:
+        uu += ", mean of %d seeds" % tr.seeds
     if ov is None:
         num = "never stays ahead (%s, %d episodes, rolling window %d)" % (
             uu, len(tr.episodes), tr.window)

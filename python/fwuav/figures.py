@@ -26,7 +26,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 
 from fwuav.runs import METRIC_LABEL, SweepStats, Tracks, Training, Transit  # noqa: E402
 from fwuav.strategies import BASELINE, LEARNED, ORACLES, STRATEGY_ORDER  # noqa: E402
-from fwuav.strategies import seen_strategies  # noqa: E402
+from fwuav.strategies import is_learner, order_strategies, seen_strategies  # noqa: E402
 
 Style = Dict[str, Any]
 
@@ -195,6 +195,9 @@ def fig_training(tr: Training, outdir: str) -> List[str]:
     for s in ORACLES:
         if s in tr.rolling:
             ax.plot(ep, tr.rolling[s], markevery=(mark_every // 2, mark_every), **_plot_kw(s))
+    for s in order_strategies(tr.series):  # other learners (ddqn-improved, ...): rolling means
+        if is_learner(s) and s != LEARNED:
+            ax.plot(ep, tr.rolling[s], markevery=(mark_every // 4, mark_every), **_plot_kw(s))
     if LEARNED in tr.series:
         st = style_for(LEARNED)
         ax.plot(ep, tr.series[LEARNED], color=st["color"], lw=0.5, alpha=0.3, zorder=1,
@@ -211,8 +214,8 @@ def fig_training(tr: Training, outdir: str) -> List[str]:
     handles, labels = ax.get_legend_handles_labels()
     order = _legend_order(labels, extra_first=["DDQN (ours)", "DDQN (per episode)"])
     uu = "U = %d" % tr.uavs if tr.uavs is not None else "U = ?"
-    if len(tr.files) > 1:
-        uu += ", mean of %d seeds" % len(tr.files)
+    if tr.seeds > 1:
+        uu += ", mean of %d seeds" % tr.seeds
     note = "%s, rolling mean of %d episodes" % (uu, tr.window)
     if ov is not None:
         note += "\nDDQN ahead of all heuristics from episode %d" % ov

@@ -273,16 +273,17 @@ class Training:
     """Per-episode normalised EE per strategy (averaged over seeds if several)."""
 
     def __init__(self, episodes: np.ndarray, series: Dict[str, np.ndarray],
-                 uavs: Optional[int], files: List[str]) -> None:
+                 uavs: Optional[int], files: List[str], seeds: int = 1) -> None:
         self.episodes = episodes          # episode numbers
         self.series = series              # {strategy: values aligned with episodes}
         self.uavs = uavs
         self.files = files
+        self.seeds = seeds                # training seeds averaged (files with the learner)
         self.window = max(1, int(round(ROLL_FRAC * len(episodes))))
         self.rolling = {s: rolling_centered(y, self.window) for s, y in series.items()}
 
     def heuristics(self) -> List[str]:
-        return [s for s in order_strategies(self.series) if s != LEARNED and s not in ORACLES]
+        return [s for s in order_strategies(self.series) if not is_learner(s) and s not in ORACLES]
 
     def overtake_episode(self) -> Optional[int]:
         """First episode from which the ddqn rolling mean stays above every heuristic's
@@ -337,18 +338,23 @@ def load_training(layout: Layout) -> Optional[Training]:
         per_file.append(d)
     if not per_file:
         return None
-    # Episodes present for ddqn (or any strategy) in every file.
-    strategies = set.intersection(*[set(d) for d in per_file])
-    ref = LEARNED if LEARNED in strategies else sorted(strategies)[0] if strategies else None
+    # Each strategy is the mean over the files that have it: the seeds' files (uNN/seedK/) hold
+    # the same strategies, a second learner's (uNN/NAME/) its own name beside the heuristics
+    # of the same training trials. The episodes: those of ddqn (or the first strategy) present
+    # in every file that has it.
+    strategies = sorted(set.union(*[set(d) for d in per_file]))
+    ref = LEARNED if LEARNED in strategies else strategies[0] if strategies else None
     if ref is None:
         return None
-    eps = sorted(set.intersection(*[set(d[ref]) for d in per_file]))
+    with_ref = [d for d in per_file if ref in d]
+    eps = sorted(set.intersection(*[set(d[ref]) for d in with_ref]))
     series = {}
     for s in strategies:
-        mat = np.array([[d[s].get(e, math.nan) for e in eps] for d in per_file], dtype=float)
+        have = [d for d in per_file if s in d]
+        mat = np.array([[d[s].get(e, math.nan) for e in eps] for d in have], dtype=float)
         with np.errstate(invalid="ignore"):
-            series[s] = np.nanmean(mat, axis=0) if len(per_file) > 1 else mat[0]
-    return Training(np.array(eps, dtype=float), series, uavs, files)
+            series[s] = np.nanmean(mat, axis=0) if len(have) > 1 else mat[0]
+    return Training(np.array(eps, dtype=float), series, uavs, files, len(with_ref))
 
 
 Tracks = Dict[int, Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]

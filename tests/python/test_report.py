@@ -430,3 +430,30 @@ def test_flatten_names_the_items_of_a_list_of_objects() -> None:
                             ("sweep.learners[ddqn].ddqn.reward", "a"),
                             ("sweep.learners[1].spec", "x"),
                             ("sweep.learners[1].ddqn.n_step", 3)]
+
+
+def test_training_curves_of_a_second_learner_are_not_a_second_seed(tmp_path) -> None:
+    from fwuav.runs import Layout, load_training
+    header = ("episode,epsilon,strategy,ee_bits_per_j,throughput_bits,energy_j,norm_ee,"
+              "norm_throughput,norm_energy\n")
+
+    def write(folder: str, learner: str, learned: List[float]) -> None:
+        os.makedirs(folder, exist_ok=True)
+        rows = []
+        for e, v in enumerate(learned):
+            rows += ["%d,0.5,%s,1,1,1,%g,1,1" % (e, learner, v),
+                     "%d,0.5,min-radius,1,1,1,1,1,1" % e,
+                     "%d,0.5,energy-saving,1,1,1,1.5,1,1" % e]
+        with open(os.path.join(folder, "training.csv"), "w") as f:
+            f.write(header + "\n".join(rows) + "\n")
+    root = str(tmp_path)
+    write(os.path.join(root, "u10"), "ddqn", [1.2, 1.4, 1.6, 1.6])
+    write(os.path.join(root, "u10", "ddqn-improved"), "ddqn-improved", [1.6, 1.7, 1.7, 1.8])
+    tr = load_training(Layout(root))
+    assert tr is not None and tr.seeds == 1
+    # Each learner's own curve (not averaged with the other's), the heuristics once.
+    assert tr.series["ddqn"].tolist() == [1.2, 1.4, 1.6, 1.6]
+    assert tr.series["ddqn-improved"].tolist() == [1.6, 1.7, 1.7, 1.8]
+    assert tr.series["energy-saving"].tolist() == [1.5] * 4
+    # Claim 7 compares the paper's ddqn with the heuristics only, not with another learner.
+    assert tr.heuristics() == ["min-radius", "energy-saving"]
