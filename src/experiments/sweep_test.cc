@@ -216,11 +216,10 @@ TEST(SweepTest, ASweepGrowsByAppendedLearnersOnly) {
   EXPECT_THROW(CheckSameSweep(of_two, of_one, "dir"), InputError);
   SweepParams swapped = TinyParams();
   swapped.learners = {"improved", "ddqn"};
-  EXPECT_THROW(CheckSameSweep(of_one,
-                              SweepConfigJson(config, swapped, options,
-                                              SweepLearners(config, swapped)),
-                              "dir"),
-               InputError);
+  EXPECT_THROW(
+      CheckSameSweep(
+          of_one, SweepConfigJson(config, swapped, options, SweepLearners(config, swapped)), "dir"),
+      InputError);
 }
 
 TEST(SweepTest, SeveralSeedsPoolTheirEpisodes) {
