@@ -124,10 +124,9 @@ def main_table(ratios: Ratios, norm: Ratios,
         na = mean_ci95(list(norm.get("quick", {}).get(u, {}).values()))
         nb = mean_ci95(list(norm.get("improved", {}).get(u, {}).values()))
         seeds = sorted(set(q.get(u, {})) & set(i.get(u, {})))
-        ta = [times[("quick", u, s)] / EPISODES for s in seeds if ("quick", u, s) in times
-              and ("improved", u, s) in times]
-        tb = [times[("improved", u, s)] / EPISODES for s in seeds if ("quick", u, s) in times
-              and ("improved", u, s) in times]
+        timed = [s for s in seeds if ("quick", u, s) in times and ("improved", u, s) in times]
+        ta = [times[("quick", u, s)] / EPISODES for s in timed]
+        tb = [times[("improved", u, s)] / EPISODES for s in timed]
         cost = ("%.2f / %.2f (%.2f)" % (sample_mean(ta), sample_mean(tb),
                                         sample_mean(tb) / sample_mean(ta)) if ta else "n/a")
         lines.append("| %d | %d / %d | %s | %s | %s | %s | %s | %.3f / %.3f | %s |" % (
@@ -147,27 +146,26 @@ def seed_table(ratios: Ratios) -> List[str]:
     return lines
 
 
+def _change(vals: List[float], base: List[float]) -> str:
+    """vals - base in points with its Welch 95 % CI (n/a below 2 values a side)."""
+    if len(vals) < 2 or len(base) < 2:
+        return "n/a"
+    d = welch_diff_ci95(vals, base)
+    return "%+.1f ± %.1f" % (100 * d.diff, 100 * d.ci95)
+
+
 def ablation_table(ratios: Ratios, u: int) -> List[str]:
     base = list(ratios.get("improved", {}).get(u, {}).values())
     lines = ["| variant (from ddqn-improved) | seeds | % of oracle-transit | change, points "
              "(Welch CI) |", "|---|---|---|---|"]
     lines.append("| ddqn-improved | %d | %s | — |" % (len(base), pc(mean_ci95(base))))
-    for v in ABLATION:
-        vals = list(ratios.get(v, {}).get(u, {}).values())
-        if not vals:
-            continue
-        d = ("%+.1f ± %.1f" % (100 * welch_diff_ci95(vals, base).diff,
-                               100 * welch_diff_ci95(vals, base).ci95)
-             if len(vals) >= 2 and len(base) >= 2 else "n/a")
-        lines.append("| %s | %d | %s | %s |" % (ABLATION_TEXT[v], len(vals),
-                                                pc(mean_ci95(vals)), d))
-    paper = list(ratios.get("quick", {}).get(u, {}).values())
-    if paper:
-        lines.append("| the paper's ddqn (all removed) | %d | %s | %s |" % (
-            len(paper), pc(mean_ci95(paper)),
-            "%+.1f ± %.1f" % (100 * welch_diff_ci95(paper, base).diff,
-                              100 * welch_diff_ci95(paper, base).ci95)
-            if len(paper) >= 2 and len(base) >= 2 else "n/a"))
+    rows = [(ABLATION_TEXT[v], list(ratios.get(v, {}).get(u, {}).values())) for v in ABLATION]
+    rows.append(("the paper's ddqn (all removed)",
+                 list(ratios.get("quick", {}).get(u, {}).values())))
+    for text, vals in rows:
+        if vals:
+            lines.append("| %s | %d | %s | %s |" % (text, len(vals), pc(mean_ci95(vals)),
+                                                    _change(vals, base)))
     return lines
 
 
