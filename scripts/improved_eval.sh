@@ -50,7 +50,8 @@ variants=(
   "minus-polyak|--preset improved --set ddqn.target_tau=0"
   "plus-onehot|--preset improved --set ddqn.action_encoding=one-hot"
 )
-options_of() { local v; for v in "${variants[@]}"; do [ "${v%%|*}" = "$1" ] && { echo "${v#*|}"; return; }; done; return 1; }
+variants_text=$(printf '%s\n' "${variants[@]}")
+options_of() { sed -n "s/^$1|//p" <<< "$variants_text"; }  # the options of variant NAME
 
 job() {  # job oracle U | job VARIANT U SEED
   local name=$1 u=$2 uu d s m e
@@ -96,9 +97,6 @@ if [ "$what" != main ]; then
   done
 fi
 export -f job options_of
-export out bin trials eval_seed
-variants_text=$(printf '%s\n' "${variants[@]}")
-export variants_text
-# xargs runs `job` in a child bash: rebuild the variants array there.
-xargs -P "$jobs" -L 1 bash -c 'mapfile -t variants <<< "$variants_text"; job "$@"' _ < "$list"
+export out bin trials eval_seed variants_text
+xargs -P "$jobs" -L 1 bash -c 'job "$@"' _ < "$list"
 echo "improved_eval: done; python3 scripts/improved_summary.py $out > $out/summary.md" >&2
