@@ -185,10 +185,10 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   run.train_progress = [progress](const SweepJob& job, int done, int total, double epsilon,
                                   double recent) {
     progress.Report(done, total,
-                    "  U=%d seed %d train: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) "
+                    "  U=%d seed %d train: episode %d/%d  epsilon %.4f  %s norm EE (last 10) "
                     "%.4f  %.0f s elapsed",
-                    job.uavs, job.seed_index, done, total, epsilon, recent,
-                    progress.ElapsedSeconds());
+                    job.uavs, job.seed_index, done, total, epsilon, job.learner_name.c_str(),
+                    recent, progress.ElapsedSeconds());
   };
   const int oracle_trials = std::min(params.oracle_trials, params.eval_episodes);
   const std::string oracle =

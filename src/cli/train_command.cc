@@ -44,10 +44,10 @@ int RunTrainCommand(const TrainOptions& o) {
   const ProgressLine progress(::isatty(STDERR_FILENO) == 1);
   request.progress = [&](int done, int total, double epsilon, double recent) {
     progress.Report(done, total,
-                    "train: episode %d/%d  epsilon %.4f  ddqn norm EE (last 10) %.4f  "
+                    "train: episode %d/%d  epsilon %.4f  %s norm EE (last 10) %.4f  "
                     "%.0f s elapsed, ETA %.0f s",
-                    done, total, epsilon, recent, progress.ElapsedSeconds(),
-                    progress.EtaSeconds(done, total));
+                    done, total, epsilon, config.ddqn.name.c_str(), recent,
+                    progress.ElapsedSeconds(), progress.EtaSeconds(done, total));
   };
   nlohmann::json run = {{"uavs", o.uavs},
                         {"episodes", o.episodes},
