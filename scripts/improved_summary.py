@@ -29,15 +29,16 @@ TARGET = 0.95            # issue 12: improved >= 95 % of oracle-transit at every
 REFERENCE = "oracle-transit"
 MAIN = ("quick", "improved")           # folder names: the paper's ddqn (quick preset), improved
 LABEL = {"quick": "ddqn", "improved": "ddqn-improved"}
-ABLATION = ("minus-difference", "minus-shared", "minus-repeat", "minus-nstep", "minus-polyak",
+ABLATION = ("minus-difference", "minus-repeat", "minus-nstep", "minus-polyak", "plus-shared",
             "plus-onehot")
 ABLATION_TEXT = {"minus-difference": "- difference reward (the paper's local-change reward)",
-                 "minus-shared": "- shared parameters (one network per UAV, as the paper)",
                  "minus-repeat": "- action repeat (a decision every timestep)",
                  "minus-nstep": "- n-step returns (1-step targets)",
                  "minus-polyak": "- Polyak averaging (hard target copies every 1000 steps)",
+                 "plus-shared": "+ shared parameters (one network, U gradient steps per timestep)",
                  "plus-onehot": "+ one-hot action encoding"}
 EPISODES = 150           # training episodes of every job (improved_eval.sh)
+COST_LIMIT = 1.25        # issue 12: training cost per episode at most 25 % above the ddqn's
 
 Ratios = Dict[str, Dict[int, Dict[int, float]]]  # variant -> U -> seed -> mean ratio
 
@@ -96,6 +97,39 @@ def train_seconds(out: str) -> Dict[Tuple[str, int, int], float]:
                 except (ValueError, IndexError):
                     raise InputError("%s:%d: expected 'NAME U SEED train_s X ...'" % (path, n))
     return times
+
+
+def cost_seconds(out: str) -> Dict[Tuple[str, int, int], float]:
+    """{(variant, U, threads): seconds per training episode} from OUT/cost.txt
+    (improved_eval.sh OUT cost; the last line wins)."""
+    path = os.path.join(out, "cost.txt")
+    cost: Dict[Tuple[str, int, int], float] = {}
+    if not os.path.isfile(path):
+        return cost
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            w = line.split()
+            try:
+                if len(w) != 8 or (w[2], w[4], w[6]) != ("threads", "episodes", "train_s"):
+                    raise ValueError
+                cost[(w[0], int(w[1]), int(w[3]))] = float(w[7]) / int(w[5])
+            except (ValueError, ZeroDivisionError):
+                raise InputError("%s:%d: expected 'NAME U threads N episodes E train_s X'"
+                                 % (path, n))
+    return cost
+
+
+def cost_table(cost: Dict[Tuple[str, int, int], float]) -> List[str]:
+    """Per (U, threads) measured in one run: both learners' seconds per episode, the ratio."""
+    lines = ["| U | threads | ddqn s/episode | ddqn-improved s/episode | ratio | within 1.25? |",
+             "|---|---|---|---|---|---|"]
+    for (v, u, t) in sorted(cost, key=lambda k: (k[2], k[1])):
+        if v != "quick" or ("improved", u, t) not in cost:
+            continue
+        a, b = cost[(v, u, t)], cost[("improved", u, t)]
+        lines.append("| %d | %d | %.3f | %.3f | %.2f | %s |" % (
+            u, t, a, b, b / a, "yes" if b <= COST_LIMIT * a else "no"))
+    return lines
 
 
 def pc(m: MeanCi) -> str:
@@ -187,6 +221,10 @@ def summary(out: str) -> str:
     abl_u = sorted({u for v in ABLATION for u in ratios.get(v, {})})
     for u in abl_u:
         text += ["", "### Ablation at U = %d" % u, ""] + ablation_table(ratios, u)
+    cost = cost_seconds(out)
+    if cost:
+        text += ["", "### Training cost per episode, both learners in one run (cost.txt)", ""]
+        text += cost_table(cost)
     return "\n".join(text) + "\n"
 
 

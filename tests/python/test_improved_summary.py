@@ -61,3 +61,28 @@ def test_a_trial_without_oracle_row_exits_2(tmp_path) -> None:
     rc, out, err = run_cmd([sys.executable, SUMMARY, root])
     assert rc == 2 and out == ""
     assert err.count("\n") == 1 and "trials 1 have no oracle-transit row" in err
+
+
+def test_cost_table_from_one_run(tmp_path) -> None:
+    root = str(tmp_path)
+    make(root)
+    with open(os.path.join(root, "cost.txt"), "w") as f:
+        f.write("quick 4 threads 2 episodes 20 train_s 4.0\n"      # 0.200 s/episode
+                "improved 4 threads 2 episodes 20 train_s 5.2\n"   # 0.260: 1.30 > 1.25
+                "quick 4 threads 1 episodes 20 train_s 8.0\n"      # 0.400
+                "improved 4 threads 1 episodes 20 train_s 7.2\n")  # 0.360: 0.90
+    rc, out, err = run_cmd([sys.executable, SUMMARY, root])
+    assert rc == 0, err
+    # Sorted by threads, then U.
+    assert ("| 4 | 1 | 0.400 | 0.360 | 0.90 | yes |\n"
+            "| 4 | 2 | 0.200 | 0.260 | 1.30 | no |") in out
+
+
+def test_a_malformed_cost_line_exits_2(tmp_path) -> None:
+    root = str(tmp_path)
+    make(root)
+    with open(os.path.join(root, "cost.txt"), "w") as f:
+        f.write("quick 4 threads 2 episodes 20 train_s 4.0\nimproved 4 threads two\n")
+    rc, out, err = run_cmd([sys.executable, SUMMARY, root])
+    assert rc == 2 and out == ""
+    assert err.count("\n") == 1 and "cost.txt:2: expected 'NAME U threads N episodes E" in err
