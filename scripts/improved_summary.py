@@ -15,7 +15,7 @@ import glob
 import os
 import re
 import sys
-from typing import Dict, List, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 
@@ -82,44 +82,54 @@ def learner_ratios(out: str, ref: Dict[int, Dict[str, float]]) -> Tuple[Ratios, 
     return ratios, norm
 
 
-def train_seconds(out: str) -> Dict[Tuple[str, int, int], float]:
-    """{(variant, U, seed): training wall seconds} from OUT/times.txt (the last line wins)."""
-    path = os.path.join(out, "times.txt")
-    times: Dict[Tuple[str, int, int], float] = {}
-    if not os.path.isfile(path):
-        return times
-    with open(path) as f:
-        for n, line in enumerate(f, 1):
-            w = line.split()
-            if len(w) >= 4 and w[3] == "train_s":
-                try:
-                    times[(w[0], int(w[1]), int(w[2]))] = float(w[4])
-                except (ValueError, IndexError):
-                    raise InputError("%s:%d: expected 'NAME U SEED train_s X ...'" % (path, n))
-    return times
+Keyed = Dict[Tuple[str, int, int], float]
 
 
-def cost_seconds(out: str) -> Dict[Tuple[str, int, int], float]:
-    """{(variant, U, threads): seconds per training episode} from OUT/cost.txt
-    (improved_eval.sh OUT cost; the last line wins)."""
-    path = os.path.join(out, "cost.txt")
-    cost: Dict[Tuple[str, int, int], float] = {}
+def _keyed_lines(path: str, expected: str,
+                 parse: Callable[[List[str]], Optional[Tuple[Tuple[str, int, int], float]]]
+                 ) -> Keyed:
+    """{key: value} of every line of PATH that parse() maps to (key, value); parse returns
+    None to skip a line, raises ValueError/IndexError/ZeroDivisionError on a malformed one
+    (InputError naming the line and the EXPECTED form). The last line wins; {} without PATH."""
+    values: Keyed = {}
     if not os.path.isfile(path):
-        return cost
+        return values
     with open(path) as f:
         for n, line in enumerate(f, 1):
-            w = line.split()
             try:
-                if len(w) != 8 or (w[2], w[4], w[6]) != ("threads", "episodes", "train_s"):
-                    raise ValueError
-                cost[(w[0], int(w[1]), int(w[3]))] = float(w[7]) / int(w[5])
-            except (ValueError, ZeroDivisionError):
-                raise InputError("%s:%d: expected 'NAME U threads N episodes E train_s X'"
-                                 % (path, n))
-    return cost
+                kv = parse(line.split())
+            except (ValueError, IndexError, ZeroDivisionError):
+                raise InputError("%s:%d: expected '%s'" % (path, n, expected))
+            if kv is not None:
+                values[kv[0]] = kv[1]
+    return values
 
 
-def cost_table(cost: Dict[Tuple[str, int, int], float]) -> List[str]:
+def _times_line(w: List[str]) -> Optional[Tuple[Tuple[str, int, int], float]]:
+    if len(w) < 4 or w[3] != "train_s":
+        return None  # the oracle's lines
+    return (w[0], int(w[1]), int(w[2])), float(w[4])
+
+
+def _cost_line(w: List[str]) -> Optional[Tuple[Tuple[str, int, int], float]]:
+    if len(w) != 8 or (w[2], w[4], w[6]) != ("threads", "episodes", "train_s"):
+        raise ValueError
+    return (w[0], int(w[1]), int(w[3])), float(w[7]) / int(w[5])
+
+
+def train_seconds(out: str) -> Keyed:
+    """{(variant, U, seed): training wall seconds} from OUT/times.txt."""
+    return _keyed_lines(os.path.join(out, "times.txt"), "NAME U SEED train_s X ...", _times_line)
+
+
+def cost_seconds(out: str) -> Keyed:
+    """{(variant, U, threads): seconds per training episode} from OUT/cost.txt
+    (improved_eval.sh OUT cost)."""
+    return _keyed_lines(os.path.join(out, "cost.txt"), "NAME U threads N episodes E train_s X",
+                        _cost_line)
+
+
+def cost_table(cost: Keyed) -> List[str]:
     """Per (U, threads) measured in one run: both learners' seconds per episode, the ratio."""
     lines = ["| U | threads | ddqn s/episode | ddqn-improved s/episode | ratio | within 1.25? |",
              "|---|---|---|---|---|---|"]
@@ -136,8 +146,7 @@ def pc(m: MeanCi) -> str:
     return "%.1f ± %.1f" % (100 * m.mean, 100 * m.ci95) if m.n else "n/a"
 
 
-def main_table(ratios: Ratios, norm: Ratios,
-               times: Dict[Tuple[str, int, int], float]) -> List[str]:
+def main_table(ratios: Ratios, norm: Ratios, times: Keyed) -> List[str]:
     q, i = ratios.get("quick", {}), ratios.get("improved", {})
     fleets = sorted(set(q) | set(i))
     lines = ["| U | seeds | ddqn % of oracle-transit | ddqn-improved % | improved − ddqn, points "
