@@ -91,13 +91,13 @@ job() {  # job oracle U | job VARIANT U SEED
 if [ "$what" = cost ]; then
   episodes=${COST_EPISODES:-20}
   tmp=$out/cost.txt.part
+  mkdir -p "$out/cost"
   : > "$tmp"
   for u in ${COST_UAVS:-$(tr ' ' '\n' <<< "$uavs" | sort -n | tr '\n' ' ')}; do
     for threads in ${COST_THREADS:-2 1}; do
       for name in quick improved; do
         d=$out/cost/$name-$(printf 'u%02d' "$u")-t$threads
         rm -rf "$d"
-        mkdir -p "$out/cost"
         s=$(date +%s.%N)
         # shellcheck disable=SC2046  # the variant's options are a list
         "$bin" train $(options_of "$name") --uavs "$u" --episodes "$episodes" --seed 7 \

@@ -83,11 +83,10 @@ def learner_ratios(out: str, ref: Dict[int, Dict[str, float]]) -> Tuple[Ratios, 
 
 
 Keyed = Dict[Tuple[str, int, int], float]
+KeyedLine = Optional[Tuple[Tuple[str, int, int], float]]  # (key, value) of a line, or None
 
 
-def _keyed_lines(path: str, expected: str,
-                 parse: Callable[[List[str]], Optional[Tuple[Tuple[str, int, int], float]]]
-                 ) -> Keyed:
+def _keyed_lines(path: str, expected: str, parse: Callable[[List[str]], KeyedLine]) -> Keyed:
     """{key: value} of every line of PATH that parse() maps to (key, value); parse returns
     None to skip a line, raises ValueError/IndexError/ZeroDivisionError on a malformed one
     (InputError naming the line and the EXPECTED form). The last line wins; {} without PATH."""
@@ -105,13 +104,13 @@ def _keyed_lines(path: str, expected: str,
     return values
 
 
-def _times_line(w: List[str]) -> Optional[Tuple[Tuple[str, int, int], float]]:
+def _times_line(w: List[str]) -> KeyedLine:
     if len(w) < 4 or w[3] != "train_s":
         return None  # the oracle's lines
     return (w[0], int(w[1]), int(w[2])), float(w[4])
 
 
-def _cost_line(w: List[str]) -> Optional[Tuple[Tuple[str, int, int], float]]:
+def _cost_line(w: List[str]) -> KeyedLine:
     if len(w) != 8 or (w[2], w[4], w[6]) != ("threads", "episodes", "train_s"):
         raise ValueError
     return (w[0], int(w[1]), int(w[3])), float(w[7]) / int(w[5])
