@@ -12,7 +12,6 @@ then.
 """
 import glob
 import os
-import re
 import sys
 from typing import Any, Dict, List, Optional, Tuple
 
@@ -30,22 +29,15 @@ TIMING_KEYS = ("cpu", "threads", "train_s", "train_s_per_episode", "eval_s",
                "train_episodes_run", "resumed_from_episode", "peak_rss_kib")
 
 
-def _fleet(path: str) -> int:
-    m = re.search(r"[/\\]u(\d+)(?:[/\\]|$)", path)
-    if not m:
-        raise InputError("%s: not under a uNN folder" % path)
-    return int(m.group(1))
-
-
 def timings(root: str) -> List[Tuple[int, str, Dict[str, Any]]]:
     """(U, job folder relative to root, timing.json) of every job, by U."""
     out = []
-    for p in glob.glob(os.path.join(root, "u[0-9]*", "**", "timing.json"), recursive=True):
+    for u, p in Layout(root).leaves_with("timing.json"):
         t = read_json(p)
         missing = [k for k in TIMING_KEYS if not isinstance(t, dict) or k not in t]
         if missing:
             raise InputError("%s: missing %s" % (p, ", ".join(missing)))
-        out.append((_fleet(p), os.path.relpath(os.path.dirname(p), root), t))
+        out.append((u, os.path.relpath(os.path.dirname(p), root), t))
     return sorted(out, key=lambda x: (x[0], x[1]))
 
 
