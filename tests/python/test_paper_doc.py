@@ -36,7 +36,7 @@ REPORT = """# fwuav results: x
 NAMES = ("figures", "sweep-table", "claims", "cost", "oracle")
 
 
-def setup(tmp_path):
+def make_doc(tmp_path):
     paper = os.path.join(str(tmp_path), "data", "paper")
     make(paper)
     with open(os.path.join(paper, "report.md"), "w") as f:
@@ -51,7 +51,7 @@ def setup(tmp_path):
 
 
 def test_sections_spliced(tmp_path) -> None:
-    doc, paper, _ = setup(tmp_path)
+    doc, paper, _ = make_doc(tmp_path)
     rc, out, err = run_cmd([sys.executable, DOC_SCRIPT, doc, paper])
     assert rc == 0, err
     text = open(doc).read()
@@ -74,7 +74,7 @@ def test_sections_spliced(tmp_path) -> None:
 
 
 def test_missing_marker_exits_2_and_keeps_doc(tmp_path) -> None:
-    doc, paper, text = setup(tmp_path)
+    doc, paper, text = make_doc(tmp_path)
     broken = text.replace("<!-- end generated: claims -->", "")
     with open(doc, "w") as f:
         f.write(broken)
@@ -85,7 +85,7 @@ def test_missing_marker_exits_2_and_keeps_doc(tmp_path) -> None:
 
 
 def test_missing_report_exits_2(tmp_path) -> None:
-    doc, paper, text = setup(tmp_path)
+    doc, paper, text = make_doc(tmp_path)
     os.remove(os.path.join(paper, "report.md"))
     rc, out, err = run_cmd([sys.executable, DOC_SCRIPT, doc, paper])
     assert rc == 2 and err.count("\n") == 1 and "report.md: no such file" in err
