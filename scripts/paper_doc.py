@@ -25,6 +25,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 
 import paper_summary  # noqa: E402
 from fwuav.errors import InputError, summary_main  # noqa: E402
+from fwuav.report_md import write_text_atomically  # noqa: E402
+from fwuav.runs import rel  # noqa: E402
 
 PROG = "paper_doc"
 USAGE = "paper_doc.py DOC PAPER_DIR"
@@ -50,7 +52,7 @@ def report_sections(report_md: str, paper_dir: str, doc_dir: str) -> Dict[str, s
 
         def relink(m: "re.Match[str]") -> str:
             target = os.path.normpath(os.path.join(paper_dir, m.group(2)))
-            return "%s%s)" % (m.group(1), os.path.relpath(target, doc_dir))
+            return "%s%s)" % (m.group(1), rel(target, doc_dir))
         out[name] = re.sub(r"(\]\()([^)\s]+\.(?:png|pdf))\)", relink, body)
     return out
 
@@ -82,11 +84,7 @@ def main(doc_path: str, paper_dir: str) -> str:
     parts = report_sections(os.path.join(paper_dir, "report.md"), os.path.abspath(paper_dir),
                             doc_dir)
     parts.update(summary_tables(paper_dir))
-    new = splice(doc, parts)
-    tmp = doc_path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(new)
-    os.replace(tmp, doc_path)
+    write_text_atomically(doc_path, splice(doc, parts))
     return "%s: %d generated sections written\n" % (doc_path, len(parts))
 
 
