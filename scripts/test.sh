@@ -5,7 +5,8 @@
 # suites against their newest releases, the MARL libraries' smoke runs (TorchRL, BenchMARL,
 # Stable-Baselines3, in a venv of their own), short fuzzing runs, the 2-rank MPI sweep check, the paper
 # path shrunk to seconds, the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer,
-# and the check that Debug, Release, ASan and the wheel's build write the same bytes.
+# and the check that Debug, Release, ASan and the wheel's build write the same bytes. The ASan
+# and Debug builds run in the background beside the later stages (scripts/build_variants.sh).
 # Installs what is missing first: Debian packages (scripts/install-deps.sh), then the venv
 # (scripts/venv.sh: requirements/constraints.txt plus the wheel of this checkout).
 #   FWUAV_SKIP_ASAN=1  skip the sanitizer build      FWUAV_FUZZ_SECONDS=N  per fuzz target (10)
@@ -16,13 +17,31 @@ cd "$(dirname "$0")/.."
 stage() { printf '\n=== %s (%s)\n' "$1" "$(date +%T)"; }
 jobs=$(nproc)
 venv=${FWUAV_VENV:-.venv}
+py=$venv/bin/python
 
-stage "dependencies: Debian packages, then the pinned venv with this checkout's wheel"
+stage "dependencies: Debian packages"
 bash scripts/install-deps.sh
+# The ASan and Debug builds (and the ASan tests) run beside everything from here on, at the lowest
+# CPU priority: the stages below leave a core idle much of the time (pip, pytest, the MARL smoke),
+# and the lane's compiles fill it. Its tests wait for the venv. Its log is printed when it ends.
+stage "variants: ASan + UBSan build and tests, Debug build (background, nice 19)"
+variants_log=build/variants.log
+venv_ready=build/variants.venv-ready
+mkdir -p build
+rm -f "$venv_ready"
+skip=()
+if [ "${FWUAV_SKIP_ASAN:-0}" = 1 ]; then skip=(--skip-asan); fi
+setsid nice -n 19 bash scripts/build_variants.sh "$PWD/$py" "$venv_ready" "${skip[@]}" >"$variants_log" 2>&1 &
+variants_pid=$!
+# A failing stage must not leave the lane compiling behind the exit.
+trap 'kill -- -"$variants_pid" 2>/dev/null || true' EXIT
+echo "log: $variants_log"
+
+stage "the pinned venv with this checkout's wheel"
 bash scripts/venv.sh "$venv" >/dev/null
+touch "$venv_ready"
 # reproduce.sh (the paper path stage) installs this wheel again instead of building another.
 export FWUAV_WHEEL=$(ls "$PWD"/build/dist/fwuav-*.whl)
-py=$venv/bin/python
 "$py" -c 'import fwuav, numpy, gymnasium, pettingzoo, torch; print("venv:", fwuav.__version__,
   "numpy", numpy.__version__, "gymnasium", gymnasium.__version__, "pettingzoo",
   pettingzoo.__version__, "torch", torch.__version__)'
@@ -77,16 +96,16 @@ fi
 stage "paper path: reproduce.sh --preset paper, shrunk; resume from the small files"
 scripts/paper_path_check.sh build/release/src/cli/fwuav
 
-if [ "${FWUAV_SKIP_ASAN:-0}" != 1 ]; then
-  stage "AddressSanitizer + UBSan build and tests"
-  cmake --preset asan -DFWUAV_REPORT_PYTHON="$PWD/$py" >/dev/null
-  cmake --build --preset asan -j"$jobs"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --preset asan
+stage "variants: waiting for the background lane"
+if ! wait "$variants_pid"; then
+  cat "$variants_log"
+  echo "test.sh: the ASan/Debug lane failed (log above: $variants_log)" >&2
+  exit 1
 fi
+trap - EXIT
+cat "$variants_log"
+
 stage "Debug = Release = ASan = wheel: the same bytes from every build"
-cmake --preset debug >/dev/null
-cmake --build --preset debug -j"$jobs" --target fwuav
 builds=(build/release/src/cli/fwuav build/debug/src/cli/fwuav "$venv/bin/fwuav")
 if [ "${FWUAV_SKIP_ASAN:-0}" != 1 ]; then builds+=(build/asan/src/cli/fwuav); fi
 ASAN_OPTIONS=detect_leaks=1 scripts/build_identity_check.sh "${builds[@]}"
