@@ -17,7 +17,10 @@ from typing import Any
 
 from fwuav.csvio import read_records
 from fwuav.errors import InputError, summary_main
+from fwuav.report.layout import Layout
+from fwuav.report.trials import TrialTable, pooled
 from fwuav.stats import mean_ci95, sample_mean, welch_diff_ci95
+from fwuav.strategies import ENERGY_SAVING, LEARNED, ORACLE, RANDOM_WALK
 
 PROG = "beyond_summary"
 USAGE = "beyond_summary.py OUT_DIR [QUICK_DIR]"
@@ -47,6 +50,7 @@ ABLATIONS = (
     "relu-heads",
 )
 SCALE_FLEETS = (10, 20, 50, 100)
+ORACLE_COLUMNS = (LEARNED, ENERGY_SAVING, RANDOM_WALK)  # compared with the oracle per trial
 
 Row = dict[str, Any]
 
@@ -73,38 +77,23 @@ def fmt(m: float, ci: float) -> str:
     return f"{m:.3f} ± {ci:.3f}"
 
 
-def job_episodes(job_dir: str) -> tuple[list[Row], int]:
-    """Every episodes.csv row of a sweep job folder (uNN, or its seedK subfolders) and the
-    number of episodes.csv files (training seeds) they come from. Each row gets "trial":
-    (file, episode), since every seed numbers its own fresh trials from 0."""
-    rows: list[Row] = []
-    files = 0
-    for dirpath, _, names in sorted(os.walk(job_dir)):
-        if "episodes.csv" in names:
-            p = os.path.join(dirpath, "episodes.csv")
-            rows += [dict(r, trial=(p, r["episode"])) for r in episodes(p)]
-            files += 1
-    return rows, files
-
-
-OracleSource = tuple[int, list[Row], str, int]  # (U, rows, "sweep" / "evaluate", seeds)
+OracleSource = tuple[int, list[str], str]  # (U, episodes.csv files, "sweep" / "evaluate")
 
 
 def oracle_sources(out: str, quick: str | None) -> list[OracleSource]:
-    """Per fleet size with oracle rows: the quick sweep's jobs, else OUT/oracle/uNN."""
+    """Per fleet size with oracle rows: the quick sweep's job folders (uNN/ and its seedK/ and
+    learners' folders below), else OUT/oracle/uNN/."""
     found: list[OracleSource] = []
     if quick and os.path.isdir(quick):
-        for d in sorted(os.listdir(quick)):
-            if d.startswith("u") and d[1:].isdigit() and os.path.isdir(os.path.join(quick, d)):
-                rows, seeds = job_episodes(os.path.join(quick, d))
-                if any(r["strategy"] == "oracle" for r in rows):
-                    found.append((int(d[1:]), rows, "sweep", seeds))
+        layout = Layout(quick)
+        for u in sorted(layout.fleets):
+            files = [p for _, p in layout.leaves_with("episodes.csv", u)]
+            if any(ORACLE in TrialTable([p]).strategies() for p in files):
+                found.append((u, files, "sweep"))
     if not found and os.path.isdir(os.path.join(out, "oracle")):
-        for d in sorted(os.listdir(os.path.join(out, "oracle"))):
-            p = os.path.join(out, "oracle", d, "episodes.csv")
-            rows = [dict(r, trial=(p, r["episode"])) for r in episodes(p)]
-            found.append((int(d[1:]), rows, "evaluate", 1))
-    return sorted(found, key=lambda x: x[0])
+        for u, p in Layout(os.path.join(out, "oracle")).leaves_with("episodes.csv"):
+            found.append((u, [p], "evaluate"))
+    return found
 
 
 def ci_over_trials(seed_counts: Sequence[int]) -> str:
@@ -124,7 +113,7 @@ def ci_over_trials(seed_counts: Sequence[int]) -> str:
 def oracle_table(out: str, quick: str | None) -> list[str]:
     lines = ["## Oracle: how far the ddqn is from the best static orbits\n"]
     sources = oracle_sources(out, quick)
-    over = "± 95 % CI " + ci_over_trials([s[3] for s in sources])
+    over = "± 95 % CI " + ci_over_trials([len(s[1]) for s in sources])
     if sources and sources[0][2] == "sweep":
         lines.append(
             f"From the sweep in `{quick}` (run with `--oracle-trials K`): the oracle on "
@@ -143,29 +132,22 @@ def oracle_table(out: str, quick: str | None) -> list[str]:
         "ddqn / oracle (± CI over trials) |"
     )
     lines.append("|---|---|---|---|---|---|---|")
-    for u, rows, _, _ in sources:
-        raw: dict[Any, dict[str, Row]] = {}
-        for r in rows:
-            raw.setdefault(r["trial"], {})[str(r["strategy"])] = r
-        trials = [v for v in raw.values() if "oracle" in v]
-        for v in trials:
-            for name in ("ddqn", "energy-saving", "random-walk"):
-                if name not in v:
-                    raise InputError(
-                        "fleet size %d: trial %s has an oracle row but no '%s' row"
-                        % (u, v["oracle"]["episode"], name)
-                    )
+    for u, files, _ in sources:
+        # Every oracle trial, paired (fwuav.report.trials) with each strategy's row on it.
+        table = TrialTable(files, ["ee_bits_per_j", "norm_ee"])
+        norm = {
+            name: pooled(table.pairs(ORACLE, name, "norm_ee", require=True).get(u, {}))
+            for name in ORACLE_COLUMNS
+        }
+        ee = pooled(table.pairs(ORACLE, LEARNED, "ee_bits_per_j", require=True).get(u, {}))
 
         def col(name: str) -> str:
-            return fmt(*mean_ci95(float(v[name]["norm_ee"]) for v in trials)[:2])  # noqa: B023 (called in the loop)
+            return fmt(*mean_ci95(b for _, b in norm[name])[:2])  # noqa: B023 (called in the loop)
 
-        ratios = [
-            float(v["ddqn"]["ee_bits_per_j"]) / float(v["oracle"]["ee_bits_per_j"]) for v in trials
-        ]
-        m, ci, _ = mean_ci95(ratios)
+        m, ci, _ = mean_ci95(b / a for a, b in ee)
         lines.append(
-            f"| {u} | {len(trials)} | {col('ddqn')} | {col('energy-saving')} | "
-            f"{col('random-walk')} | {col('oracle')} | "
+            f"| {u} | {len(ee)} | {col(LEARNED)} | {col(ENERGY_SAVING)} | "
+            f"{col(RANDOM_WALK)} | {fmt(*mean_ci95(a for a, _ in norm[LEARNED])[:2])} | "
             f"{100 * m:.1f} % ± {100 * ci:.1f} |"
         )
     return lines

@@ -17,10 +17,11 @@ import os
 import sys
 from collections.abc import Callable
 
-from fwuav.csvio import read_records
 from fwuav.errors import InputError, summary_main
-from fwuav.runs import Layout
+from fwuav.report.layout import Layout
+from fwuav.report.trials import TrialTable
 from fwuav.stats import MeanCi, mean_ci95, sample_mean, welch_diff_ci95
+from fwuav.strategies import learners
 
 PROG = "improved_summary"
 USAGE = "improved_summary.py OUT_DIR > OUT_DIR/summary.md"
@@ -50,55 +51,35 @@ COST_LIMIT = 1.25  # issue 12: training cost per episode at most 25 % above the 
 Ratios = dict[str, dict[int, dict[int, float]]]  # variant -> U -> seed -> mean ratio
 
 
-def episodes(path: str) -> list[dict[str, object]]:
-    return read_records(path, ["episode", "strategy", "ee_bits_per_j"], ["ee_bits_per_j"])
-
-
-def oracle_ee(out: str) -> dict[int, dict[str, float]]:
-    """{U: {episode: EE of oracle-transit}} from OUT/oracle/uNN/episodes.csv (the fleet folders
-    as fwuav.runs.Layout finds them)."""
-    ref: dict[int, dict[str, float]] = {}
-    for u, leaves in Layout(os.path.join(out, "oracle")).fleets.items():
-        for leaf in leaves:
-            p = os.path.join(leaf, "episodes.csv")
-            if os.path.isfile(p):
-                ref[u] = {
-                    str(r["episode"]): float(r["ee_bits_per_j"])
-                    for r in episodes(p)
-                    if r["strategy"] == REFERENCE
-                }
-    return ref
-
-
-def learner_ratios(out: str, ref: dict[int, dict[str, float]]) -> tuple[Ratios, Ratios]:
-    """(ratio to oracle-transit, normalised EE): variant -> U -> seed -> per-trial mean."""
+def learner_ratios(out: str) -> tuple[Ratios, Ratios, int]:
+    """(ratio to oracle-transit, normalised EE): variant -> U -> seed -> per-trial mean, and the
+    most oracle-transit trials of a fleet size. Each learner row of OUT/VARIANT/uNN/sSEED/eval/
+    is paired with oracle-transit's row of the same trial in OUT/oracle/uNN/
+    (``fwuav.report.trials``: the same evaluation seed and world); a learner row without one
+    is bad input."""
+    oracle_files = [p for _, p in Layout(os.path.join(out, "oracle")).leaves_with("episodes.csv")]
+    if not oracle_files:
+        raise InputError("%s: no oracle/uNN/episodes.csv (run experiments/improved_eval.sh)" % out)
+    pattern = os.path.join(out, "*", "u[0-9]*", "s[0-9]*", "eval", "episodes.csv")
+    evals = sorted(glob.glob(pattern))
+    table = TrialTable(oracle_files + evals, ["ee_bits_per_j", "norm_ee"])
     ratios: Ratios = {}
     norm: Ratios = {}
-    pattern = os.path.join(out, "*", "u[0-9]*", "s[0-9]*", "eval", "episodes.csv")
-    for p in sorted(glob.glob(pattern)):
-        parts = p.split(os.sep)
-        variant, u, seed = parts[-5], int(parts[-4][1:]), int(parts[-3][1:])
-        if u not in ref:
-            raise InputError(
-                "%s: no %s run for U = %d in %s" % (p, REFERENCE, u, os.path.join(out, "oracle"))
-            )
-        rows = read_records(
-            p, ["episode", "strategy", "ee_bits_per_j", "norm_ee"], ["ee_bits_per_j", "norm_ee"]
-        )
-        learned = [r for r in rows if str(r["strategy"]).startswith("ddqn")]
-        missing = [str(r["episode"]) for r in learned if str(r["episode"]) not in ref[u]]
-        if not learned or missing:
-            raise InputError(
-                "%s: trials %s have no %s row (the evaluation seed or the number "
-                "of trials differs)" % (p, ",".join(missing) or "(none)", REFERENCE)
-            )
-        ratios.setdefault(variant, {}).setdefault(u, {})[seed] = sample_mean(
-            [float(r["ee_bits_per_j"]) / ref[u][str(r["episode"])] for r in learned]
-        )
-        norm.setdefault(variant, {}).setdefault(u, {})[seed] = sample_mean(
-            [float(r["norm_ee"]) for r in learned]
-        )
-    return ratios, norm
+    for s in learners(table.strategies()):
+        ee = table.pairs(s, REFERENCE, "ee_bits_per_j", require=True)
+        norm_ee = table.pairs(s, REFERENCE, "norm_ee", require=True)
+        for u, per_file in ee.items():
+            for p, pairs in per_file.items():
+                parts = p.split(os.sep)
+                variant, seed = parts[-5], int(parts[-3][1:])
+                ratios.setdefault(variant, {}).setdefault(u, {})[seed] = sample_mean(
+                    [a / b for a, b in pairs]
+                )
+                norm.setdefault(variant, {}).setdefault(u, {})[seed] = sample_mean(
+                    [a for a, _ in norm_ee[u][p]]
+                )
+    reference_trials = max(len(table.rows[p].get(REFERENCE, [])) for p in oracle_files)
+    return ratios, norm, reference_trials
 
 
 Keyed = dict[tuple[str, int, int], float]
@@ -267,13 +248,9 @@ def ablation_table(ratios: Ratios, u: int) -> list[str]:
 def summary(out: str) -> str:
     if not os.path.isdir(out):
         raise InputError("%s: no such folder" % out)
-    ref = oracle_ee(out)
-    if not ref:
-        raise InputError("%s: no oracle/uNN/episodes.csv (run experiments/improved_eval.sh)" % out)
-    ratios, norm = learner_ratios(out, ref)
+    ratios, norm, trials = learner_ratios(out)
     if not any(v in ratios for v in MAIN):
         raise InputError("%s: no quick/ or improved/ evaluations" % out)
-    trials = max(len(v) for v in ref.values())
     text = [
         "## ddqn-improved and ddqn against oracle-transit (%d shared trials per U)" % trials,
         "",

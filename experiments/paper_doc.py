@@ -22,9 +22,9 @@ import sys
 
 import paper_summary
 
+from fwuav.csvio import write_text_atomically
 from fwuav.errors import InputError, summary_main
-from fwuav.report_md import write_text_atomically
-from fwuav.runs import rel
+from fwuav.report.layout import rel
 
 PROG = "paper_doc"
 USAGE = "paper_doc.py DOC PAPER_DIR"

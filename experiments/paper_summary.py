@@ -18,7 +18,9 @@ from typing import Any
 
 from fwuav.csvio import read_json
 from fwuav.errors import InputError, summary_main
-from fwuav.runs import Layout, SweepStats, load_sweep, oracle_ratios
+from fwuav.report.layout import Layout
+from fwuav.report.sweep import SweepStats, load_sweep
+from fwuav.report.trials import oracle_ratios
 from fwuav.strategies import ENERGY_SAVING, IMPROVED, LEARNED, ORACLE, ORACLE_TRANSIT, RANDOM_WALK
 
 PROG = "paper_summary"

@@ -13,10 +13,13 @@ HEADER = (
 )
 
 
-def write(path: str, rows: list[str]) -> None:
+def write(path: str, rows: list[str], seed: int = 2027) -> None:
+    """An episodes.csv and the config.json beside it (the evaluation seed names the trials)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:
         f.write(HEADER + "\n".join(rows) + "\n")
+    with open(os.path.join(os.path.dirname(path), "config.json"), "w") as f:
+        f.write('{"seed": %d, "flight": {"steps": 250}}\n' % seed)
 
 
 def make(root: str) -> None:
@@ -78,7 +81,23 @@ def test_a_trial_without_oracle_row_exits_2(tmp_path) -> None:
     )
     rc, out, err = run_cmd([sys.executable, SUMMARY, root])
     assert rc == 2 and out == ""
-    assert err.count("\n") == 1 and "trials 1 have no oracle-transit row" in err
+    assert err.count("\n") == 1 and err.endswith(
+        "trial (episode 1) at U = 4 has a 'ddqn' row but no 'oracle-transit' row\n"
+    )
+
+
+def test_another_evaluation_seed_is_not_paired(tmp_path) -> None:
+    """The oracle flown with another seed is on other trials: no learner row pairs with it."""
+    root = str(tmp_path)
+    make(root)
+    write(
+        os.path.join(root, "oracle", "u04", "episodes.csv"),
+        ["0,oracle-transit,4,9,1,1,10,2,1,1", "1,oracle-transit,4,9,1,1,20,2,1,1"],
+        seed=99,
+    )
+    rc, out, err = run_cmd([sys.executable, SUMMARY, root])
+    assert rc == 2 and out == ""
+    assert "trial (episode 0) at U = 4 has a 'ddqn' row but no 'oracle-transit' row" in err
 
 
 def test_cost_table_from_one_run(tmp_path) -> None:

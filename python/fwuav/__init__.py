@@ -16,19 +16,16 @@ Factories (all take ``uavs``, ``steps``, ``config`` (a TOML path or a configurat
 The environments need the compiled extension ``fwuav._core`` (``pip install .`` builds it);
 importing ``fwuav`` alone does not.
 
-The pure-Python modules (none needs the extension; only ``figures``, ``runs``, ``claims`` and
-``report_md`` need numpy/matplotlib):
+The pure-Python modules (none needs the extension; the report's modules below its command
+line need numpy, its figures matplotlib):
 
   stats      the 95 % confidence interval (Student t, as src/experiments/stats.cc)
   errors     InputError and the warning/error lines of the command-line tools
-  csvio      CSV/JSON reading with validation (standard library only)
+  csvio      CSV/JSON reading with validation, the CSV headers (standard library only)
   strategies strategy names and their order in figures and tables
-  runs       reading train, evaluation and sweep folders
-  figures    paper Figs. 2-6
-  claims     the paper's claims check (model.md §8)
-  report_md  the report.md writer
-  report     the ``fwuav report`` / ``fwuav plot`` command line
-             (``python3 -m fwuav.report DIR [--out OUTDIR] [--report]``)
+  report     the ``fwuav report`` / ``fwuav plot`` pipeline, one job per module (see its
+             docstring): ``python3 -m fwuav.report DIR [--out OUTDIR] [--report]``;
+             ``fwuav.report.trials`` pairs two strategies trial by trial
 """
 
 from __future__ import annotations

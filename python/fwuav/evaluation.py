@@ -254,7 +254,7 @@ def evaluate(
     if out is not None:
         run = {
             "api": "fwuav.evaluate",
-            "eval_seed": s,  # the trials' seed, as a sweep job's (fwuav.runs pairs by it)
+            "eval_seed": s,  # the trials' seed, as a sweep job's (fwuav.report.trials pairs by it)
             "strategies": [name],
             "uavs": u,
             "episodes": n,

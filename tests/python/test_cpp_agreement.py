@@ -1,4 +1,4 @@
-"""The Python 95 % CI (fwuav.stats, and the report's aggregation in fwuav.runs) equals the
+"""The Python 95 % CI (fwuav.stats, and the report's aggregation in fwuav.report.sweep) equals the
 C++ one (src/experiments/stats.cc) on the same samples: a tiny real `fwuav sweep`, whose
 sweep.csv `*_ci95` columns are compared with the CIs computed here from its per-episode
 episodes.csv files. Also runs `fwuav report` on that sweep end to end.
@@ -104,10 +104,11 @@ def test_python_ci_equals_cpp_sweep_csv(sweep_dir: str) -> None:
 
 @needs_binary
 def test_report_aggregation_equals_cpp(sweep_dir: str, tmp_path: "os.PathLike[str]") -> None:
-    """Without sweep.csv the report aggregates the episodes.csv files itself (fwuav.runs):
+    """Without sweep.csv the report aggregates the episodes.csv files itself (fwuav.report.sweep):
     the same means and CIs as the C++ sweep.csv."""
-    from fwuav.runs import METRICS as RUN_METRICS
-    from fwuav.runs import Layout, load_sweep
+    from fwuav.report.columns import METRICS as RUN_METRICS
+    from fwuav.report.layout import Layout
+    from fwuav.report.sweep import load_sweep
 
     copy = os.path.join(str(tmp_path), "nosweep")
     shutil.copytree(

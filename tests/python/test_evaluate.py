@@ -203,7 +203,7 @@ def test_start_selects_the_strategy_start(cli, tmp_path: Path) -> None:
 
 
 def test_config_json_pairs_with_the_cli_runs_of_the_same_seed(cli, tmp_path: Path) -> None:
-    from fwuav.runs import _trial_key
+    from fwuav.report.trials import trial_key
 
     simulate(cli, tmp_path / "cli", "min-radius")
     fwuav.evaluate(
@@ -220,13 +220,13 @@ def test_config_json_pairs_with_the_cli_runs_of_the_same_seed(cli, tmp_path: Pat
     assert cfg["run"]["strategies"] == ["keep"] and cfg["run"]["eval_seed"] == SEED
     assert cfg["run"]["uavs"] == UAVS and cfg["run"]["episodes"] == EPISODES
     assert cfg["flight"]["steps"] == STEPS
-    key = _trial_key(str(tmp_path / "py" / "episodes.csv"))
+    key = trial_key(str(tmp_path / "py" / "episodes.csv"))
     assert key[0] == "seed"
-    assert key == _trial_key(str(tmp_path / "cli" / "episodes.csv"))
+    assert key == trial_key(str(tmp_path / "cli" / "episodes.csv"))
     fwuav.evaluate(
         Keep(), uavs=UAVS, episodes=1, seed=SEED + 1, steps=STEPS, name="k", out=tmp_path / "o"
     )
-    assert _trial_key(str(tmp_path / "o" / "episodes.csv")) != key
+    assert trial_key(str(tmp_path / "o" / "episodes.csv")) != key
 
 
 class Faulty:

@@ -30,7 +30,8 @@ EVAL_EPISODES, EVAL_SEED, STEPS = 5, 31, 20
 def private_styles(monkeypatch) -> None:
     """The strategy names seen and the styles given in this module's tests stay here (the
     figures colour unknown names by their rank among all names seen in the process)."""
-    from fwuav import figures, strategies
+    from fwuav import strategies
+    from fwuav.report import figures
 
     monkeypatch.setattr(strategies, "_seen", set(strategies._seen))
     monkeypatch.setattr(figures, "STYLE", dict(figures.STYLE))
@@ -108,7 +109,9 @@ def test_training_log_writes_the_cli_schema_byte_for_byte(cli, tmp_path: Path) -
 
 
 def test_training_log_is_read_and_drawn(tmp_path: Path, monkeypatch) -> None:
-    from fwuav import figures, runs
+    from fwuav.report import figures
+    from fwuav.report.layout import Layout
+    from fwuav.report.training import load_training
 
     policy = Widen()
     env = fwuav.parallel_env(uavs=3, steps=STEPS)
@@ -117,7 +120,7 @@ def test_training_log_is_read_and_drawn(tmp_path: Path, monkeypatch) -> None:
     for k in range(6):
         bits, joules = fly_totals(env, 8, k, policy)
         expected.append(log.add(k, bits, joules, epsilon=1.0 - 0.1 * k)[0]["norm_ee"])
-    tr = runs.load_training(runs.Layout(str(tmp_path)))
+    tr = load_training(Layout(str(tmp_path)))
     assert tr is not None and tr.uavs == 3  # from the log's config.json
     assert tr.episodes.tolist() == list(range(6))
     assert tr.learners() == ["ppo"]
@@ -254,12 +257,15 @@ def test_report_draws_a_python_learner_beside_the_sweep(learner_sweep: Path) -> 
 
 
 def test_figures_show_the_python_learner(learner_sweep: Path, monkeypatch) -> None:
-    from fwuav import figures, runs
+    from fwuav.report import figures
+    from fwuav.report.layout import Layout
+    from fwuav.report.sweep import load_sweep
+    from fwuav.report.training import load_training
 
-    layout = runs.Layout(str(learner_sweep))
-    stats = runs.load_sweep(layout)
+    layout = Layout(str(learner_sweep))
+    stats = load_sweep(layout)
     assert stats.learners() == ["ddqn", "ppo"] and stats.fleets() == list(FLEETS)
-    tr = runs.load_training(layout)
+    tr = load_training(layout)
     assert tr is not None and tr.learners() == ["ddqn", "ppo"]
     log = read_csv(learner_sweep / "u06" / "ppo" / "train" / "training.csv")
     ppo = {int(r["episode"]): float(r["norm_ee"]) for r in log if r["strategy"] == "ppo"}

@@ -26,8 +26,8 @@ LIGHT_MODULES = [
 def test_light_modules_import_neither_numpy_nor_matplotlib() -> None:
     code = (
         "import sys\nimport " + ", ".join(LIGHT_MODULES) + "\n"
-        "heavy = [m for m in ('numpy', 'matplotlib', 'fwuav.figures', 'fwuav.runs')"
-        " if m in sys.modules]\nprint(heavy)\n"
+        "heavy = [m for m in sys.modules if m.split('.')[0] in ('numpy', 'matplotlib')"
+        " or m.startswith('fwuav.report.') and m != 'fwuav.report.cli']\nprint(heavy)\n"
     )
     rc, out, err = run_cmd([sys.executable, "-c", code])
     assert (rc, out.strip()) == (0, "[]"), err
@@ -45,9 +45,10 @@ def test_the_package_is_installed_not_the_source_tree() -> None:
     )
     assert rc == 0, err
     site = Path(sysconfig.get_paths()["purelib"]).resolve()
-    assert Path(out.strip()).resolve().parent == site / "fwuav"
-    assert (Path(out.strip()).parent / "py.typed").is_file()
-    assert (Path(out.strip()).parent / "_core.pyi").is_file()
+    package = Path(out.strip()).resolve().parent.parent
+    assert package == site / "fwuav"
+    assert (package / "py.typed").is_file()
+    assert (package / "_core.pyi").is_file()
 
 
 def test_cli_report_runs_its_environments_interpreter(eval_folder: str, tmp_path: Path) -> None:

@@ -1,4 +1,4 @@
-"""fwuav report (scripts/fwuav_plot.py -> fwuav.report) on synthetic runs (make_fake_runs.py):
+"""fwuav report (python -m fwuav.report) on synthetic runs (make_fake_runs.py):
 figures, report.md sections, claims-check numbers, folder kinds and bad input.
 
 Ported from tests/plot/test_plot.py (unittest); every assertion kept.
@@ -338,7 +338,8 @@ def test_orbits_fallback_strategy(fake_runs: str, sweep: tuple[str, Result]) -> 
 def test_transit_means_by_hand(tmp_path) -> None:
     """load_transit averages radius and height over UAVs and episodes at each t; the hovering
     quadcopter is left out."""
-    from fwuav import runs
+    from fwuav.report.flights import load_transit
+    from fwuav.report.layout import Layout
 
     rows = [  # episode, strategy, t, uav, radius, height
         (0, "ddqn", 1, 0, 50, 100),
@@ -356,7 +357,7 @@ def test_transit_means_by_hand(tmp_path) -> None:
     (tmp_path / "steps.csv").write_text(
         header + "\n" + "".join("%d,%s,%d,%d,0,0,%g,%g,20,0\n" % r for r in rows)
     )
-    tr = runs.load_transit(runs.Layout(str(tmp_path)))
+    tr = load_transit(Layout(str(tmp_path)))
     assert tr is not None and tr.strategies == ["ddqn", "min-radius"] and tr.episodes == 2
     t, radius, height = tr.series["ddqn"]
     assert t.tolist() == [1, 2]
@@ -365,7 +366,7 @@ def test_transit_means_by_hand(tmp_path) -> None:
     no_learner = tmp_path / "no_learner"
     no_learner.mkdir()
     (no_learner / "steps.csv").write_text(header + "\n0,min-radius,1,0,0,0,50,100,20,0\n")
-    assert runs.load_transit(runs.Layout(str(no_learner))) is None
+    assert load_transit(Layout(str(no_learner))) is None
     # A sweep's learners log into their own folders of one U; the figure takes them all.
     sweep = tmp_path / "sweep"
     (sweep / "u06" / "ddqn-improved").mkdir(parents=True)
@@ -375,7 +376,7 @@ def test_transit_means_by_hand(tmp_path) -> None:
     (sweep / "u06" / "ddqn-improved" / "steps.csv").write_text(
         header + "\n0,ddqn-improved,1,0,0,0,60,95,20,1\n"
     )
-    tr = runs.load_transit(runs.Layout(str(sweep)))
+    tr = load_transit(Layout(str(sweep)))
     assert tr is not None and tr.uavs == 6
     assert tr.strategies == ["ddqn", "ddqn-improved", "min-radius"]
     assert tr.series["ddqn-improved"][1].tolist() == [60.0]
@@ -449,7 +450,7 @@ def test_non_numeric_column_exits_2(fake_runs: str) -> None:
 def test_unknown_strategies_get_distinct_styles() -> None:
     # Names beyond STRATEGY_ORDER get the extra colours in sorted order, whatever order
     # they are styled in ("alpha" first, then "beta").
-    from fwuav import figures
+    from fwuav.report import figures
     from fwuav.strategies import order_strategies
 
     order_strategies(["ddqn", "zeta-test", "beta-test", "alpha-test"])
@@ -461,7 +462,7 @@ def test_unknown_strategies_get_distinct_styles() -> None:
 
 
 def test_flatten_names_the_items_of_a_list_of_objects() -> None:
-    from fwuav.runs import flatten
+    from fwuav.report.layout import flatten
 
     cfg = {
         "sweep": {
@@ -482,7 +483,8 @@ def test_flatten_names_the_items_of_a_list_of_objects() -> None:
 
 
 def test_training_curves_of_a_second_learner_are_not_a_second_seed(tmp_path) -> None:
-    from fwuav.runs import Layout, load_training
+    from fwuav.report.layout import Layout
+    from fwuav.report.training import load_training
 
     header = (
         "episode,epsilon,strategy,ee_bits_per_j,throughput_bits,energy_j,norm_ee,"

@@ -1,4 +1,4 @@
-"""``fwuav plot`` / ``fwuav report``: figures and report of a fwuav run folder.
+"""The command line of ``fwuav plot`` / ``fwuav report``: figures and report of a fwuav run folder.
 
 Usage: python3 -m fwuav.report DIR [--out OUTDIR] [--report]
        (or the fwuav program's ``plot`` and ``report`` commands, which run this module in the
@@ -46,16 +46,19 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
 
 def run(argv: list[str]) -> int:
     """Read DIR, write the figures (and report.md); raises InputError on bad input."""
-    from fwuav import figures as fg
-    from fwuav import runs
-    from fwuav.report_md import write_report
+    from fwuav.report import figures as fg
+    from fwuav.report.flights import ORBIT_U, load_orbits, load_transit
+    from fwuav.report.layout import Layout
+    from fwuav.report.markdown import write_report
+    from fwuav.report.sweep import load_sweep
+    from fwuav.report.training import TRAIN_U, load_training
     from fwuav.strategies import LEARNED
 
     a = parse_args(argv)
     root = a.dir
     if not os.path.isdir(root):
         raise InputError("%s: not a directory" % root)
-    layout = runs.Layout(root)
+    layout = Layout(root)
     if layout.empty():
         raise InputError("%s: no training.csv, episodes.csv, steps.csv or sweep.csv found" % root)
     outdir = a.out or os.path.join(root, "figures")
@@ -63,12 +66,12 @@ def run(argv: list[str]) -> int:
     figures = {}
 
     # Read everything first, so that bad input fails before any file is written.
-    tracks, orbit_info = runs.load_orbits(layout)
-    tr = runs.load_training(layout)
+    tracks, orbit_info = load_orbits(layout)
+    tr = load_training(layout)
     if tr is not None and not len(tr.episodes):
         tr = None
-    stats = runs.load_sweep(layout)
-    transit = runs.load_transit(layout)
+    stats = load_sweep(layout)
+    transit = load_transit(layout)
 
     if tracks and orbit_info:
         if orbit_info["strategy"] != LEARNED:
@@ -76,15 +79,15 @@ def run(argv: list[str]) -> int:
                 "fig2_orbits: no ddqn rows in any steps.csv; showing strategy '%s' from %s"
                 % (orbit_info["strategy"], orbit_info["path"])
             )
-        if orbit_info["total_uavs"] < runs.ORBIT_U:
+        if orbit_info["total_uavs"] < ORBIT_U:
             warn("fig2_orbits: only %d UAVs in %s" % (orbit_info["total_uavs"], orbit_info["path"]))
         figures["fig2_orbits"] = fg.fig_orbits(tracks, orbit_info, outdir)
     else:
         warn("fig2_orbits skipped: no steps.csv with rows under %s" % root)
 
     if tr is not None:
-        if tr.uavs is not None and tr.uavs != runs.TRAIN_U:
-            warn("fig3_training: no U = %d training run; using U = %d" % (runs.TRAIN_U, tr.uavs))
+        if tr.uavs is not None and tr.uavs != TRAIN_U:
+            warn("fig3_training: no U = %d training run; using U = %d" % (TRAIN_U, tr.uavs))
         figures["fig3_training"] = fg.fig_training(tr, outdir)
     else:
         warn("fig3_training skipped: no training.csv with rows under %s" % root)
@@ -140,7 +143,3 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         return 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -7,10 +7,14 @@ from typing import Any
 
 import numpy as np
 
-from fwuav.claims import claims, claims_entered
 from fwuav.csvio import write_text_atomically
 from fwuav.errors import InputError, warn
-from fwuav.runs import METRIC_LABEL, METRICS, ORBIT_U, Layout, SweepStats, Training, flatten, rel
+from fwuav.report.claims import claims, claims_entered
+from fwuav.report.columns import METRIC_LABEL, METRICS
+from fwuav.report.flights import ORBIT_U
+from fwuav.report.layout import Layout, flatten, rel
+from fwuav.report.sweep import SweepStats
+from fwuav.report.training import Training
 from fwuav.strategies import order_strategies
 
 FIGURE_NAMES = [

@@ -25,7 +25,10 @@ from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-from fwuav.runs import METRIC_LABEL, SweepStats, Tracks, Training, Transit  # noqa: E402
+from fwuav.report.columns import METRIC_LABEL  # noqa: E402
+from fwuav.report.flights import Tracks, Transit  # noqa: E402
+from fwuav.report.sweep import SweepStats  # noqa: E402
+from fwuav.report.training import Training  # noqa: E402
 from fwuav.strategies import (  # noqa: E402
     BASELINE,
     LEARNED,

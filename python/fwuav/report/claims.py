@@ -14,7 +14,8 @@ ddqn-improved only.
 
 import numpy as np
 
-from fwuav.runs import SweepStats, Training
+from fwuav.report.sweep import SweepStats
+from fwuav.report.training import Training
 from fwuav.strategies import (
     ENERGY_SAVING,
     HOVER,
