@@ -31,9 +31,13 @@ mkdir -p build
 rm -f "$venv_ready"
 skip=()
 if [ "${FWUAV_SKIP_ASAN:-0}" = 1 ]; then skip=(--skip-asan); fi
-setsid nice -n 19 bash scripts/build_variants.sh "$PWD/$py" "$venv_ready" "${skip[@]}" >"$variants_log" 2>&1 &
+# setsid gives the lane a session, so that the trap below can end its whole tree; a session is also
+# a scheduling group of its own under sched_autogroup (where nice alone would not lower its share),
+# so the lane lowers its group's priority first.
+setsid bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null; exec nice -n 19 "$@"' lane \
+  bash scripts/build_variants.sh "$PWD/$py" "$venv_ready" "${skip[@]}" >"$variants_log" 2>&1 &
 variants_pid=$!
-# A failing stage must not leave the lane compiling behind the exit.
+# A failing stage must not leave the lane compiling after the exit.
 trap 'kill -- -"$variants_pid" 2>/dev/null || true' EXIT
 echo "log: $variants_log"
 
