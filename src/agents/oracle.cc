@@ -8,6 +8,7 @@
 #include "model/channel.h"
 #include "model/energy.h"
 #include "sim/kinematics.h"
+#include "util/rng.h"
 
 namespace fwuav {
 
@@ -129,10 +130,12 @@ double OraclePolicy::StaticEe(const Trial& trial, const std::vector<double>& rad
   return scorer.Bits(0, radius_m[0], height_m[0]) / FleetEnergyJ(world_, radius_m);
 }
 
-EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t) {
+EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
   const int u = trial.uavs();
   const FlightParams& f = world_.flight;
   const std::vector<double> radii = RadiusGrid(trial);
+  std::vector<std::vector<double>> heights(u);
+  for (int i = 0; i < u; ++i) heights[i] = HeightGrid(trial, i);
   StaticScorer scorer(world_, trial);
 
   struct Config {
@@ -146,7 +149,16 @@ EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t) {
   starts[1].r.assign(u, *std::min_element(radii.begin(), radii.end(), [&](double a, double b) {
                        return std::abs(a - es) < std::abs(b - es);
                      }));
-  for (int i = 0; i < u; ++i) starts[1].h.push_back(HeightGrid(trial, i).front());
+  for (int i = 0; i < u; ++i) starts[1].h.push_back(heights[i].front());
+  for (int k = 0; k < params_.restarts; ++k) {
+    Rng rng(DeriveSeed(episode_seed, RngStream::kOracle, static_cast<std::uint64_t>(k)));
+    Config c;
+    for (int i = 0; i < u; ++i) {
+      c.r.push_back(radii[UniformIndex(rng, radii.size())]);
+      c.h.push_back(heights[i][UniformIndex(rng, heights[i].size())]);
+    }
+    starts.push_back(std::move(c));
+  }
 
   Config best;
   for (Config c : starts) {
@@ -164,21 +176,27 @@ EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t) {
         double best_ee = score(c.r[i], c.h[i]);
         double best_r = c.r[i], best_h = c.h[i];
         auto consider = [&](const std::vector<double>& rs, const std::vector<double>& hs) {
+          bool moved = false;
           for (double r : rs) {
             for (double h : hs) {
               const double ee = score(r, h);
-              if (ee > best_ee * (1.0 + 1e-12)) best_ee = ee, best_r = r, best_h = h;
+              if (ee > best_ee * (1.0 + 1e-12)) best_ee = ee, best_r = r, best_h = h, moved = true;
             }
           }
+          return moved;
         };
-        const std::vector<double> heights = HeightGrid(trial, i);
         if (u <= params_.exhaustive_max_uavs) {
-          consider(radii, heights);
+          consider(radii, heights[i]);
         } else {
           consider(Every(radii, params_.coarse_radius_step_m, f.radius_step_m),
-                   Every(heights, params_.coarse_height_step_m, f.height_step_m));
+                   Every(heights[i], params_.coarse_height_step_m, f.height_step_m));
           consider(Around(radii, best_r, params_.coarse_radius_step_m),
-                   Around(heights, best_h, params_.coarse_height_step_m));
+                   Around(heights[i], best_h, params_.coarse_height_step_m));
+          if (params_.refine == OracleRefine::kClimb) {
+            while (consider(Around(radii, best_r, f.radius_step_m),
+                            Around(heights[i], best_h, f.height_step_m))) {
+            }
+          }
         }
         if (best_r != c.r[i] || best_h != c.h[i]) improved = true;
         c.r[i] = best_r;

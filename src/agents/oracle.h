@@ -4,30 +4,26 @@
 #include <string>
 #include <vector>
 
+#include "agents/oracle_params.h"
 #include "agents/policy.h"
 #include "sim/environment.h"
 
 namespace fwuav {
 
-// Settings of the oracle's search.
-struct OracleParams {
-  int rounds = 3;                      // passes of coordinate ascent over the UAVs
-  double coarse_radius_step_m = 50.0;  // coarse grid before the fine (r_inc) refinement
-  double coarse_height_step_m = 20.0;  // coarse grid before the fine (h_inc) refinement
-  int exhaustive_max_uavs = 1;         // fleets this small get a full search of the grid
-};
-
-// A centralised upper reference for static orbits (beyond the paper): knowing the whole trial,
+// A centralised reference for static orbits (beyond the paper): knowing the whole trial,
 // it picks one radius and height per UAV on the action grid (r_min + k r_inc, h_0 + k h_inc,
 // inside the bounds) maximising the episode's EE_tot, then flies them from t = 1 without
 // changing them. Search: coordinate ascent over UAVs from two starts (the min-radius orbit at
-// the initial height; the energy-saving radius at h_min), each UAV's update a coarse grid then
-// an r_inc/h_inc refinement around the best coarse point, for `rounds` passes or until nothing
-// improves; for U <= exhaustive_max_uavs every grid point is tried, which is exact. A candidate
+// the initial height; the energy-saving radius at h_min) and `restarts` random ones (every UAV
+// on a grid point drawn from the episode seed's oracle stream), each UAV's update a coarse grid
+// then a refinement on the r_inc/h_inc grid around the best coarse point (`refine`), for at
+// most `rounds` passes, stopping when no UAV moves; the best end point of all starts wins. For
+// U <= exhaustive_max_uavs every grid point is tried, which is exact. A candidate
 // is scored over the whole episode against the other UAVs' fixed orbits with the channel model
 // of model.md §3 (same kernel as the Environment). Coordinate ascent finds a local optimum of the
 // joint problem: the result is a lower bound on the best static orbits, not a certificate.
-// Cost per trial ~ rounds * U * (coarse + fine candidates) * T * N link evaluations.
+// Cost per trial ~ (2 + restarts) * rounds * U * (coarse + fine candidates) * T * N link
+// evaluations.
 class OraclePolicy : public Policy {
  public:
   explicit OraclePolicy(const WorldParams& world, const OracleParams& params = {});

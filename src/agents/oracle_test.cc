@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "agents/heuristics.h"
 #include "agents/oracle_transit.h"
+#include "model/channel.h"
+#include "model/energy.h"
 #include "sim/kinematics.h"
 #include "sim/trial.h"
 
@@ -65,6 +70,107 @@ TEST(OracleTest, BeatsEveryHeuristicOnTheSameTrials) {
       Fly(env, *h, trial, ee);
       EXPECT_GE(oracle_ee, ee) << name << " trial " << e;
     }
+  }
+}
+
+// Every grid value `stride` apart, the last one included (the oracle's coarse grid).
+std::vector<double> Coarse(const std::vector<double>& grid, int stride) {
+  std::vector<double> out;
+  for (std::size_t k = 0; k < grid.size(); k += stride) out.push_back(grid[k]);
+  if (out.back() != grid.back()) out.push_back(grid.back());
+  return out;
+}
+
+// The best EE_tot of two UAVs on static orbits over the joint coarse grid (50 m x 20 m: every
+// pair of the 20 x 15 candidates of each UAV, 90 000 configurations), by brute force: each
+// candidate's received powers at every user and timestep once, then every pair's bits.
+double ExhaustiveCoarseEe(const WorldParams& w, OraclePolicy& oracle, const Trial& trial,
+                          std::vector<double>& best_r, std::vector<double>& best_h) {
+  const int steps = w.flight.steps;
+  const std::size_t n = static_cast<std::size_t>(trial.users());
+  struct Candidate {
+    double r, h, power_w;
+    std::vector<double> s;  // [t * n + j]
+  };
+  std::vector<Candidate> cand[2];
+  const std::vector<double> radii = Coarse(oracle.RadiusGrid(trial), 5);
+  for (int i = 0; i < 2; ++i) {
+    for (double r : radii) {
+      for (double h : Coarse(oracle.HeightGrid(trial, i), 4)) {
+        Candidate c{r, h, OptimalOrbitPowerW(r, w.fixed_wing), std::vector<double>(steps * n)};
+        const double dphi =
+            PhaseAdvanceRad(r, OptimalSpeedMps(r, w.fixed_wing), w.flight.timestep_s);
+        double phase = trial.phase_rad[i];
+        for (int t = 0; t < steps; ++t) {
+          ReceivedPowersW(w.channel, trial.user_x_m, trial.user_y_m,
+                          trial.center_x_m[i] + r * std::cos(phase),
+                          trial.center_y_m[i] + r * std::sin(phase), h, std::span(&c.s[t * n], n));
+          phase = std::fmod(phase + dphi, 2.0 * std::numbers::pi);
+        }
+        cand[i].push_back(std::move(c));
+      }
+    }
+  }
+  double best = -1.0;
+  for (const Candidate& a : cand[0]) {
+    for (const Candidate& b : cand[1]) {
+      double bits = 0.0;
+      for (int t = 0; t < steps; ++t) {
+        const std::span<const double> sb(&b.s[t * n], n);
+        bits += StepBitsWithCandidate(w.channel, w.flight.timestep_s, std::span(&a.s[t * n], n), sb,
+                                      sb);
+      }
+      const double ee = bits / ((a.power_w + b.power_w) * w.flight.timestep_s * steps);
+      if (ee > best) best = ee, best_r = {a.r, b.r}, best_h = {a.h, b.h};
+    }
+  }
+  return best;
+}
+
+// No pair of coarse-grid orbits beats the oracle's choice at U = 2 (the oracle also searches
+// the fine grid, so it may find more); the brute force is checked against the oracle's own
+// scorer. Four fixed trials, T = 6.
+TEST(OracleTest, ExhaustiveJointCoarseSearchDoesNotBeatTheOracleAtTwoUavs) {
+  WorldParams w;
+  w.flight.steps = 6;
+  OraclePolicy oracle(w);
+  for (int e = 0; e < 4; ++e) {
+    Rng rng(DeriveSeed(21, RngStream::kTrial, e));
+    const Trial trial = DrawTrial(2, TrialParams{}, w.flight, rng);
+    std::vector<double> r, h;
+    const double exhaustive = ExhaustiveCoarseEe(w, oracle, trial, r, h);
+    EXPECT_NEAR(oracle.StaticEe(trial, r, h) / exhaustive, 1.0, 1e-9) << "trial " << e;
+    const EpisodeStart chosen = oracle.Start(trial, 1);
+    const double found = oracle.StaticEe(trial, chosen.radius_m, chosen.height_m);
+    EXPECT_GE(found, exhaustive * (1.0 - 1e-12)) << "trial " << e;
+  }
+}
+
+// More search never loses: the best end point over more starts, or after more rounds, is at
+// least as good (every start's ascent only climbs, and the fixed starts are always among them);
+// the random starts are reproducible from the episode seed.
+TEST(OracleTest, MoreRestartsAndRoundsNeverLoseAndRepeatFromTheSeed) {
+  WorldParams w;
+  w.flight.steps = 6;
+  OracleParams one_round;
+  one_round.rounds = 1;
+  OracleParams restarts;
+  restarts.restarts = 3;
+  OracleParams climb = restarts;
+  climb.refine = OracleRefine::kClimb;
+  OraclePolicy base(w), short_search(w, one_round), wide(w, restarts), climbing(w, climb);
+  for (int e = 0; e < 2; ++e) {
+    Rng rng(DeriveSeed(9, RngStream::kTrial, e));
+    const Trial trial = DrawTrial(3, TrialParams{}, w.flight, rng);
+    auto ee = [&](OraclePolicy& p, std::uint64_t seed) {
+      const EpisodeStart s = p.Start(trial, seed);
+      return p.StaticEe(trial, s.radius_m, s.height_m);
+    };
+    const double b = ee(base, 7);
+    EXPECT_LE(ee(short_search, 7), b * (1.0 + 1e-12)) << "trial " << e;
+    EXPECT_GE(ee(wide, 7), b * (1.0 - 1e-12)) << "trial " << e;
+    EXPECT_EQ(wide.Start(trial, 7).radius_m, wide.Start(trial, 7).radius_m);
+    EXPECT_GT(ee(climbing, 7), 0.0);
   }
 }
 

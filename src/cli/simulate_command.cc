@@ -60,8 +60,9 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
   cmd->add_flag("--log-steps", o.log_steps, "Also write steps.csv (always on with --scenario)");
   AddCommonOptions(*cmd, o.common);
   AddIntegerOption(*cmd, "--oracle-trials", o.oracle_trials,
-                   "With --strategy all: also run oracle and oracle-transit (upper references "
-                   "for static orbits; slow) on the first K episodes",
+                   "With --strategy all: also run oracle and oracle-transit (the best static "
+                   "orbits found, a reference for learners; slow; [oracle] sets its search) on "
+                   "the first K episodes",
                    0, kMaxEpisodes);
   cmd->add_option("--checkpoint", o.checkpoint,
                   "Checkpoint file or train folder, for --strategy ddqn (or all, which adds ddqn)");

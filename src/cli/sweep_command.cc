@@ -133,7 +133,7 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
                        PresetOrDefault("log_steps_episodes"),
                    0, kMaxEpisodes);
   AddIntegerOption(*cmd, "--oracle-trials", o.oracle_trials,
-                   "Also evaluate the oracle (upper reference for static orbits; slow) on the "
+                   "Also evaluate both oracles (the best static orbits found; slow) on the "
                    "first K evaluation trials of each job (sweep.oracle_trials)" +
                        PresetOrDefault("oracle_trials"),
                    0, kMaxEpisodes);

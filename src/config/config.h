@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "agents/ddqn_params.h"
+#include "agents/oracle_params.h"
 #include "config/sweep_params.h"
 #include "model/channel_params.h"
 #include "model/energy_params.h"
@@ -34,6 +35,7 @@ struct Config {
   HoverParams hover;
   DdqnParams ddqn;
   MobilityParams mobility;
+  OracleParams oracle;  // the oracles' search (beyond the paper)
   // Read by `fwuav sweep` only. Train, simulate and evaluate (and the Python package) load a
   // file with foreign_tables = {"sweep"}, so that their runs keep these defaults.
   SweepParams sweep;

@@ -337,6 +337,22 @@ Registry BuildRegistry() {
            Between(0, 1000))
       .Add("pause_s", &MobilityParams::pause_s, "pause at each waypoint [s]", AtLeast(0));
 
+  SectionBuilder<OracleParams>(
+      r, "oracle", &Config::oracle,
+      "Search of the oracles' static orbits (beyond the paper; model.md §6)")
+      .Add("rounds", &OracleParams::rounds,
+           "cap on the passes of coordinate ascent over the UAVs; a start stops earlier when no "
+           "UAV moves [-]",
+           Between(1, 1000))
+      .Add("restarts", &OracleParams::restarts,
+           "seeded random starts beside the min-radius and energy-saving ones [-]",
+           Between(0, 1000))
+      .AddEnum("refine", &OracleParams::refine,
+               "refinement of a UAV's best coarse point on the r_inc/h_inc grid: window (every "
+               "point within one coarse step) or climb (the window, then steps to the best of the "
+               "8 neighbours while one improves) [-]",
+               {{"window", OracleRefine::kWindow}, {"climb", OracleRefine::kClimb}});
+
   // The rows of the learning core's hyperparameters come from nn/dqn_learner.h's table.
 #define FWUAV_DDQN_ROW(key, field, limits, help) .AddRow(#key, &DdqnParams::key, help, limits)
   SectionBuilder<DdqnParams>(r, "ddqn", &Config::ddqn,

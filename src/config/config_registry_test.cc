@@ -21,8 +21,8 @@ TEST(ConfigRegistryTest, KeysAreUniqueAndWellFormed) {
     EXPECT_FALSE(entry.help.empty()) << entry.key;
     EXPECT_NE(entry.help.find('['), std::string::npos) << entry.key << ": help names no unit";
   }
-  EXPECT_EQ(Sections().size(), 8u);
-  EXPECT_EQ(Entries().size(), 72u);
+  EXPECT_EQ(Sections().size(), 9u);
+  EXPECT_EQ(Entries().size(), 75u);
 }
 
 TEST(ConfigRegistryTest, EveryDefaultSatisfiesItsRule) {

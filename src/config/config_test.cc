@@ -112,6 +112,9 @@ const std::vector<std::string>& EveryKeyChanged() {
       "mobility.speed_min_mps=10",
       "mobility.speed_max_mps=20",
       "mobility.pause_s=4",
+      "oracle.rounds=5",
+      "oracle.restarts=2",
+      "oracle.refine=climb",
       "sweep.uavs=3:9:3",
       "sweep.train_episodes=7",
       "sweep.eval_episodes=8",
@@ -568,7 +571,8 @@ TEST(ConfigJsonTest, EveryKeyIsChangedByTheTestFixture) {
 
 TEST(ConfigJsonTest, IsNestedBySection) {
   const nlohmann::json j = ConfigToJson(Config{});
-  EXPECT_EQ(j.size(), 8u);
+  EXPECT_EQ(j.size(), 9u);
+  EXPECT_EQ(j["oracle"]["refine"], "window");
   EXPECT_EQ(j["sweep"]["uavs"], nlohmann::json({2, 4, 6, 8, 10, 12, 14, 16, 18, 20}));
   EXPECT_EQ(j["sweep"]["learners"], nlohmann::json({"ddqn"}));
   EXPECT_EQ(j["sweep"]["seed"], 1);

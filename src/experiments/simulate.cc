@@ -19,9 +19,10 @@ namespace fwuav {
 
 PolicyFactory BaselineFactory(const Config& config) {
   const WorldParams world = WorldOf(config);
-  return [world](const std::string& name) -> std::unique_ptr<Policy> {
-    if (name == "oracle") return std::make_unique<OraclePolicy>(world);
-    if (name == "oracle-transit") return std::make_unique<OracleTransitPolicy>(world);
+  const OracleParams oracle = config.oracle;
+  return [world, oracle](const std::string& name) -> std::unique_ptr<Policy> {
+    if (name == "oracle") return std::make_unique<OraclePolicy>(world, oracle);
+    if (name == "oracle-transit") return std::make_unique<OracleTransitPolicy>(world, oracle);
     return MakeHeuristic(name, world.flight);
   };
 }
