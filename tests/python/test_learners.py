@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -19,7 +20,7 @@ import pytest
 
 import fwuav
 from conftest import FAKE_RUNS, read_csv, run_plot
-from fwuav.stats import mean_ci95
+from fwuav.stats import mean_ci95, student_t975
 from fwuav.strategies import is_learner, learners, order_strategies
 
 FLEETS = (2, 4, 6)  # make_fake_runs' fleet sizes
@@ -210,7 +211,7 @@ def test_report_draws_a_python_learner_beside_the_sweep(learner_sweep: Path) -> 
         assert os.path.isfile(os.path.join(root, "figures", name + ".png"))
     text = open(os.path.join(root, "report.md")).read()
     # The sweep table: a ppo column, mean ± CI of its own episodes.csv per U.
-    means = {}
+    means, cis, ppo_ee = {}, {}, {}
     for metric in ("norm_ee", "norm_throughput", "norm_energy"):
         section = text.split("**Normalised %s**" % metric[5:].replace("ee", "EE"), 1)[1]
         header = section.split("\n\n", 2)[1].splitlines()[0]
@@ -224,29 +225,60 @@ def test_report_draws_a_python_learner_beside_the_sweep(learner_sweep: Path) -> 
             line = next(x for x in section.splitlines() if x.startswith("| %d | " % u))
             assert line.split(" | ")[2] == "%.3f ± %.3f" % (m, ci), (metric, u, line)
             means[(metric, u)] = m
+            cis[(metric, u)] = ci
+            if metric == "norm_ee":
+                ppo_ee[u] = values
     assert "ppo aggregated from `u02/ppo/episodes.csv`, `u04/ppo/episodes.csv`, " in text
     # Its claims rows, by hand from those means.
     c = claims_rows(text)
     gains = {u: 100.0 * (means[("norm_ee", u)] - 1.0) for u in FLEETS}
     best_u = max(FLEETS, key=lambda u: gains[u])
     assert c["2 (ppo)"][0] == "ppo EE gain over min-radius up to ~+70 %"
-    assert c["2 (ppo)"][1] == "max %+.1f %% at U = %d" % (gains[best_u], best_u)
+    assert c["2 (ppo)"][1] == "max %+.1f %% ± %.1f at U = %d" % (
+        gains[best_u],
+        100.0 * cis[("norm_ee", best_u)],
+        best_u,
+    )
+    # Claim 3: the drop of the gain from U = 2 to U = 6 with its Welch CI over ppo's 5 + 5
+    # trials (x 100; one trained policy): s^2 / n per side, the Welch-Satterthwaite dof
+    # truncated, the t table; yes if the CI meets [5, 15], no above, exceeds below.
     drop = gains[2] - gains[6]
-    assert c["3 (ppo)"][1].endswith("drop %.1f points" % drop)
+    var = [np.var(100.0 * np.array(ppo_ee[u]), ddof=1) / EVAL_EPISODES for u in (2, 6)]
+    dof = sum(var) ** 2 / sum(v**2 / (EVAL_EPISODES - 1) for v in var)
+    half = student_t975(max(1, int(dof))) * np.sqrt(sum(var))
+    assert c["3 (ppo)"][1].endswith(
+        "drop %.1f ± %.1f points (Welch 95 %% CI %.1f..%.1f, one trained policy; CI over "
+        "trials)" % (drop, half, drop - half, drop + half)
+    )
+    lo, hi = drop - half, drop + half
+    assert c["3 (ppo)"][3] == ("no" if lo > 15 else "exceeds" if hi < 5 else "yes")
     energy = np.mean([100.0 * (means[("norm_energy", u)] - 1.0) for u in FLEETS])
     assert c["4a (ppo)"][1].startswith("mean norm energy - 1 = %+.1f %%" % energy)
     assert c["1 (ppo)"][0] == "ppo has the best normalised EE of all strategies at every U"
+    # Claim 1 pairs by trial_key: the fake sweep's config.json is not the world fwuav.evaluate
+    # wrote into ppo's, so no ppo row pairs with a heuristic's here (the real sweep below
+    # pairs them).
+    assert c["1 (ppo)"][1:] == (
+        "n/a (no trial of ppo paired with a heuristic)",
+        c["1"][2].replace("DDQN", "ppo"),
+        "n/a",
+    )
     # Claim 7 from its training log: one episode in 25 logged, so the rolling windows (20
     # episodes) at the end of training hold none of its episodes: it never stays ahead.
     assert c["7 (ppo)"][0] == "ppo overtakes all heuristics after ~100 training episodes"
-    assert c["7 (ppo)"][1:] == (
-        "never stays ahead (U = 6, 200 episodes, rolling window 20)",
-        "overtaking episode <= 150",
-        "no",
+    assert c["7 (ppo)"][1].startswith(
+        "never stays ahead (U = 6, 200 episodes, rolling window 20 episodes); "
     )
-    # The paper's claims stay about ddqn (ppo is not one of its rivals), as without ppo.
-    assert "best at 2 of 3 U" in c["1"][1] and "not at U = 2 (energy-saving" in c["1"][1]
-    assert "max +70.0 % at U = 2" in c["2"][1]
+    tail = c["7 (ppo)"][1].split("; ", 1)[1]
+    assert tail == "never ahead" or re.fullmatch(
+        r"first ahead at episode \d+; ahead in \d+ % of the episodes from then on", tail
+    ), tail
+    assert c["7 (ppo)"][2:] == ("overtaking episode <= 150", "no")
+    # The paper's claims stay about ddqn (ppo is not one of its rivals), as without ppo:
+    # energy-saving's 1.75 against ddqn's 1.70 at U = 2, a paired difference of -0.050 over
+    # the 5 trials.
+    assert "U = 2: vs energy-saving -0.050 ± " in c["1"][1] and "ppo" not in c["1"][1]
+    assert "max +70.0 % ± " in c["2"][1] and c["2"][1].endswith(" at U = 2")
     assert "8 (ppo)" not in c  # no oracle in the data
     assert (
         "Learners (every strategy that is neither a heuristic nor an oracle): `ddqn` enters "
@@ -373,6 +405,11 @@ def test_a_real_sweep_accepts_its_trials_and_refuses_another_seeds(cli, tmp_path
     assert rc == 0, err
     text = (sweep / "report.md").read_text()
     assert "| 1 (ppo) |" in text and "| U | ddqn | ppo | min-radius |" in text
+    # ppo's rows pair with the sweep's heuristics on the evaluation seed's trials: claim 1 is
+    # graded per U for it, over its 3 trials (one trained policy).
+    row1 = next(x for x in text.splitlines() if x.startswith("| 1 (ppo) |"))
+    assert "U = 2: vs " in row1 and "U = 3: vs " in row1, row1
+    assert "(one trained policy; CI over trials)" in row1
     # The same learner evaluated on another seed's trials at U = 3: refused.
     job = json.loads((sweep / "u03" / "config.json").read_text())
     fwuav.evaluate(

@@ -75,14 +75,17 @@ def test_cli_report_names_a_missing_interpreter(eval_folder: str) -> None:
     )
 
 
-def test_missing_matplotlib_names_the_extra(eval_folder: str) -> None:
+@pytest.mark.parametrize("missing", ["matplotlib", "scipy"])
+def test_missing_plotting_or_statistics_names_the_extra(eval_folder: str, missing: str) -> None:
     code = (
-        "import sys; sys.modules['matplotlib'] = None; from fwuav.report import main; "
+        f"import sys; sys.modules[{missing!r}] = None; from fwuav.report import main; "
         f"sys.exit(main([{eval_folder!r}]))"
     )
     rc, out, err = run_cmd([sys.executable, "-c", code])
     assert (rc, out) == (1, "")
-    assert err.startswith("fwuav plot: error: the report needs numpy and matplotlib (")
+    assert err.startswith(
+        f"fwuav plot: error: the report needs numpy, matplotlib and scipy (import of {missing} "
+    )
     assert err.endswith("install them with pip install 'fwuav[report]'\n")
 
 

@@ -45,6 +45,15 @@ def overtake_by_hand(training_csv: str) -> tuple[int | None, int, int]:
     """Independent re-computation of claim 7: centred rolling mean (window 10 % of the
     episodes, truncated at the ends), first episode from which ddqn stays above every
     heuristic (every strategy except ddqn and oracle)."""
+    return overtaking_by_hand(training_csv)[:3]
+
+
+def overtaking_by_hand(
+    training_csv: str,
+) -> tuple[int | None, int, int, int | None, float | None, float | None]:
+    """Claim 7 by hand: (stays-ahead episode, episodes, window, first episode ahead, margin
+    ddqn - best heuristic at the stays-ahead episode, share of the episodes from the first
+    crossing on with ddqn ahead)."""
     series: dict[str, dict[int, float]] = {}
     with open(training_csv) as f:
         for r in csv.DictReader(f):
@@ -63,13 +72,64 @@ def overtake_by_hand(training_csv: str) -> tuple[int | None, int, int]:
 
     dd = roll("ddqn")
     heur = [roll(s) for s in series if s not in ("ddqn", "oracle")]
-    ahead = [dd[i] > max(h[i] for h in heur) for i in range(n)]
+    best = [max(h[i] for h in heur) for i in range(n)]
+    ahead = [dd[i] > best[i] for i in range(n)]
+    first = next((i for i in range(n) if ahead[i]), None)
+    share = None if first is None else sum(ahead[first:]) / (n - first)
+    first_ep = None if first is None else eps[first]
     if not ahead[-1]:
-        return None, n, w
+        return None, n, w, first_ep, None, share
     k = n - 1
     while k > 0 and ahead[k - 1]:
         k -= 1
-    return eps[k], n, w
+    return eps[k], n, w, first_ep, dd[k] - best[k], share
+
+
+def claim7_text(training_csv: str, uu: str) -> str:
+    """Claim 7's "our number" for a curve that stays ahead, from ``overtaking_by_hand``."""
+    ep, n, w, first, margin, share = overtaking_by_hand(training_csv)
+    assert ep is not None and first is not None and margin is not None and share is not None
+    return (
+        "ahead of all heuristics from episode %d of %d (%s, rolling window %d episodes), by "
+        "%+.4f there (rolling means, learner − best heuristic); first ahead at episode %d; "
+        "ahead in %.0f %% of the episodes from then on" % (ep, n, uu, w, margin, first, 100 * share)
+    )
+
+
+def episode_values(path: str, metric: str = "norm_ee") -> dict[str, dict[int, float]]:
+    """{strategy: {episode: value}} of an episodes.csv."""
+    out: dict[str, dict[int, float]] = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            out.setdefault(r["strategy"], {})[int(r["episode"])] = float(r[metric])
+    return out
+
+
+def t_test_by_hand(d: list[float]) -> tuple[float, float, float, float]:
+    """(mean, 95 % CI half-width, t, two-sided p) of paired differences: s / sqrt(n) times
+    the Student-t table value, p = 2 P(T_{n-1} > |t|) from scipy."""
+    from scipy import stats
+
+    from fwuav.stats import student_t975
+
+    n = len(d)
+    m = sum(d) / n
+    se = (sum((x - m) ** 2 for x in d) / (n - 1) / n) ** 0.5
+    t = m / se
+    return m, student_t975(n - 1) * se, t, float(2 * stats.t.sf(abs(t), n - 1))
+
+
+def welch_by_hand(a: list[float], b: list[float]) -> tuple[float, float]:
+    """mean(a) - mean(b) and its Welch 95 % CI half-width (dof truncated, the t table)."""
+    from fwuav.stats import student_t975
+
+    def mv(x: list[float]) -> tuple[float, float]:
+        m = sum(x) / len(x)
+        return m, sum((v - m) ** 2 for v in x) / (len(x) - 1) / len(x)
+
+    (ma, va), (mb, vb) = mv(a), mv(b)
+    dof = (va + vb) ** 2 / (va**2 / (len(a) - 1) + vb**2 / (len(b) - 1))
+    return ma - mb, student_t975(max(1, int(dof))) * (va + vb) ** 0.5
 
 
 def assert_figures(outdir: str, names: list[str]) -> None:
@@ -128,35 +188,95 @@ def test_report_sections(sweep: tuple[str, Result]) -> None:
 
 def test_claims_numbers(sweep: tuple[str, Result]) -> None:
     root = sweep[0]
-    c = claims_table(read_report(root))
-    # (1) energy-saving 1.75 > ddqn 1.70 at U = 2.
-    assert "best at 2 of 3 U" in c["1"][1]
-    assert "not at U = 2 (energy-saving 1.750 vs 1.700)" in c["1"][1]
-    assert c["1"][3] == "no"
-    # (2) gains 70, 62, 56 % -> max +70 % at U = 2.
-    assert "max +70.0 % at U = 2" in c["2"][1]
+    text = read_report(root)
+    c = claims_table(text)
+    ep_file = {u: os.path.join(root, "u%02d" % u, "episodes.csv") for u in (2, 4, 6)}
+    ee = {u: episode_values(p) for u, p in ep_file.items()}
+    # (1) Per U, ddqn - each heuristic per trial (40 trials, one trained policy); the rival is
+    # the heuristic with the smallest t. By design energy-saving (1.75) beats ddqn (1.70) at
+    # U = 2: a paired difference of exactly -0.050 (both sets of noise have mean 0), whose
+    # p (about 0.02) is the largest of the three, so Holm leaves it as it is: "no" at U = 2;
+    # at U = 4 and 6 ddqn leads by 0.4 to 0.6 with t ~ 30: "yes". One U yes, one no: partly.
+    tests = {}
+    for u in (2, 4, 6):
+        got = []
+        for h in ("min-radius", "hover", "random-walk", "energy-saving"):
+            d = [ee[u]["ddqn"][e] - ee[u][h][e] for e in sorted(ee[u]["ddqn"])]
+            got.append((t_test_by_hand(d), h))
+        tests[u] = min(got, key=lambda x: x[0][2])  # smallest t
+    assert tests[2][1] == "energy-saving" and abs(tests[2][0][0] + 0.05) < 1e-12
+    ps = sorted((tests[u][0][3], u) for u in tests)
+    holm, running = {}, 0.0
+    for j, (p, u) in enumerate(ps):  # Holm: (m - j) p_(j), running maximum
+        running = max(running, min(1.0, (3 - j) * p))
+        holm[u] = running
+    assert holm[2] == tests[2][0][3] <= 0.05 and max(holm[4], holm[6]) < 1e-6
+    verdicts = {2: "no", 4: "yes", 6: "yes"}
+    assert c["1"][1] == (
+        "; ".join(
+            "U = %d: vs %s %+.3f ± %.3f %s"
+            % (u, tests[u][1], tests[u][0][0], tests[u][0][1], verdicts[u])
+            for u in (2, 4, 6)
+        )
+        + "; no at U = 2 (one trained policy; CI over trials)"
+    )
+    assert c["1"][3] == "partly"
+    # (2) gains 70, 62, 56 % -> max +70 % at U = 2, ± 100 x sweep.csv's CI there.
+    with open(os.path.join(root, "sweep.csv")) as f:
+        row = next(r for r in csv.DictReader(f) if (r["uavs"], r["strategy"]) == ("2", "ddqn"))
+    assert c["2"][1] == "max +70.0 %% ± %.1f at U = 2" % (100 * float(row["norm_ee_ci95"]))
     assert c["2"][3] == "yes"
-    # (3) 70 - 56 = 14 points.
-    assert "drop 14.0 points" in c["3"][1]
+    # (3) 70 - 56 = 14 points, Welch over the 40 + 40 trials (x 100): a CI of about ± 3.3,
+    # inside [5, 15] at its lower end (10.7): yes.
+    drop, half = welch_by_hand(
+        [100 * v for v in ee[2]["ddqn"].values()], [100 * v for v in ee[6]["ddqn"].values()]
+    )
+    assert abs(drop - 14.0) < 1e-9 and drop - half < 15.0
+    assert c["3"][1] == (
+        "+70.0 %% at U = 2 -> +56.0 %% at U = 6: drop 14.0 ± %.1f points (Welch 95 %% CI "
+        "%.1f..%.1f, one trained policy; CI over trials)" % (half, drop - half, drop + half)
+    )
     assert c["3"][3] == "yes"
     # (4a) energies 0.58, 0.60, 0.62 -> -40 %; (4b) 0.98, 0.975, 0.97 -> -2.5 %.
     assert "= -40.0 %" in c["4a"][1]
     assert c["4a"][3] == "yes"
     assert "= -2.5 %" in c["4b"][1]
     assert c["4b"][3] == "yes"
-    # (5) hover 0.26..0.27; worst ratio 0.26 / 0.93 (energy-saving at U = 6) = 0.28.
+    # (5) hover 0.26..0.27; worst ratio 0.26 / 0.93 (energy-saving at U = 6) = 0.28. Paired
+    # hover - 0.5 x the weakest fixed-wing: 0.27 - 0.5 = -0.23 at U = 2 and 4 (min-radius),
+    # 0.26 - 0.465 = -0.205 at U = 6 (energy-saving), each with t far below -10: yes.
     assert "hover EE 0.260..0.270" in c["5"][1]
     assert "at most 0.28 x" in c["5"][1]
+    d5 = [ee[6]["hover"][e] - 0.5 * ee[6]["energy-saving"][e] for e in sorted(ee[6]["hover"])]
+    m5, h5, _, _ = t_test_by_hand(d5)
+    assert (
+        "hover − 0.5 × weakest closest to 0 at U = 6 (vs energy-saving): %+.3f ± %.3f; "
+        "yes at 3 of 3 U (trials pooled)" % (m5, h5)
+    ) in c["5"][1]
     assert c["5"][3] == "yes"
-    # (6) energy-saving 1.75 at U = 2 (beats), 0.93 at U = 6 (does not).
-    assert "EE 1.750 at U = 2, 0.930 at U = 6" in c["6"][1]
+    # (6) energy-saving 1.75 at U = 2 (paired +0.75 over min-radius: good), 0.93 at U = 6
+    # (-0.07: not good), a decrease of 0.82, far beyond its Welch CI: yes.
+    m2, h2, _, _ = t_test_by_hand([v - 1.0 for v in ee[2]["energy-saving"].values()])
+    m6, h6, _, _ = t_test_by_hand([v - 1.0 for v in ee[6]["energy-saving"].values()])
+    dec, hdec = welch_by_hand(
+        list(ee[2]["energy-saving"].values()), list(ee[6]["energy-saving"].values())
+    )
+    assert c["6"][1] == (
+        "EE − min-radius (paired): U = 2: %+.3f ± %.3f (good), U = 6: %+.3f ± %.3f (not good); "
+        "EE 1.750 at U = 2 -> 0.930 at U = 6: decrease %+.3f ± %.3f (Welch; beyond its CI)"
+        % (m2, h2, m6, h6, dec, hdec)
+    )
     assert c["6"][3] == "yes"
     # (7) from u06/training.csv (nearest to U = 10).
     ep, n, w = overtake_by_hand(os.path.join(root, "u06", "training.csv"))
     assert ep is not None
-    assert "from episode %d of %d (U = 6, rolling window %d)" % (ep, n, w) in c["7"][1]
+    assert c["7"][1] == claim7_text(os.path.join(root, "u06", "training.csv"), "U = 6")
     assert c["7"][3] == ("yes" if ep <= 150 else "no")
     assert "8" not in c  # no oracle in the data
+    # How the verdicts are graded: said once, below the table.
+    note = text.split("## Claims check", 1)[1].split("\n| 7 |", 1)[1].split("\n\n", 1)[1]
+    assert note.startswith("How the verdicts are graded") and "Holm" in note
+    assert text.count("How the verdicts are graded") == 1
 
 
 # -- oracle: claim 8 pairs ddqn and oracle on the same trials ----------------------------
@@ -208,7 +328,10 @@ def test_claim_8_headline_is_oracle_transit_and_shows_both(fake_runs: str) -> No
     rc, out, err = run_plot(root, "--report")
     assert rc == 0, err
     c = claims_table(read_report(root))
-    assert "reachable oracle" in c["8"][0]
+    assert (
+        "oracle-transit (the best static orbits found, flown from the start position)" in c["8"][0]
+    )
+    assert "reachable" not in c["8"][0] and "optimum" not in read_report(root)
     assert c["8"][1] == (
         "vs oracle-transit: U = 4: 85.0 % ± 63.5 — vs oracle: U = 4: 77.5 % ± 31.8"
     )
@@ -239,7 +362,11 @@ def test_claim_9_pairs_the_improved_learner_across_folders(fake_runs: str) -> No
     # u04/improved/ has ddqn-improved 9.8 / 19 on the same evaluation seed: per trial 0.98,
     # 0.95, mean 96.5 %, half-width t(1) s / sqrt(2) = 12.706 * 0.021213 / 1.41421 = 0.1906
     # (19.1 points). U = 6: oracle-transit 10 / 10, ddqn-improved 9 / 9.2 -> 0.90, 0.92:
-    # mean 91.0 % < 95 %, so the claim fails at U = 6 only.
+    # mean 91.0 % < 95 %. Graded paired, ratio - 0.95 per trial: U = 4 differences 0.03, 0
+    # (t = 0.015 / 0.015 = 1, p = 2 P(T_1 > 1) = 1 - 2 atan(1) / pi = 0.5); U = 6 -0.05,
+    # -0.03 (t = -0.04 / 0.01 = -4, p = 1 - 2 atan(4) / pi = 0.156). Holm over the two U:
+    # 2 x 0.156 = 0.312 and max(0.312, 0.5) = 0.5: neither significant, so both are tied
+    # (two trials cannot tell 91 % from 95 %), and so is the claim.
 
     def rows(u: int, pairs: list[tuple[str, list[float]]]) -> list[str]:
         out = []
@@ -261,8 +388,12 @@ def test_claim_9_pairs_the_improved_learner_across_folders(fake_runs: str) -> No
     rc, out, err = run_plot(root, "--report")
     assert rc == 0, err
     c = claims_table(read_report(root))
-    assert c["9"][1] == "U = 4: 96.5 % ± 19.1; U = 6: 91.0 % ± 12.7; below at U = 6"
-    assert c["9"][3] == "no"
+    assert c["9"][1] == (
+        "U = 4: 96.5 % ± 19.1 tied; U = 6: 91.0 % ± 12.7 tied; tied at U = 4, 6 "
+        "(one trained policy; CI over trials)"
+    )
+    assert c["9"][3] == "tied"
+    assert "oracle-transit (the best static orbits found" in c["9"][0]
     # Claim 8 stays the paper's ddqn: 9 / 10, 16 / 20 -> 85 % at U = 4.
     assert "U = 4: 85.0 %" in c["8"][1]
     assert "ddqn-other" not in " ".join(c["9"])
@@ -289,7 +420,8 @@ def test_train_folder(fake_runs: str) -> None:
     assert (n, w) == (500, 50)
     # Designed to cross at about episode 100 (logistic learning curve).
     assert ep is not None and 60 <= ep <= 110, ep
-    assert "from episode %d of 500 (U = 10, rolling window 50)" % ep in c["7"][1]
+    assert c["7"][1] == claim7_text(os.path.join(root, "training.csv"), "U = 10")
+    assert "from episode %d of 500 (U = 10, rolling window 50 episodes)" % ep in c["7"][1]
     assert c["7"][3] == "yes"
     for k in ("1", "2", "3", "4a", "4b", "5", "6"):
         assert c[k][3] == "n/a", k
@@ -316,7 +448,16 @@ def test_multi_seed_sweep(fake_runs: str) -> None:
     assert_figures(os.path.join(root, "figures"), FIGURES)
     c = claims_table(read_report(root))
     assert "U = 6, mean of 2 seeds" in c["7"][1]
-    assert "max +70.0 % at U = 2" in c["2"][1]
+    assert c["2"][1].startswith("max +70.0 % ± ") and c["2"][1].endswith(" at U = 2")
+    # Claim 1 over the 2 training seeds: each seed's mean difference over its 40 trials
+    # (exactly -0.05 against energy-saving at U = 2 in both, by design), tested over the two.
+    # No spread: significant, "no" at U = 2; neither seed ranks the other way.
+    assert "U = 2: vs energy-saving -0.050 ± 0.000 no" in c["1"][1]
+    assert c["1"][1].endswith("no ranking flip for any seed (over 2 training seeds; CI over seeds)")
+    assert c["1"][3] == "partly"
+    # Claim 3 over the per-seed means (the same 70 and 56 % in both seeds): 14.0 ± 0.0.
+    assert "drop 14.0 ± 0.0 points" in c["3"][1] and "over per-seed means" in c["3"][1]
+    assert c["3"][3] == "yes"
 
 
 # -- fig2 fallback when steps.csv has no ddqn rows ------------------------------------------

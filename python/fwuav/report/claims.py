@@ -1,8 +1,11 @@
 """The paper's claims check (model.md §8): our numbers against the paper's, one row per claim.
 
 Each claim's threshold is a named constant below and is stated in the report's table. The
-numbers come from the sweep table (means over evaluation episodes) and, for claim 7, from the
-training curve of Fig. 3.
+statistical rules (paired per trial, 95 % CIs, Holm over the fleet sizes of a claim, over
+training seeds when several, "tied") are those of ``fwuav.report.verdicts``. Claims 1, 5, 6 and
+9 pair strategies per trial (the episodes.csv files: ``SweepStats.trials``), claim 3 compares
+the learner's trials at two fleet sizes (Welch); claims 2, 4a and 4b read the sweep table's
+means; claim 7 the training curve of Fig. 3.
 
 The claims about the learner (LEARNER_CLAIMS: 1, 2, 3, 4a, 4b, 7 and, beyond the paper, 8)
 are the paper's about its DDQN ("ddqn", rows numbered 1 ... 8); every other learner in the
@@ -12,11 +15,26 @@ and so on, with NAME in DDQN's place. Claims 5 and 6 are about the heuristics; c
 ddqn-improved only.
 """
 
+import math
+from collections.abc import Mapping, Sequence
+
 import numpy as np
 
 from fwuav.report.sweep import SweepStats
 from fwuav.report.training import Training
+from fwuav.report.verdicts import (
+    ONE_POLICY,
+    OVER_SEEDS,
+    Compared,
+    Graded,
+    basis,
+    combine,
+    compare,
+    grade_per_u,
+    welch_between,
+)
 from fwuav.strategies import (
+    BASELINE,
     ENERGY_SAVING,
     HOVER,
     IMPROVED,
@@ -30,18 +48,25 @@ from fwuav.strategies import (
 
 # Thresholds (the paper's wording in the comment).
 TH_GAIN = (60.0, 80.0)  # (2) max EE gain over min-radius, % ("up to ~+70 %")
-TH_DROP = 20.0  # (3) gain drop smallest -> largest U, points ("~10")
+# (3) The gain's drop from the smallest to the largest fleet, in points: the paper's "~10",
+# with a tolerance of 5 points: the paper's gains are read off its Fig. 4 curve, each to
+# about +-2.5 points, so their difference to about +-5.
+TH_DROP_PAPER = 10.0
+TH_DROP_TOL = 5.0
 TH_ENERGY = (-50.0, -30.0)  # (4a) mean ddqn norm_energy - 1, % ("~-40 %")
 TH_THR = -5.0  # (4b) mean ddqn norm_throughput - 1 >= this, % ("a couple")
 TH_HOVER = 0.5  # (5) hover EE < this x the weakest fixed-wing EE at every U
 TH_OVERTAKE = 150  # (7) overtaking episode <= this ("~100 episodes")
 TH_IMPROVED = 0.95  # (9, beyond the paper) ddqn-improved / oracle-transit >= this
 
-# (number, claim, our number, threshold, holds: yes / no / exceeds / partly / n/a)
+# (number, claim, our number, threshold, holds: yes / no / tied / exceeds / partly / n/a)
 ClaimRow = tuple[int | str, str, str, str, str]
 
 # The claims each learner enters (8 only with oracle data in the folder).
 LEARNER_CLAIMS = ("1", "2", "3", "4a", "4b", "7", "8")
+
+NEEDS_TRIALS = "n/a (needs the episodes.csv files)"
+TRANSIT_TEXT = "oracle-transit (the best static orbits found, flown from the start position)"
 
 
 def label(learner: str) -> str:
@@ -66,6 +91,35 @@ def f3(x: float | None) -> str:
     return "n/a" if x is None or not np.isfinite(x) else "%.3f" % x
 
 
+def pm(mean: float, ci: float) -> str:
+    """A signed difference ± its 95 % CI half-width, three decimals."""
+    return "%+.3f ± %.3f" % (mean, ci)
+
+
+def fleets_text(us: Sequence[int]) -> str:
+    return ", ".join(map(str, us))
+
+
+def _per_u_tail(graded: Mapping[int, Graded], compared: Mapping[int, Compared]) -> str:
+    """The common end of a claim graded per U: the tied and no fleet sizes, the ranking flips
+    (over seeds) and what the tests are over, e.g. "; tied at U = 12 (one trained policy; CI
+    over trials)"."""
+    out = ""
+    for v in ("tied", "no"):
+        us = [u for u, g in graded.items() if g.verdict == v]
+        if us:
+            out += "; %s at U = %s" % (v, fleets_text(us))
+    seeded = [u for u in graded if compared[u].over == OVER_SEEDS]
+    if seeded:
+        flips = [u for u in seeded if compared[u].flip]
+        out += (
+            "; ranking flips for some seed at U = %s" % fleets_text(flips)
+            if flips
+            else "; no ranking flip for any seed"
+        )
+    return out + " (%s)" % basis([compared[u] for u in graded])
+
+
 def _has_learner(stats: SweepStats, learner: str = LEARNED) -> bool:
     return bool(stats.has(learner) and stats.fleets())
 
@@ -81,68 +135,100 @@ def _gains(stats: SweepStats, learner: str = LEARNED) -> list[tuple[float, int]]
     ]
 
 
+def _t_key(c: Compared) -> float:
+    """The rank of a rival in claim 1: the paired t statistic (nan: least clearly ahead)."""
+    t = c.test.t
+    return -math.inf if math.isnan(t) else t
+
+
 def claim_best_everywhere(stats: SweepStats, learner: str = LEARNED) -> ClaimRow:
-    """(1) DDQN has the best normalised EE at every U (the oracles excluded)."""
+    """(1) DDQN has the best normalised EE at every U (the oracles excluded): per U, paired per
+    trial with every heuristic; the rival is the one with the smallest t statistic (the one
+    the learner is least clearly ahead of); Holm over U; yes at every U: yes."""
     who = label(learner)
     n1 = number(1, learner)
     c = "%s has the best normalised EE of all strategies at every U" % who
-    th = "%s mean > every other strategy's mean (oracles and other learners excluded)" % who
-    fleets = stats.fleets()
+    th = (
+        "per U, paired per trial: %s − the heuristic it is least clearly ahead of (smallest t; "
+        "oracles and other learners excluded) > 0, Holm over U; yes at every U: yes, at some: "
+        "partly" % who
+    )
     # The paper's claim is about the heuristics: other learners are not compared here.
     others = [s for s in stats.strategies() if not is_learner(s) and s not in ORACLES]
     if not (_has_learner(stats, learner) and others):
         return (n1, c, "n/a (no sweep data with %s)" % learner, th, "n/a")
-    bad, weak = [], []
-    for u in fleets:
-        d = stats.get(u, learner, "norm_ee")
-        if not np.isfinite(d[0]):
-            continue
-        rivals = [(stats.mean(u, s), s) for s in others if np.isfinite(stats.mean(u, s))]
-        if not rivals:
-            continue
-        best_v, best_s = max(rivals)
-        if d[0] <= best_v:
-            bad.append("U = %d (%s %s vs %s)" % (u, best_s, f3(best_v), f3(d[0])))
-        elif d[0] - d[1] <= best_v + stats.get(u, best_s, "norm_ee")[1]:
-            weak.append(u)
-    num = "best at %d of %d U" % (len(fleets) - len(bad), len(fleets))
-    if bad:
-        num += "; not at " + ", ".join(bad)
-    if weak:
-        num += "; CIs overlap the runner-up at U = " + ", ".join(map(str, weak))
-    return (n1, c, num, th, "yes" if not bad else "no")
+    if stats.trials is None:
+        return (n1, c, NEEDS_TRIALS, th, "n/a")
+    per_rival = {h: compare(stats.trials, learner, h) for h in others}
+    rival: dict[int, tuple[str, Compared]] = {}
+    for u in sorted({u for r in per_rival.values() for u in r}):
+        cands = [(h, r[u]) for h, r in per_rival.items() if u in r]
+        rival[u] = min(cands, key=lambda hc: _t_key(hc[1]))
+    if not rival:
+        return (n1, c, "n/a (no trial of %s paired with a heuristic)" % learner, th, "n/a")
+    graded = grade_per_u({u: cmp.test for u, (_, cmp) in rival.items()})
+    num = "; ".join(
+        "U = %d: vs %s %s %s" % (u, rival[u][0], pm(g.test.mean, g.test.ci95), g.verdict)
+        for u, g in graded.items()
+    )
+    num += _per_u_tail(graded, {u: cmp for u, (_, cmp) in rival.items()})
+    return (n1, c, num, th, combine({u: g.verdict for u, g in graded.items()}))
 
 
 def claim_max_gain(stats: SweepStats, learner: str = LEARNED) -> ClaimRow:
-    """(2) The EE gain over min-radius reaches ~+70 %."""
+    """(2) The EE gain over min-radius reaches ~+70 % (on the mean; its CI is shown)."""
     c = "%s EE gain over min-radius up to ~+70 %%" % label(learner)
-    th = "max gain within %g..%g %% (above: exceeds)" % TH_GAIN
+    th = "max gain (mean) within %g..%g %% (above: exceeds)" % TH_GAIN
     gains = _gains(stats, learner)
     if not gains:
         return (number(2, learner), c, "n/a", th, "n/a")
     g, gu = max(gains)
+    ci = 100.0 * stats.get(gu, learner, "norm_ee")[1]
     holds = "yes" if TH_GAIN[0] <= g <= TH_GAIN[1] else ("exceeds" if g > TH_GAIN[1] else "no")
-    return (number(2, learner), c, "max %s at U = %d" % (pct(g), gu), th, holds)
+    num = "max %s%s at U = %d" % (pct(g), " ± %.1f" % ci if np.isfinite(ci) else "", gu)
+    return (number(2, learner), c, num, th, holds)
+
+
+def _over_text(over: str) -> str:
+    return {
+        OVER_SEEDS: "over per-seed means",
+        ONE_POLICY: "one trained policy; CI over trials",
+    }.get(over, "over trials")
 
 
 def claim_gain_drop(stats: SweepStats, learner: str = LEARNED) -> ClaimRow:
-    """(3) The gain falls by ~10 points from the smallest to the largest fleet."""
+    """(3) The gain falls by ~10 points from the smallest to the largest fleet: the drop's
+    Welch 95 % CI (different trials: not paired) against the paper's 10 ± 5 points."""
     n3 = number(3, learner)
     c = "the gain falls by only ~10 points from the smallest to the largest fleet"
-    th = "drop <= %g points" % TH_DROP
+    lo_th, hi_th = TH_DROP_PAPER - TH_DROP_TOL, TH_DROP_PAPER + TH_DROP_TOL
+    th = (
+        "the paper's ≈ %g ± %g points (its gains read off Fig. 4, each to about ± 2.5): yes if "
+        "the drop's 95 %% CI overlaps [%g, %g]; no if above (falls by more); exceeds if below "
+        "(falls by less)" % (TH_DROP_PAPER, TH_DROP_TOL, lo_th, hi_th)
+    )
     gmap = {u: g for g, u in _gains(stats, learner)}
     if len(gmap) < 2:
         return (n3, c, "n/a (needs %s at >= 2 fleet sizes)" % learner, th, "n/a")
     u0, u1 = min(gmap), max(gmap)
-    drop = gmap[u0] - gmap[u1]
-    num = "%s at U = %d -> %s at U = %d: drop %.1f points" % (
-        pct(gmap[u0]),
-        u0,
-        pct(gmap[u1]),
-        u1,
-        drop,
+    text = "%s at U = %d -> %s at U = %d" % (pct(gmap[u0]), u0, pct(gmap[u1]), u1)
+    w = None if stats.trials is None else welch_between(stats.trials, learner, u0, u1, scale=100.0)
+    if w is None:
+        num = text + ": drop %.1f points (no CI: needs the episodes.csv files)" % (
+            gmap[u0] - gmap[u1]
+        )
+        return (n3, c, num, th, "n/a")
+    (d, h, _), over = w
+    lo, hi = d - h, d + h
+    holds = "no" if lo > hi_th else ("exceeds" if hi < lo_th else "yes")
+    num = text + ": drop %.1f ± %.1f points (Welch 95 %% CI %.1f..%.1f, %s)" % (
+        d,
+        h,
+        lo,
+        hi,
+        _over_text(over),
     )
-    return (n3, c, num, th, "yes" if drop <= TH_DROP else "no")
+    return (n3, c, num, th, holds)
 
 
 def _changes(stats: SweepStats, metric: str, learner: str = LEARNED) -> list[tuple[int, float]]:
@@ -186,23 +272,27 @@ def claim_throughput(stats: SweepStats, learner: str = LEARNED) -> ClaimRow:
 
 
 def claim_hover_far_below(stats: SweepStats) -> ClaimRow:
-    """(5) The hovering quadcopter has far lower EE than every fixed-wing strategy."""
+    """(5) The hovering quadcopter has far lower EE than every fixed-wing strategy: per U,
+    paired per trial (pooled), hover − TH_HOVER × the weakest fixed-wing strategy by mean
+    (oracles excluded) < 0; Holm over U; yes at every U: yes."""
     c = "the hovering quadcopter has far lower EE than every fixed-wing strategy at every U"
-    th = "hover EE < %g x the weakest fixed-wing EE at every U" % TH_HOVER
+    th = (
+        "per U, paired per trial: hover − %g × the weakest fixed-wing strategy (by mean; "
+        "oracles excluded) < 0, Holm over U; yes at every U: yes, at some: partly" % TH_HOVER
+    )
     fixed = [s for s in stats.strategies() if s != HOVER and s not in ORACLES]
     if not (stats.has(HOVER) and fixed):
         return (5, c, "n/a (no hover data)", th, "n/a")
-    ratios, hov, bad = [], [], []
+    ratios, hov, weakest = [], [], {}
     for u in stats.fleets():
         h = stats.mean(u, HOVER)
-        fw = [stats.mean(u, s) for s in fixed if np.isfinite(stats.mean(u, s))]
+        fw = [(stats.mean(u, s), s) for s in fixed if np.isfinite(stats.mean(u, s))]
         if not np.isfinite(h) or not fw:
             continue
-        r = h / min(fw)
-        ratios.append(r)
+        w, ws = min(fw)
+        ratios.append(h / w)
         hov.append(h)
-        if not r < TH_HOVER:
-            bad.append(u)
+        weakest[u] = ws
     if not ratios:
         return (5, c, "n/a", th, "n/a")
     num = "hover EE %s..%s; at most %.2f x the weakest fixed-wing" % (
@@ -210,15 +300,48 @@ def claim_hover_far_below(stats: SweepStats) -> ClaimRow:
         f3(max(hov)),
         max(ratios),
     )
-    if bad:
-        num += "; not far lower at U = " + ", ".join(map(str, bad))
-    return (5, c, num, th, "yes" if not bad else "no")
+    if stats.trials is None:
+        return (5, c, num + "; " + NEEDS_TRIALS, th, "n/a")
+    table = stats.trials
+    by_rival = {
+        ws: compare(table, HOVER, ws, diff=lambda x, y: x - TH_HOVER * y)
+        for ws in set(weakest.values())
+    }
+    compared = {u: by_rival[ws][u] for u, ws in weakest.items() if u in by_rival[ws]}
+    if not compared:
+        return (
+            5,
+            c,
+            num + "; n/a (no trial of hover paired with a fixed-wing strategy)",
+            th,
+            "n/a",
+        )
+    graded = grade_per_u({u: x.test for u, x in compared.items()}, direction=-1)
+    uc = max(graded, key=lambda u: graded[u].test.mean)  # the closest to the threshold
+    yes = sum(g.verdict == "yes" for g in graded.values())
+    num += "; hover − %g × weakest closest to 0 at U = %d (vs %s): %s; yes at %d of %d U" % (
+        TH_HOVER,
+        uc,
+        weakest[uc],
+        pm(graded[uc].test.mean, graded[uc].test.ci95),
+        yes,
+        len(graded),
+    )
+    num += _per_u_tail(graded, compared)
+    return (5, c, num, th, combine({u: g.verdict for u, g in graded.items()}))
 
 
 def claim_energy_saving_small_fleets(stats: SweepStats) -> ClaimRow:
-    """(6) The energy-saving orbit is good only for small fleets."""
+    """(6) The energy-saving orbit is good only for small fleets: good at a U if its paired
+    difference to min-radius has a 95 % CI above 0; yes if good at the smallest U, not at the
+    largest, and its EE falls between them beyond the (Welch) CI of the decrease; partly if
+    it falls so but is still good at the largest U. Each test at 95 % (all must pass)."""
     c = "the energy-saving orbit is good only for small fleets"
-    th = "beats min-radius (EE > 1) at the smallest U but not at the largest"
+    th = (
+        "good at U = its paired EE − min-radius's 95 % CI > 0; yes if good at the smallest U, "
+        "not at the largest, and its EE falls between them beyond the decrease's (Welch) CI; "
+        "partly if it falls so but is still good at the largest U; else no"
+    )
     fleets = stats.fleets()
     if not (stats.has(ENERGY_SAVING) and len(fleets) >= 2):
         return (6, c, "n/a (needs energy-saving at >= 2 fleet sizes)", th, "n/a")
@@ -228,46 +351,79 @@ def claim_energy_saving_small_fleets(stats: SweepStats) -> ClaimRow:
     if len(es) < 2:
         return (6, c, "n/a", th, "n/a")
     u0, u1 = min(es), max(es)
-    b0, b1 = es[u0] > 1.0, es[u1] > 1.0
-    num = "EE %s at U = %d, %s at U = %d; beats min-radius at U = %d: %s, at U = %d: %s" % (
-        f3(es[u0]),
-        u0,
-        f3(es[u1]),
-        u1,
-        u0,
-        "yes" if b0 else "no",
-        u1,
-        "yes" if b1 else "no",
+    if stats.trials is None:
+        num = "EE %s at U = %d, %s at U = %d; %s" % (f3(es[u0]), u0, f3(es[u1]), u1, NEEDS_TRIALS)
+        return (6, c, num, th, "n/a")
+    vs = compare(stats.trials, ENERGY_SAVING, BASELINE)
+    w = welch_between(stats.trials, ENERGY_SAVING, u0, u1)
+    if u0 not in vs or u1 not in vs or w is None:
+        return (
+            6,
+            c,
+            "n/a (needs energy-saving and min-radius trials at U = %d, %d)" % (u0, u1),
+            th,
+            "n/a",
+        )
+    t0, t1 = vs[u0].test, vs[u1].test
+    good0 = t0.n >= 2 and t0.mean - t0.ci95 > 0
+    good1 = t1.n >= 2 and t1.mean - t1.ci95 > 0
+    dec = w[0]
+    falls = dec.diff - dec.ci95 > 0
+    num = (
+        "EE − min-radius (paired): U = %d: %s (%s), U = %d: %s (%s); EE %s at U = %d -> %s at "
+        "U = %d: decrease %s (Welch; %s)"
+        % (
+            u0,
+            pm(t0.mean, t0.ci95),
+            "good" if good0 else "not good",
+            u1,
+            pm(t1.mean, t1.ci95),
+            "good" if good1 else "not good",
+            f3(es[u0]),
+            u0,
+            f3(es[u1]),
+            u1,
+            pm(dec.diff, dec.ci95),
+            "beyond its CI" if falls else "within its CI",
+        )
     )
-    holds = "yes" if b0 and not b1 else ("partly" if es[u0] > es[u1] and b0 else "no")
+    holds = "yes" if good0 and not good1 and falls else ("partly" if good0 and falls else "no")
     return (6, c, num, th, holds)
 
 
 def claim_overtaking(tr: Training | None, learner: str = LEARNED) -> ClaimRow:
-    """(7) DDQN overtakes all heuristics after ~100 training episodes."""
+    """(7) DDQN overtakes all heuristics after ~100 training episodes: the episode from which
+    its rolling mean stays above every heuristic's (``Training.overtaking``), with the first
+    crossing, the margin there and the share of episodes ahead after the first crossing."""
     n7 = number(7, learner)
     c = "%s overtakes all heuristics after ~100 training episodes" % label(learner)
     th = "overtaking episode <= %d" % TH_OVERTAKE
-    if tr is None or learner not in tr.series or not tr.heuristics():
+    ov = None if tr is None else tr.overtaking(learner)
+    if tr is None or ov is None:
         return (n7, c, "n/a (no training.csv with %s)" % learner, th, "n/a")
-    ov = tr.overtake_episode(learner)
     uu = "U = %d" % tr.uavs if tr.uavs is not None else "U = ?"
     if tr.seeds > 1:
         uu += ", mean of %d seeds" % tr.seeds
-    if ov is None:
-        num = "never stays ahead (%s, %d episodes, rolling window %d)" % (
-            uu,
-            len(tr.episodes),
-            tr.window,
-        )
-        return (n7, c, num, th, "no")
-    num = "ahead of all heuristics from episode %d of %d (%s, rolling window %d)" % (
-        ov,
+    where = "%s, %d episodes, rolling window %d episodes" % (uu, len(tr.episodes), tr.window)
+    first = (
+        "never ahead"
+        if ov.first_ahead is None
+        else "first ahead at episode %d; ahead in %.0f %% of the episodes from then on"
+        % (ov.first_ahead, 100.0 * (ov.share_ahead or 0.0))
+    )
+    if ov.stays_ahead is None:
+        return (n7, c, "never stays ahead (%s); %s" % (where, first), th, "no")
+    num = "ahead of all heuristics from episode %d of %d (%s, rolling window %d episodes), by " % (
+        ov.stays_ahead,
         len(tr.episodes),
         uu,
         tr.window,
     )
-    return (n7, c, num, th, "yes" if ov <= TH_OVERTAKE else "no")
+    num += "%+.4f there (rolling means, learner − best heuristic); %s" % (
+        ov.margin if ov.margin is not None else math.nan,
+        first,
+    )
+    return (n7, c, num, th, "yes" if ov.stays_ahead <= TH_OVERTAKE else "no")
 
 
 def _share_of(
@@ -301,11 +457,11 @@ def _share_of(
 def claim_oracle_share(stats: SweepStats, learner: str = LEARNED) -> ClaimRow | None:
     """(8, beyond the paper) DDQN's share of the oracles' EE; None without oracle data.
 
-    The headline is the reachable reference, oracle-transit (the oracle's orbits flown from
-    r_min), when the data has it; the oracle's (its orbits from t = 1) follows. Per trial
+    The headline is oracle-transit (the best static orbits found, flown from the start
+    position), when the data has it; the oracle's (those orbits from t = 1) follows. Per trial
     EE_ddqn / EE_reference on the trials that have both, where the episodes.csv files are at
     hand; else the ratio of the sweep's means (whose ddqn mean also covers trials without an
-    oracle run)."""
+    oracle run). Reported, not graded."""
     present = [r for r in ORACLES if stats.has(r)]
     if not (present and _has_learner(stats, learner)):
         return None
@@ -316,7 +472,7 @@ def claim_oracle_share(stats: SweepStats, learner: str = LEARNED) -> ClaimRow | 
         texts.append(vs + ("; ".join(parts) if parts else "n/a"))
         hows.append(how)
     claim = (
-        "%s reaches X %% of the reachable oracle's EE (oracle-transit; beyond the paper)"
+        "%s reaches X %% of the EE of " + TRANSIT_TEXT + " (beyond the paper)"
         if present[0] != ORACLE
         else "%s reaches X %% of the oracle's EE (beyond the paper)"
     ) % label(learner)
@@ -327,26 +483,42 @@ def claim_improved_share(stats: SweepStats) -> ClaimRow | None:
     """(9, beyond the paper) the improved learner (configs/improved.toml) within
     TH_IMPROVED of oracle-transit at every U; None without both in the data.
 
-    The per-trial mean of one sweep (one training seed, unless the sweep has several): the
-    criterion over training seeds, with a CI over seeds, is in docs/results.md."""
+    Per U, the paired per-trial ratio EE_improved / EE_oracle-transit (bits/J) minus
+    TH_IMPROVED, over training seeds when the data has several (``verdicts.compare``); yes at
+    a U if significantly > 0, Holm over U, combined over U."""
     if not (stats.has(IMPROVED) and stats.has(ORACLE_TRANSIT)):
         return None
-    parts, how, means = _share_of(stats, ORACLE_TRANSIT, IMPROVED)
-    c = (
-        "%s reaches >= %.0f %% of the reachable oracle's EE (oracle-transit) at every U "
-        "(beyond the paper)" % (IMPROVED, 100.0 * TH_IMPROVED)
+    c = "%s reaches >= %.0f %% of the EE of %s at every U (beyond the paper)" % (
+        IMPROVED,
+        100.0 * TH_IMPROVED,
+        TRANSIT_TEXT,
     )
-    if not means:
-        return (9, c, "n/a", how, "n/a")
-    low = [str(u) for u, m in sorted(means.items()) if m < TH_IMPROVED]
-    ours = "; ".join(parts) + ("; below at U = %s" % ", ".join(low) if low else "")
-    return (
-        9,
-        c,
-        ours,
-        how + "; the mean >= %.0f %% at every U" % (100.0 * TH_IMPROVED),
-        "no" if low else "yes",
+    th = (
+        "per U, paired per trial: EE_%s / EE_%s − %.2f > 0 (EE in bits/J; over seeds when "
+        "several), Holm over U; yes at every U: yes, at some: partly"
+        % (IMPROVED, ORACLE_TRANSIT, TH_IMPROVED)
     )
+    if stats.trials is None:
+        parts, _, _ = _share_of(stats, ORACLE_TRANSIT, IMPROVED)
+        ours = "; ".join(parts) + " (ratio of the sweep's means); " if parts else ""
+        return (9, c, ours + NEEDS_TRIALS, th, "n/a")
+    compared = compare(
+        stats.trials,
+        IMPROVED,
+        ORACLE_TRANSIT,
+        "ee_bits_per_j",
+        diff=lambda x, y: x / y - TH_IMPROVED if y > 0 else math.nan,
+    )
+    if not compared:
+        return (9, c, "n/a (no trial of %s paired with %s)" % (IMPROVED, ORACLE_TRANSIT), th, "n/a")
+    graded = grade_per_u({u: x.test for u, x in compared.items()})
+    ours = "; ".join(
+        "U = %d: %.1f %% ± %.1f %s"
+        % (u, 100.0 * (g.test.mean + TH_IMPROVED), 100.0 * g.test.ci95, g.verdict)
+        for u, g in graded.items()
+    )
+    ours += _per_u_tail(graded, compared)
+    return (9, c, ours, th, combine({u: g.verdict for u, g in graded.items()}))
 
 
 def all_learners(stats: SweepStats, tr: Training | None) -> list[str]:

@@ -23,9 +23,9 @@ A figure whose input is absent is skipped with a warning on stderr. Exit status:
 fleet size are not on the same trials as the others': another evaluation seed or
 configuration), with a one-line message naming the path; 1 other failure.
 
-Importing this module needs neither numpy nor matplotlib: ``main`` first makes sure they
-import (exit 1 with the pip command that installs them, the ``report`` extra), then loads the
-modules that use them.
+Importing this module needs neither numpy nor matplotlib: ``main`` first makes sure they (and
+scipy, for the claims' t-tests) import (exit 1 with the pip command that installs them, the
+``report`` extra), then loads the modules that use them.
 """
 
 import argparse
@@ -120,13 +120,14 @@ def run(argv: list[str]) -> int:
 
 
 def require_plotting() -> None:
-    """Exit 1 with one line naming the fix when numpy or matplotlib does not import."""
+    """Exit 1 with one line naming the fix when numpy, matplotlib or scipy does not import."""
     try:
         import matplotlib  # noqa: F401
         import numpy  # noqa: F401
+        import scipy  # noqa: F401
     except ImportError as exc:
         sys.stderr.write(
-            "%s: error: the report needs numpy and matplotlib (%s) in %s; install them with "
+            "%s: error: the report needs numpy, matplotlib and scipy (%s) in %s; install them with "
             "pip install 'fwuav[report]'\n" % (PROG, exc, sys.executable)
         )
         sys.exit(1)

@@ -15,6 +15,7 @@ from fwuav.report.flights import ORBIT_U
 from fwuav.report.layout import Layout, flatten, rel
 from fwuav.report.sweep import SweepStats
 from fwuav.report.training import Training
+from fwuav.report.verdicts import GRADING_NOTE
 from fwuav.strategies import order_strategies
 
 FIGURE_NAMES = [
@@ -237,10 +238,11 @@ def _claims_check(stats: SweepStats, tr: Training | None) -> list[str]:
         [
             "## Claims check (model.md §8)",
             "",
-            "Numbers come from the sweep table above (means over evaluation episodes) "
-            "and, for claim 7, from the training curve of Fig. 3: the first episode "
-            "from which DDQN's centred rolling-mean normalised EE stays above every "
-            "heuristic's rolling mean to the end of training. Gains are "
+            "Numbers come from the evaluation episodes (claims 1, 3, 5, 6 and 9, paired "
+            "per trial where two strategies are compared), the sweep table above (claims "
+            "2, 4a and 4b: means) and, for claim 7, the training curve of Fig. 3: the "
+            "first episode from which DDQN's centred rolling-mean normalised EE stays "
+            "above every heuristic's rolling mean to the end of training. Gains are "
             "100 × (normalised value − 1).",
             "",
         ]
@@ -255,7 +257,7 @@ def _claims_check(stats: SweepStats, tr: Training | None) -> list[str]:
             "| %s | %s | %s | %s | %s |"
             % (num, md_escape(c), md_escape(ours), md_escape(th), holds)
         )
-    return lines + [""]
+    return lines + ["", GRADING_NOTE, ""]
 
 
 def write_report(

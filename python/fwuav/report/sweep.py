@@ -9,7 +9,7 @@ import numpy as np
 
 from fwuav.report.columns import EP_COLS, METRICS, SWEEP_COLS, read_csv
 from fwuav.report.layout import Layout
-from fwuav.report.trials import check_trials, oracle_ratios
+from fwuav.report.trials import TrialTable, check_trials, oracle_ratios
 from fwuav.stats import MeanCi, finite_mean_ci95
 from fwuav.strategies import ORACLES, learners, order_strategies
 
@@ -29,6 +29,9 @@ class SweepStats:
         # trials that have both, for each oracle strategy and learner in the data (from the
         # episodes.csv files; empty without them).
         self.oracle_ratio: dict[str, dict[str, dict[int, MeanCi]]] = {}
+        # The rows of every episodes.csv file, each on its trial, for the claims' paired
+        # comparisons (fwuav.report.verdicts); None without episodes.csv files.
+        self.trials: TrialTable | None = None
 
     def fleets(self) -> list[int]:
         return sorted({u for u, _ in self.stats})
@@ -82,6 +85,8 @@ def load_sweep(layout: Layout) -> SweepStats:
         p for _, p in layout.leaves_with("episodes.csv")
     ]
     check_trials(episode_files)
+    if episode_files:
+        st.trials = TrialTable(episode_files)
     for reference in ORACLES:
         ratio = oracle_ratios(episode_files, reference)
         if ratio:

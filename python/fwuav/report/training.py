@@ -3,6 +3,7 @@ folder or of a sweep's fleet nearest U = 10, averaged over training seeds."""
 
 import math
 from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 
@@ -30,6 +31,15 @@ def rolling_centered(values: Sequence[float] | np.ndarray, w: int) -> np.ndarray
     cnt = k[hi] - k[lo]
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(cnt > 0, (c[hi] - c[lo]) / np.maximum(cnt, 1), np.nan)
+
+
+class Overtaking(NamedTuple):
+    """Claim 7's numbers for a learner, on the centred rolling means of the training curve."""
+
+    stays_ahead: int | None  # first episode from which it stays above every heuristic
+    first_ahead: int | None  # first episode it is above every heuristic
+    margin: float | None  # learner - best heuristic at stays_ahead
+    share_ahead: float | None  # share of the episodes from first_ahead on with it ahead
 
 
 class Training:
@@ -78,6 +88,36 @@ class Training:
         behind = np.nonzero(~ahead)[0]
         k = 0 if len(behind) == 0 else behind[-1] + 1
         return int(self.episodes[k])
+
+    def overtaking(self, learner: str = LEARNED) -> Overtaking | None:
+        """Claim 7 for `learner` (None without its curve or heuristics), on the rolling means:
+        the episode it stays ahead from (``overtake_episode``), the first episode it is above
+        every heuristic, the margin (learner minus the best heuristic) at the stays-ahead
+        episode, and the share of the episodes from the first crossing on (that one included)
+        on which it is ahead."""
+        if learner not in self.rolling or not self.heuristics():
+            return None
+        best = np.max(
+            np.vstack(
+                [
+                    np.where(np.isfinite(self.rolling[h]), self.rolling[h], -np.inf)
+                    for h in self.heuristics()
+                ]
+            ),
+            axis=0,
+        )
+        ahead = self.rolling[learner] > best
+        idx = np.nonzero(ahead)[0]
+        if not len(idx):
+            return Overtaking(None, None, None, None)
+        k0 = int(idx[0])
+        share = float(np.mean(ahead[k0:]))
+        stays = self.overtake_episode(learner)
+        margin = None
+        if stays is not None:
+            k = int(np.nonzero(self.episodes == stays)[0][0])
+            margin = float(self.rolling[learner][k] - best[k])
+        return Overtaking(stays, int(self.episodes[k0]), margin, share)
 
 
 def _training_files(layout: Layout) -> tuple[list[str], int | None]:
