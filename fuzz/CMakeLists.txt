@@ -17,7 +17,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(FWUAV_FUZZ_SANITIZERS address,undefined)
-set(FWUAV_FUZZ_COMMON_FLAGS -g -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+set(FWUAV_FUZZ_COMMON_FLAGS -gline-tables-only -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 
 # fwuav_fuzzer(name harness.cc SOURCES lib.cc... [TOML_HEADER_ONLY])
 function(fwuav_fuzzer name harness)

@@ -40,10 +40,13 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/fwuav-fuzz.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 
 # --- build -------------------------------------------------------------------------------
+# -O1 with line tables only: the sanitizers' usual optimisation level, symbolised stack traces,
+# and about half the compile time of -O2 -g (the fuzzers are rebuilt in every CI run).
 if [[ ! -f $BUILD_DIR/build.ninja ]] || ! grep -q '^FWUAV_BUILD_FUZZERS:BOOL=ON' "$BUILD_DIR/CMakeCache.txt"; then
   echo "== configuring $BUILD_DIR (clang)"
   if ! CC=${FUZZ_CC:-clang} CXX=${FUZZ_CXX:-clang++} cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFWUAV_BUILD_FUZZERS=ON -DFWUAV_BUILD_TESTS=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
+    -DFWUAV_BUILD_FUZZERS=ON -DFWUAV_BUILD_TESTS=OFF \
     -DFWUAV_BUILD_BENCH=OFF -DFWUAV_NATIVE=OFF >"$WORK/configure.log" 2>&1; then
     tail -n 40 "$WORK/configure.log" >&2
     echo "fuzz: configure failed" >&2
