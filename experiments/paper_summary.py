@@ -20,7 +20,8 @@ from fwuav.csvio import read_json
 from fwuav.errors import InputError, summary_main
 from fwuav.report.layout import Layout
 from fwuav.report.sweep import SweepStats, load_sweep
-from fwuav.report.trials import oracle_ratios
+from fwuav.report.trials import TrialTable, oracle_ratios
+from fwuav.report.verdicts import Paired, grade_per_u, paired_test
 from fwuav.strategies import ENERGY_SAVING, IMPROVED, LEARNED, ORACLE, ORACLE_TRANSIT, RANDOM_WALK
 
 PROG = "paper_summary"
@@ -138,6 +139,52 @@ def side_by_side(paper: SweepStats, quick: SweepStats | None) -> list[str]:
     return lines
 
 
+def episode_files(root: str) -> list[str]:
+    """The episodes.csv of every job of a sweep folder (uNN/, its seedK/ and learners' folders)."""
+    return [p for _, p in Layout(root).leaves_with("episodes.csv")]
+
+
+def paired_presets(paper_dir: str, quick_dir: str) -> list[str]:
+    """Per U, the paper run's ddqn minus the quick sweep's ddqn and ddqn-improved on the trials
+    both flew (the quick sweep's evaluation trials are the first of the paper run's: same seed,
+    same world; ``fwuav.report.trials``), paired per trial, ± 95 % CI over those trials, with
+    the verdict Holm-corrected over the fleet sizes (``fwuav.report.verdicts``): one trained
+    policy per preset and U, so a CI over trials, not over training seeds."""
+    paper = TrialTable(episode_files(paper_dir), ["norm_ee"])
+    quick = TrialTable(episode_files(quick_dir), ["norm_ee"])
+    cols = [s for s in (LEARNED, IMPROVED) if s in quick.strategies()]
+    tests: dict[str, dict[int, Paired]] = {}
+    for s in cols:
+        diffs: dict[int, list[float]] = {}
+        for per in quick.rows.values():
+            for trial, values in per.get(s, []):
+                other = paper.value(LEARNED, trial, "norm_ee")
+                if other is not None:
+                    diffs.setdefault(trial[-2], []).append(other - values["norm_ee"])
+        tests[s] = {u: paired_test(d) for u, d in sorted(diffs.items())}
+    if not any(tests.values()):
+        return ["No trial of %s is one of %s's." % (quick_dir, paper_dir)]
+    graded = {s: grade_per_u(t) for s, t in tests.items()}
+    head = " | ".join("paper ddqn − quick %s (verdict)" % s for s in cols)
+    lines = ["| U | shared trials | %s |" % head, "|---|---|" + "---|" * len(cols)]
+    for u in sorted({u for t in tests.values() for u in t}):
+        cells = []
+        for s in cols:
+            g = graded[s].get(u)
+            cells.append(
+                "%+.3f ± %.3f (%s)" % (g.test.mean, g.test.ci95, VERDICT_WORD[g.verdict])
+                if g
+                else "–"
+            )
+        n = max(t[u].n for t in tests.values() if u in t)
+        lines.append("| %d | %d | %s |" % (u, n, " | ".join(cells)))
+    return lines
+
+
+# A paired difference paper - quick that is significantly > 0 means the paper run is higher.
+VERDICT_WORD = {"yes": "paper higher", "no": "paper lower", "tied": "tied"}
+
+
 def quick_cost(quick_dir: str) -> list[str]:
     """Training seconds of the quick sweep's jobs per learner (from their timing.json)."""
     per: dict[str, list[float]] = {}
@@ -174,6 +221,11 @@ def summary(paper_dir: str, quick_dir: str | None = None) -> str:
         "",
     ] + side_by_side(paper, quick)
     if quick_dir:
+        text += [
+            "",
+            "## The paper's protocol against the quick preset, paired on their shared trials",
+            "",
+        ] + paired_presets(paper_dir, quick_dir)
         text += [""] + quick_cost(quick_dir)
     return "\n".join(text) + "\n"
 

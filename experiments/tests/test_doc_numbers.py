@@ -6,9 +6,13 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import re
+import shutil
+import subprocess
 import sys
 from types import ModuleType
 
+import pytest
 from exp_util import EXPERIMENTS, REPO
 
 from fwuav.stats import mean_ci95
@@ -17,7 +21,10 @@ IMPROVED = os.path.join(REPO, "docs", "data", "improved", "eval")
 
 
 def driver(name: str) -> ModuleType:
-    """An experiments/ driver imported as a module (they are scripts, not a package)."""
+    """An experiments/ driver imported as a module (they are scripts, not a package; some
+    import each other, as when run from their folder)."""
+    if EXPERIMENTS not in sys.path:
+        sys.path.insert(0, EXPERIMENTS)
     spec = importlib.util.spec_from_file_location(name, os.path.join(EXPERIMENTS, name + ".py"))
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
@@ -86,3 +93,83 @@ def test_oracle_strength_table_and_its_reading() -> None:
     assert max(gains) <= 0.001 and max(improved) == 1
     text = doc("docs/results.md")
     assert "No variant finds orbits more than 0.001 % better on average" in text
+
+
+# (document, data folder, figure folder): the documents whose report sections are generated.
+GENERATED_DOCS = [
+    ("docs/results-paper.md", "docs/data/paper", "docs/figures-paper"),
+]
+
+
+@pytest.mark.parametrize("doc_path, data, figures", GENERATED_DOCS)
+def test_report_of_the_committed_data_is_current(
+    doc_path: str, data: str, figures: str, tmp_path
+) -> None:
+    """`fwuav report` run anew on the committed data writes the committed report.md, and the
+    document's generated sections are that report's: a change that moves a verdict or a number
+    fails here until docs/ is regenerated (the commands are in each document)."""
+    copy = tmp_path / data
+    shutil.copytree(os.path.join(REPO, data), copy)
+    rc = subprocess.run(  # from a folder like the checkout, with the same relative paths
+        [sys.executable, "-m", "fwuav.report", data, "--out", figures, "--report"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert rc.returncode == 0, rc.stderr
+    with open(os.path.join(REPO, data, "report.md"), encoding="utf-8") as f:
+        committed = f.read()
+    assert (copy / "report.md").read_text(encoding="utf-8") == committed
+    paper_doc = driver("paper_doc")
+    parts = paper_doc.report_sections(
+        os.path.join(REPO, data, "report.md"),
+        os.path.join(REPO, data),
+        os.path.dirname(os.path.join(REPO, doc_path)),
+    )
+    for name, body in parts.items():
+        assert generated(doc_path, name) == body + "\n", name
+
+
+def paragraph(path: str, start: str) -> str:
+    """The paragraph of a document that starts with ``start`` (single-spaced)."""
+    text = doc(path)
+    i = text.index(start)
+    end = text.find(" ## ", i)
+    return text[i : end if end >= 0 else len(text)]
+
+
+# The numbers the paper document's reading quotes from its claims table (generated from the
+# data: test_report_of_the_committed_data_is_current).
+PAPER_READING = [
+    "U = 12: vs energy-saving +0.006 ± 0.007 tied",
+    "U = 20: vs energy-saving +0.000 ± 0.006 tied",
+    "max +68.0 % ± 0.7 at U = 2",
+    "drop 16.2 ± 0.7 points",
+    "mean norm energy - 1 = -36.3 %",
+    "mean norm throughput - 1 = -1.1 %",
+    "U = 2: +0.533 ± 0.014 (good), U = 20: +0.518 ± 0.007 (good)",
+    "decrease +0.015 ± 0.016",
+    "from episode 100 of 500 (U = 10, rolling window 50 episodes), by +0.0001 there",
+    "first ahead at episode 88; ahead in 99 % of the episodes",
+]
+
+
+def test_paper_reading_quotes_its_claims_table() -> None:
+    claims = " ".join(generated("docs/results-paper.md", "claims").split())
+    reading = paragraph("docs/results-paper.md", "Graded on paired per-trial differences")
+    verdicts = {
+        row.split(" | ")[0].strip("| "): row.rsplit(" | ", 2)[-1].strip(" |")
+        for row in generated("docs/results-paper.md", "claims").splitlines()
+        if row.startswith("| ") and not row.startswith("| #")
+    }
+    assert verdicts == {
+        "1": "partly", "2": "yes", "3": "no", "4a": "yes", "4b": "yes", "5": "yes", "6": "no",
+        "7": "yes",
+    }  # fmt: skip
+    assert "four of the seven claims of model.md §8 (2, 4, 5, 7), one in part (1), and not " \
+        "claims 3 and 6" in reading  # fmt: skip
+    for quoted in PAPER_READING:
+        assert quoted in claims, quoted
+        # The reading quotes the numbers (its words around them are its own).
+        for number in re.findall(r"[+-]?\d+\.\d+(?: ± \d+\.\d+)?", quoted):
+            assert number.replace("-", "-") in reading, (quoted, number)

@@ -152,14 +152,17 @@ def setup_matplotlib() -> None:
 
 
 def save(fig: Figure, outdir: str, name: str) -> list[str]:
-    """Write OUTDIR/name.png and .pdf (via temporary files); returns their paths."""
+    """Write OUTDIR/name.png and .pdf (via temporary files); returns their paths. The PDF
+    carries no creation date, so the same data give the same bytes (committed figures stay
+    unchanged when nothing moved)."""
     os.makedirs(outdir, exist_ok=True)
     written = []
     for ext in ("png", "pdf"):
         final = os.path.join(outdir, "%s.%s" % (name, ext))
         tmp = os.path.join(outdir, ".%s.%d.tmp.%s" % (name, os.getpid(), ext))
         try:
-            fig.savefig(tmp, format=ext, dpi=DPI)
+            meta = {"CreationDate": None} if ext == "pdf" else None
+            fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta)
             os.replace(tmp, final)
         finally:
             if os.path.exists(tmp):

@@ -27,10 +27,11 @@ Pair = tuple[float, float]  # (value of a, value of b) on one trial
 
 def trial_key(path: str) -> tuple[Any, ...]:
     """What names the trials of an episodes.csv: the evaluation seed, the scenario and the
-    trial-shaping config of the config.json beside it (all but the learner's and the oracle
-    search's settings: the same for a sweep job of each learner, whose evaluation seeds agree,
-    and for a `fwuav simulate` of the oracles with the evaluation's seed), else the file itself
-    (pairing within it only)."""
+    trial-shaping config of the config.json beside it (all but the learner's, the oracle
+    search's and the sweep's settings, which shape no trial once the evaluation seed is known),
+    the same for a sweep job of each learner, whose evaluation seeds agree, and for a `fwuav
+    simulate` of the oracles with the evaluation's seed; else the file itself (pairing within
+    it only)."""
     cfg_path = os.path.join(os.path.dirname(path), "config.json")
     cfg = read_json(cfg_path) if os.path.isfile(cfg_path) else None
     if isinstance(cfg, dict):
@@ -41,7 +42,7 @@ def trial_key(path: str) -> tuple[Any, ...]:
             world = {
                 k: v
                 for k, v in cfg.items()
-                if k not in ("run", "ddqn", "oracle", "command", "seed", "version")
+                if k not in ("run", "ddqn", "oracle", "sweep", "command", "seed", "version")
             }
             return (
                 "seed",
