@@ -39,7 +39,7 @@ setsid bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null; exec nice -n 19 "$@"'
   bash scripts/build_variants.sh "$PWD/$py" "$venv_ready" "${skip[@]}" >"$variants_log" 2>&1 &
 variants_pid=$!
 # A failing stage must not leave the lane compiling after the exit.
-trap 'kill -- -"$variants_pid" 2>/dev/null || true' EXIT
+trap 'kill -- -"$variants_pid" 2>/dev/null || true; kill $(jobs -p) 2>/dev/null || true' EXIT
 echo "log: $variants_log"
 
 stage "the pinned venv with this checkout's wheel"
@@ -50,6 +50,33 @@ export FWUAV_WHEEL=$(ls "$PWD"/build/dist/fwuav-*.whl)
 "$py" -c 'import fwuav, numpy, gymnasium, pettingzoo, torch; print("venv:", fwuav.__version__,
   "numpy", numpy.__version__, "gymnasium", gymnasium.__version__, "pettingzoo",
   pettingzoo.__version__, "torch", torch.__version__)'
+
+# The newest-releases suites and the MARL libraries' smoke runs spend much of their time in pip
+# (the index, unpacking wheels): they run beside the release build and its tests, and their log is
+# printed when they are waited for.
+python_extras() {
+if [ "${FWUAV_SKIP_NEWEST:-0}" != 1 ]; then
+  stage "newest: PettingZoo and Gymnasium suites against the index's newest releases"
+  newest=${venv}-newest
+  [ -x "$newest/bin/python" ] || python3 -m venv "$newest"
+  "$newest/bin/python" -m pip install --quiet --upgrade \
+    pettingzoo gymnasium numpy matplotlib pytest 2> >(grep -v "^WARNING: Location '.*' is ignored" >&2)
+  "$newest/bin/python" -m pip install --quiet --no-deps --force-reinstall build/dist/fwuav-*.whl
+  "$newest/bin/python" -c 'import gymnasium, pettingzoo, numpy; print("newest: gymnasium",
+    gymnasium.__version__, "pettingzoo", pettingzoo.__version__, "numpy", numpy.__version__)'
+  # Its own temporary folder: pytest runs beside it (the release tests' CLI runs, the main suite).
+  "$newest/bin/python" -m pytest -q --basetemp="$PWD/build/pytest-newest" \
+    tests/python/test_pettingzoo_suites.py tests/python/test_vector.py tests/python/test_envs.py
+fi
+
+if [ "${FWUAV_SKIP_MARL:-0}" != 1 ]; then
+  stage "MARL libraries: TorchRL env, BenchMARL MAPPO/IPPO/QMIX, SB3 PPO (smoke, own venv)"
+  PYTEST_ADDOPTS="--basetemp=$PWD/build/pytest-marl" bash scripts/marl_smoke.sh "$FWUAV_WHEEL"
+fi
+}
+stage "newest releases and MARL libraries (beside the release build; log build/extras.log)"
+python_extras >build/extras.log 2>&1 &
+extras_pid=$!
 
 stage "source gates: clang-format, ruff, mypy, layer order, extension stubs"
 clang-format --dry-run --Werror $(find src bench fuzz -name '*.cc' -o -name '*.h' | sort)
@@ -70,22 +97,13 @@ ctest --preset release
 stage "Python: pytest in the pinned venv (PettingZoo suites, CLI agreement, report, statistics)"
 "$py" -m pytest -q tests/python experiments/tests
 
-if [ "${FWUAV_SKIP_NEWEST:-0}" != 1 ]; then
-  stage "newest: PettingZoo and Gymnasium suites against the index's newest releases"
-  newest=${venv}-newest
-  [ -x "$newest/bin/python" ] || python3 -m venv "$newest"
-  "$newest/bin/python" -m pip install --quiet --upgrade \
-    pettingzoo gymnasium numpy matplotlib pytest 2> >(grep -v "^WARNING: Location '.*' is ignored" >&2)
-  "$newest/bin/python" -m pip install --quiet --no-deps --force-reinstall build/dist/fwuav-*.whl
-  "$newest/bin/python" -c 'import gymnasium, pettingzoo, numpy; print("newest: gymnasium",
-    gymnasium.__version__, "pettingzoo", pettingzoo.__version__, "numpy", numpy.__version__)'
-  "$newest/bin/python" -m pytest -q tests/python/test_pettingzoo_suites.py \
-    tests/python/test_vector.py tests/python/test_envs.py
-fi
-
-if [ "${FWUAV_SKIP_MARL:-0}" != 1 ]; then
-  stage "MARL libraries: TorchRL env, BenchMARL MAPPO/IPPO/QMIX, SB3 PPO (smoke, own venv)"
-  bash scripts/marl_smoke.sh "$FWUAV_WHEEL"
+stage "newest releases and MARL libraries: waiting"
+extras_ok=1
+wait "$extras_pid" || extras_ok=0
+cat build/extras.log
+if [ "$extras_ok" != 1 ]; then
+  echo "test.sh: the newest-releases or MARL stage failed (log above: build/extras.log)" >&2
+  exit 1
 fi
 
 if [ -x fuzz/run_fuzzers.sh ]; then

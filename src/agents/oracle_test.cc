@@ -15,6 +15,14 @@
 namespace fwuav {
 namespace {
 
+// A quarter of the default user density: the oracle's search costs T * N per candidate, and these
+// tests also run under the sanitizers; ~12 users per UAV still give every UAV users to serve.
+TrialParams SparseUsers() {
+  TrialParams p;
+  p.user_density_per_km2 = 2.5;
+  return p;
+}
+
 EpisodeStart Fly(Environment& env, Policy& p, const Trial& t, double& ee) {
   EpisodeStart s = p.Start(t, 1);
   env.Reset(t, s);
@@ -59,7 +67,7 @@ TEST(OracleTest, BeatsEveryHeuristicOnTheSameTrials) {
   Environment env(w);
   for (int e = 0; e < 4; ++e) {
     Rng rng(DeriveSeed(8, RngStream::kTrial, e));
-    const Trial trial = DrawTrial(2 + e, TrialParams{}, w.flight, rng);
+    const Trial trial = DrawTrial(2 + e, SparseUsers(), w.flight, rng);
     double oracle_ee = 0.0;
     const EpisodeStart s = Fly(env, oracle, trial, oracle_ee);
     // The scorer agrees with the Environment.
@@ -136,7 +144,7 @@ TEST(OracleTest, ExhaustiveJointCoarseSearchDoesNotBeatTheOracleAtTwoUavs) {
   OraclePolicy oracle(w);
   for (int e = 0; e < 4; ++e) {
     Rng rng(DeriveSeed(21, RngStream::kTrial, e));
-    const Trial trial = DrawTrial(2, TrialParams{}, w.flight, rng);
+    const Trial trial = DrawTrial(2, SparseUsers(), w.flight, rng);
     std::vector<double> r, h;
     const double exhaustive = ExhaustiveCoarseEe(w, oracle, trial, r, h);
     EXPECT_NEAR(oracle.StaticEe(trial, r, h) / exhaustive, 1.0, 1e-9) << "trial " << e;
@@ -161,7 +169,7 @@ TEST(OracleTest, MoreRestartsAndRoundsNeverLoseAndRepeatFromTheSeed) {
   OraclePolicy base(w), short_search(w, one_round), wide(w, restarts), climbing(w, climb);
   for (int e = 0; e < 2; ++e) {
     Rng rng(DeriveSeed(9, RngStream::kTrial, e));
-    const Trial trial = DrawTrial(3, TrialParams{}, w.flight, rng);
+    const Trial trial = DrawTrial(3, SparseUsers(), w.flight, rng);
     auto ee = [&](OraclePolicy& p, std::uint64_t seed) {
       const EpisodeStart s = p.Start(trial, seed);
       return p.StaticEe(trial, s.radius_m, s.height_m);
@@ -178,7 +186,7 @@ TEST(OracleTransitTest, FliesRadiusThenHeightToTheOraclesOrbitsOneIncrementAStep
   WorldParams w;
   w.flight.steps = 120;  // long enough to reach any target: (r_max - r_min) / r_inc = 45 steps
   Rng rng(DeriveSeed(5, RngStream::kTrial, 0));
-  const Trial trial = DrawTrial(3, TrialParams{}, w.flight, rng);
+  const Trial trial = DrawTrial(3, SparseUsers(), w.flight, rng);
   OraclePolicy oracle(w);
   const EpisodeStart orbits = oracle.Start(trial, 1);
   OracleTransitPolicy transit(w);
