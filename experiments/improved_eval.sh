@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Issue 12's evaluation of the improved learner (configs/improved.toml) against the paper's ddqn
-# and the reachable oracle: fresh training seeds, one shared set of evaluation trials.
+# and oracle-transit (the best static orbits found, flown from the start position): fresh training
+# seeds, one shared set of evaluation trials.
 #   experiments/improved_eval.sh [OUT=runs/improved-eval] [main|ablation|all|cost|sync [DEST]]
 #   main:     for every U: oracle-transit on the trials; `ddqn` (--preset quick) and
 #             `improved` (--preset improved) trained on each seed and evaluated greedily on them

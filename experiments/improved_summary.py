@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Markdown tables of experiments/improved_eval.sh's runs (issue 12): the improved learner and the
-paper's ddqn against the reachable oracle (oracle-transit), with 95 % CIs over training seeds.
+paper's ddqn against oracle-transit (the best static orbits found, flown from the start position),
+with 95 % CIs over training seeds.
 
 Usage: improved_summary.py OUT_DIR > OUT_DIR/summary.md   (the venv's python: it imports fwuav)
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Regenerates the generated parts of docs/results-paper.md from the paper-protocol run.
 
-Usage: paper_doc.py DOC PAPER_DIR
+Usage: paper_doc.py DOC PAPER_DIR [QUICK_DIR]
 
 Run `fwuav report PAPER_DIR --out <figures>` first: it writes PAPER_DIR/report.md (figures,
 sweep table, claims check of model.md §8). This script copies those three sections of report.md,
@@ -10,8 +10,9 @@ into DOC between the markers
 
     <!-- generated: NAME -->  ...  <!-- end generated: NAME -->
 
-(NAME: figures, sweep-table, claims, cost, oracle), one heading level down and with figure links
-made relative to DOC's folder. Everything outside the markers is DOC's own prose, kept as is.
+(NAME: figures, sweep-table, claims, cost, oracle, and with QUICK_DIR presets: the paper run
+against the quick preset paired on their shared trials), one heading level down and with figure
+links made relative to DOC's folder. Everything outside the markers is DOC's own prose, kept as is.
 DOC is replaced atomically; exit status 2 with a one-line message on bad input (a missing
 file, section or marker), and DOC is left untouched then.
 """
@@ -27,7 +28,7 @@ from fwuav.errors import InputError, summary_main
 from fwuav.report.layout import rel
 
 PROG = "paper_doc"
-USAGE = "paper_doc.py DOC PAPER_DIR"
+USAGE = "paper_doc.py DOC PAPER_DIR [QUICK_DIR]"
 REPORT_SECTIONS = {
     "figures": "## Figures",
     "sweep-table": "## Sweep table",
@@ -75,14 +76,16 @@ def splice(doc: str, parts: dict[str, str]) -> str:
     return doc
 
 
-def summary_tables(paper_dir: str) -> dict[str, str]:
+def summary_tables(paper_dir: str, quick_dir: str | None = None) -> dict[str, str]:
     parts = {"cost": "\n".join(paper_summary.cost_table(paper_dir))}
     orc: list[str] = paper_summary.oracle_table(paper_dir)
     parts["oracle"] = "\n".join(orc) if orc else "No oracle run yet."
+    if quick_dir is not None:
+        parts["presets"] = "\n".join(paper_summary.paired_presets(paper_dir, quick_dir))
     return parts
 
 
-def main(doc_path: str, paper_dir: str) -> str:
+def main(doc_path: str, paper_dir: str, quick_dir: str | None = None) -> str:
     if not os.path.isfile(doc_path):
         raise InputError("%s: no such file" % doc_path)
     with open(doc_path, encoding="utf-8") as f:
@@ -91,10 +94,10 @@ def main(doc_path: str, paper_dir: str) -> str:
     parts = report_sections(
         os.path.join(paper_dir, "report.md"), os.path.abspath(paper_dir), doc_dir
     )
-    parts.update(summary_tables(paper_dir))
+    parts.update(summary_tables(paper_dir, quick_dir))
     write_text_atomically(doc_path, splice(doc, parts))
     return "%s: %d generated sections written\n" % (doc_path, len(parts))
 
 
 if __name__ == "__main__":
-    sys.exit(summary_main(PROG, USAGE, main, sys.argv[1:], 2, 2))
+    sys.exit(summary_main(PROG, USAGE, main, sys.argv[1:], 2, 3))

@@ -173,3 +173,18 @@ def test_paper_reading_quotes_its_claims_table() -> None:
         # The reading quotes the numbers (its words around them are its own).
         for number in re.findall(r"[+-]?\d+\.\d+(?: ± \d+\.\d+)?", quoted):
             assert number.replace("-", "-") in reading, (quoted, number)
+
+
+def test_fig2_sentence_matches_the_orbits() -> None:
+    """docs/results-paper.md's Fig. 2 bullet: the ddqn's final heights in u06/steps.csv."""
+    import csv
+
+    with open(os.path.join(REPO, "docs", "data", "paper", "u06", "steps.csv")) as f:
+        rows = [r for r in csv.DictReader(f) if r["strategy"] == "ddqn" and r["episode"] == "0"]
+    last = max(int(r["t"]) for r in rows)
+    heights = sorted(float(r["height_m"]) for r in rows if int(r["t"]) == last)
+    assert heights == [20.0, 20.0, 25.0, 105.0, 165.0, 300.0]
+    assert (
+        "three of the six UAVs end at 20–25 m, one climbs to the 300 m ceiling and two stay at "
+        "105 and 165 m"
+    ) in doc("docs/results-paper.md")
