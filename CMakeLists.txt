@@ -63,6 +63,10 @@ function(fwuav_test name)
   endif()
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  # The test sources themselves at -O1 in Release (the libraries they test keep -O3): they are
+  # mostly GoogleTest templates, compile in well under -O3's time, and spend their run time in the
+  # libraries. The last -O on the command line wins.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE FWUAV_BINARY="${PROJECT_BINARY_DIR}/src/cli/fwuav"
                                              FWUAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

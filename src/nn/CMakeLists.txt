@@ -20,4 +20,10 @@ fwuav_test(nn_adam_test adam_test.cc LIBS fwuav_nn)
 fwuav_test(nn_replay_buffer_test replay_buffer_test.cc LIBS fwuav_nn)
 fwuav_test(nn_safetensors_test safetensors_test.cc LIBS fwuav_nn)
 fwuav_test(nn_dqn_learner_test dqn_learner_test.cc LIBS fwuav_nn)
+if(FWUAV_BUILD_TESTS AND FWUAV_SANITIZE)
+  # Learning a bandit takes ~60 s under the sanitizers and exercises nothing the other learner
+  # tests do not: it runs in the other builds.
+  set_tests_properties(nn_dqn_learner_test PROPERTIES ENVIRONMENT
+                       "GTEST_FILTER=-DqnLearner.LearnsATinyBandit")
+endif()
 fwuav_test(nn_dqn_target_test dqn_target_test.cc LIBS fwuav_nn)
