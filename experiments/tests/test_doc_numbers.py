@@ -172,7 +172,7 @@ def test_paper_reading_quotes_its_claims_table() -> None:
         assert quoted in claims, quoted
         # The reading quotes the numbers (its words around them are its own).
         for number in re.findall(r"[+-]?\d+\.\d+(?: ± \d+\.\d+)?", quoted):
-            assert number.replace("-", "-") in reading, (quoted, number)
+            assert number in reading, (quoted, number)
 
 
 def test_fig2_sentence_matches_the_orbits() -> None:
