@@ -68,12 +68,9 @@ class Training:
         """The learners with a training curve, the paper's ddqn first."""
         return learners(self.series)
 
-    def overtake_episode(self, learner: str = LEARNED) -> int | None:
-        """First episode from which `learner`'s rolling mean stays above every heuristic's
-        rolling mean up to the end of training; None if it never does (or has no curve)."""
-        if learner not in self.rolling or not self.heuristics():
-            return None
-        best = np.max(
+    def _best_heuristic(self) -> np.ndarray:
+        """Per episode, the highest rolling mean of the heuristics (-inf where none is finite)."""
+        best: np.ndarray = np.max(
             np.vstack(
                 [
                     np.where(np.isfinite(self.rolling[h]), self.rolling[h], -np.inf)
@@ -82,6 +79,14 @@ class Training:
             ),
             axis=0,
         )
+        return best
+
+    def overtake_episode(self, learner: str = LEARNED) -> int | None:
+        """First episode from which `learner`'s rolling mean stays above every heuristic's
+        rolling mean up to the end of training; None if it never does (or has no curve)."""
+        if learner not in self.rolling or not self.heuristics():
+            return None
+        best = self._best_heuristic()
         ahead = self.rolling[learner] > best
         if not len(ahead) or not ahead[-1]:
             return None
@@ -97,15 +102,7 @@ class Training:
         on which it is ahead."""
         if learner not in self.rolling or not self.heuristics():
             return None
-        best = np.max(
-            np.vstack(
-                [
-                    np.where(np.isfinite(self.rolling[h]), self.rolling[h], -np.inf)
-                    for h in self.heuristics()
-                ]
-            ),
-            axis=0,
-        )
+        best = self._best_heuristic()
         ahead = self.rolling[learner] > best
         idx = np.nonzero(ahead)[0]
         if not len(idx):
