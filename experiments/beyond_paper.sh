@@ -6,7 +6,8 @@
 # docs/results.md.
 #   experiments/beyond_paper.sh [QUICK_DIR=runs/quick] [OUT=runs/beyond]
 # Environment: ORACLE_TRIALS (5; only without oracle rows in QUICK_DIR), ABLATION_SEEDS (5),
-# EVAL_EPISODES (40), FWUAV_BIN (build/release/src/cli/fwuav).
+# EVAL_EPISODES (40), FWUAV_BIN (build/release/src/cli/fwuav), PYTHON (.venv/bin/python: the
+# summary imports fwuav).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=${1:-runs/quick}
@@ -91,5 +92,6 @@ for u in 10 20 50 100; do
     --set ddqn.batch_size=64 --set ddqn.warmup_transitions=128 --out "$out/scale/train$u"
 done
 
-python3 experiments/beyond_summary.py "$out" "$quick" > "$out/summary.md"
+"${PYTHON:-.venv/bin/python}" experiments/beyond_summary.py "$out" "$quick" > "$out/summary.md.tmp"
+mv "$out/summary.md.tmp" "$out/summary.md"
 log "done: $out/summary.md"

@@ -19,7 +19,7 @@ from fwuav.csvio import read_records
 from fwuav.errors import InputError, summary_main
 from fwuav.report.layout import Layout
 from fwuav.report.trials import TrialTable, pooled
-from fwuav.stats import mean_ci95, sample_mean, welch_diff_ci95
+from fwuav.stats import MeanCi, mean_ci95, sample_mean
 from fwuav.strategies import ENERGY_SAVING, LEARNED, ORACLE, RANDOM_WALK
 
 PROG = "beyond_summary"
@@ -175,18 +175,21 @@ def mobility_table(out: str) -> list[str]:
     return lines
 
 
-def ablation_variant(root: str) -> tuple[list[float], float, float]:
-    """(per-seed ddqn mean norm EE, pooled mean norm energy, pooled mean norm throughput)."""
-    per_seed: list[float] = []
+def ablation_variant(root: str) -> tuple[dict[str, list[float]], float, float]:
+    """({seed folder: the ddqn's norm EE per evaluation episode}, pooled mean norm energy,
+    pooled mean norm throughput) of one variant's sweep (seedK/ folders, or one job)."""
+    per_seed: dict[str, list[float]] = {}
     energy: list[float] = []
     throughput: list[float] = []
     for dirpath, _, files in sorted(os.walk(root)):
         if "episodes.csv" in files:
             p = os.path.join(dirpath, "episodes.csv")
-            rows = [r for r in episodes(p) if r["strategy"] == "ddqn"]
+            rows = sorted(
+                (r for r in episodes(p) if r["strategy"] == "ddqn"), key=lambda r: r["episode"]
+            )
             if not rows:
                 raise InputError("%s: no 'ddqn' rows" % p)
-            per_seed.append(sample_mean([float(r["norm_ee"]) for r in rows]))
+            per_seed[os.path.relpath(dirpath, root)] = [float(r["norm_ee"]) for r in rows]
             energy += [float(r["norm_energy"]) for r in rows]
             throughput += [float(r["norm_throughput"]) for r in rows]
     if not per_seed:
@@ -194,15 +197,38 @@ def ablation_variant(root: str) -> tuple[list[float], float, float]:
     return per_seed, sample_mean(energy), sample_mean(throughput)
 
 
+def paired_over_seeds(
+    variant: dict[str, list[float]], base: dict[str, list[float]], root: str
+) -> MeanCi:
+    """The variant's ddqn minus the paper's, paired: per training seed the mean difference
+    over the evaluation trials both flew (the same sweep seed gives every variant the same
+    training seeds and trials), then the mean and 95 % CI over seeds."""
+    if sorted(variant) != sorted(base):
+        raise InputError(
+            "%s: seeds %s, the paper variant's %s: cannot pair"
+            % (root, ", ".join(sorted(variant)), ", ".join(sorted(base)))
+        )
+    diffs = []
+    for seed, values in variant.items():
+        if len(values) != len(base[seed]):
+            raise InputError(
+                "%s: %d evaluation trials, the paper variant's %d: cannot pair"
+                % (os.path.join(root, seed), len(values), len(base[seed]))
+            )
+        diffs.append(sample_mean([v - b for v, b in zip(values, base[seed], strict=True)]))
+    return mean_ci95(diffs)
+
+
 def ablation_table(out: str) -> list[str]:
     lines = [
         "\n## Ablations at U = 10 (quick preset)\n",
         "Each variant trained with several seeds (150 episodes each) and evaluated greedily "
         "on 40 fresh trials per seed. `ddqn norm EE`: mean of the per-seed means ± 95 % CI "
-        "over seeds (Student t), which covers training randomness; `Δ vs paper`: "
-        "difference of those means ± its 95 % CI (Welch); `beyond CI`: whether that CI "
-        "excludes 0.\n",
-        "| variant | seeds | ddqn norm EE | per-seed means | Δ vs paper | beyond CI | "
+        "over seeds (Student t), which covers training randomness; `Δ vs paper`: the "
+        "variant's ddqn minus the paper's, paired per trial (each training seed's mean "
+        "difference over the trials both flew, then the mean ± 95 % CI over seeds); "
+        "`verdict`: higher or lower where that CI excludes 0, else tied.\n",
+        "| variant | seeds | ddqn norm EE | per-seed means | Δ vs paper | verdict | "
         "norm energy | norm throughput |",
         "|---|---|---|---|---|---|---|---|",
     ]
@@ -213,15 +239,16 @@ def ablation_table(out: str) -> list[str]:
             variants[name] = ablation_variant(root)
     base = variants.get("paper")
     for name, (per_seed, energy, throughput) in variants.items():
-        m, ci, _ = mean_ci95(per_seed)
+        means = [sample_mean(v) for v in per_seed.values()]
+        m, ci, _ = mean_ci95(means)
         delta, verdict = "", ""
-        if base and name != "paper" and len(per_seed) > 1 and len(base[0]) > 1:
-            d, half, _ = welch_diff_ci95(per_seed, base[0])
+        if base and name != "paper" and len(per_seed) > 1:
+            d, half, _ = paired_over_seeds(per_seed, base[0], os.path.join(out, "ablation", name))
             delta = f"{d:+.3f} ± {half:.3f}"
-            verdict = "**higher**" if d - half > 0 else "**lower**" if d + half < 0 else "no"
+            verdict = "**higher**" if d - half > 0 else "**lower**" if d + half < 0 else "tied"
         lines.append(
             f"| {name} | {len(per_seed)} | {fmt(m, ci)} | "
-            f"{', '.join(f'{v:.3f}' for v in per_seed)} | {delta} | {verdict} | "
+            f"{', '.join(f'{v:.3f}' for v in means)} | {delta} | {verdict} | "
             f"{energy:.3f} | {throughput:.3f} |"
         )
     return lines

@@ -13,7 +13,7 @@
 #   sync:     copies the small outputs (eval/, the training config.json, the oracle runs,
 #             times.txt, cost.txt, summary.md; not checkpoints or training.csv) to DEST
 #             (docs/data/improved/eval), to be committed
-# then:      python3 experiments/improved_summary.py OUT > OUT/summary.md
+# then:      .venv/bin/python experiments/improved_summary.py OUT > OUT/summary.md
 # Environment: SEEDS ("201 202 203 204 205"; the tuning used 101), EVAL_SEED (3031; the tuning
 # used 2027), TRIALS (20), UAVS ("20 2 10 6 14 4 16 8 12 18": an order that covers the range
 # early), ABLATION_U (10), JOBS (2 jobs at a time, one thread each), COST_UAVS (UAVS, sorted),
@@ -132,4 +132,4 @@ fi
 export -f job options_of
 export out bin trials eval_seed variants_text
 xargs -P "$jobs" -L 1 bash -c 'job "$@"' _ < "$list"
-echo "improved_eval: done; python3 experiments/improved_summary.py $out > $out/summary.md" >&2
+echo "improved_eval: done; .venv/bin/python experiments/improved_summary.py $out > $out/summary.md" >&2

@@ -246,29 +246,44 @@ def ablation_table(ratios: Ratios, u: int) -> list[str]:
     return lines
 
 
-def summary(out: str) -> str:
+def sections(out: str) -> dict[str, str]:
+    """The summary's tables by name (main, seeds, ablation, cost; those with data), each with
+    its caption: docs/results.md §5's generated parts (experiments/quick_doc.py)."""
     if not os.path.isdir(out):
         raise InputError("%s: no such folder" % out)
     ratios, norm, trials = learner_ratios(out)
     if not any(v in ratios for v in MAIN):
         raise InputError("%s: no quick/ or improved/ evaluations" % out)
-    text = [
-        "## ddqn-improved and ddqn against oracle-transit (%d shared trials per U)" % trials,
-        "",
+    main = [
         "Mean over training seeds of the per-seed mean over trials of EE / EE of "
-        "oracle-transit (paired per trial), ± Student-t 95 % CI over the seeds.",
+        "oracle-transit (paired per trial, %d shared trials per U), ± Student-t 95 %% CI over "
+        "the seeds." % trials,
         "",
     ]
-    text += main_table(ratios, norm, train_seconds(out))
-    text += ["", "### Per training seed (% of oracle-transit)", ""] + seed_table(ratios)
+    parts = {"main": "\n".join(main + main_table(ratios, norm, train_seconds(out)))}
+    parts["seeds"] = "\n".join(seed_table(ratios))
     abl_u = sorted({u for v in ABLATION for u in ratios.get(v, {})})
-    for u in abl_u:
-        text += ["", "### Ablation at U = %d" % u, ""] + ablation_table(ratios, u)
+    if abl_u:
+        parts["ablation"] = "\n\n".join(
+            "At U = %d:\n\n" % u + "\n".join(ablation_table(ratios, u)) for u in abl_u
+        )
     cost = cost_seconds(out)
     if cost:
-        text += ["", "### Training cost per episode, both learners in one run (cost.txt)", ""]
-        text += cost_table(cost)
-    return "\n".join(text) + "\n"
+        parts["cost"] = "\n".join(cost_table(cost))
+    return parts
+
+
+HEADINGS = {
+    "main": "## ddqn-improved and ddqn against oracle-transit",
+    "seeds": "### Per training seed (% of oracle-transit)",
+    "ablation": "### Ablations",
+    "cost": "### Training cost per episode, both learners in one run (cost.txt)",
+}
+
+
+def summary(out: str) -> str:
+    parts = sections(out)
+    return "\n\n".join(HEADINGS[k] + "\n\n" + v for k, v in parts.items()) + "\n"
 
 
 if __name__ == "__main__":

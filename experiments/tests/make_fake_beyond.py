@@ -31,7 +31,7 @@ MOBILITY = {
 }
 ORACLE_TRIALS = 4  # of 12 trials per seed
 # Ablation per-seed ddqn means (each seed: 4 episodes of mean +- 0.01).
-ABLATION = {"paper": [1.55, 1.56, 1.54, 1.55, 1.55], "fixed-order": [1.50, 1.49, 1.48, 1.52, 1.49]}
+ABLATION = {"paper": [1.55, 1.56, 1.54, 1.55, 1.55], "fixed-order": [1.50, 1.51, 1.49, 1.50, 1.51]}
 
 
 def write(path: str, lines: Sequence[str]) -> None:

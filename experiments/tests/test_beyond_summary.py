@@ -64,13 +64,14 @@ def test_ablation_table_ci_over_seeds(summary: str) -> None:
     assert (
         "| paper | 5 | 1.550 ± 0.009 | 1.550, 1.560, 1.540, 1.550, 1.550 |  |  | 0.600 | 0.980 |"
     ) in summary
-    # fixed-order: 1.50, 1.49, 1.48, 1.52, 1.49: mean 1.496, sum of squares 9.2e-4,
-    # s^2 / n = 4.6e-5, CI 2.776 x 0.0067823 = 0.018828. Welch vs paper: diff -0.054,
-    # se = sqrt(4.6e-5 + 1e-5) = 0.0074833, dof = 5.6e-5^2 / (4.6e-5^2 / 4 + 1e-5^2 / 4)
-    # = 5.66 -> 5: t 2.571, half-width 0.019240; -0.054 + 0.019 < 0: lower.
+    # fixed-order: 1.50, 1.51, 1.49, 1.50, 1.51: mean 1.502, sum of squares 2.8e-4,
+    # s^2 / n = 1.4e-5, CI 2.776 x 0.0037417 = 0.010387. Paired per seed (each seed's trials
+    # differ by its mean difference, the +-0.01 pattern cancels): -0.05, -0.05, -0.05, -0.05,
+    # -0.04: mean -0.048, sum of squares 8e-5, s^2 / n = 4e-6, 2.776 x 0.002 = 0.005553;
+    # -0.048 + 0.006 < 0: lower. (Welch over seeds, unpaired, would give -0.048 +- 0.012.)
     assert (
-        "| fixed-order | 5 | 1.496 ± 0.019 | 1.500, 1.490, 1.480, 1.520, 1.490 | "
-        "-0.054 ± 0.019 | **lower** | 0.600 | 0.980 |"
+        "| fixed-order | 5 | 1.502 ± 0.010 | 1.500, 1.510, 1.490, 1.500, 1.510 | "
+        "-0.048 ± 0.006 | **lower** | 0.600 | 0.980 |"
     ) in summary
 
 
