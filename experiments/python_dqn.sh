@@ -17,6 +17,7 @@ mkdir -p "$out"
 "$bin" simulate --strategy all --uavs 2 --episodes 20 --seed 424242 --out "$out/u02" > "$out/simulate.log"
 for seed in ${SEEDS:-1 2 3}; do
   echo "$(date +%T) python_dqn: seed $seed" >&2
+  rm -rf "$out/u02/seed$seed"  # the example refuses to append to a finished log
   "$python" examples/python/independent_dqn.py --seed "$seed" \
     --out "$out/u02/seed$seed/independent-dqn" > "$out/seed$seed.json.tmp"
   mv "$out/seed$seed.json.tmp" "$out/seed$seed.json"

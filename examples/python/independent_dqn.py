@@ -17,13 +17,9 @@ With `--out runs/py/u02/independent-dqn` beside `fwuav simulate --strategy all -
 the heuristics (Figs. 3-6, the sweep table, its claims rows).
 
 Prints one JSON line: {"seed", "dqn_norm_ee", "energy_saving_norm_ee", ...} (means over the
-evaluation trials). Measured with the defaults (U = 2, T = 250, 8 envs, 60 000 env steps, one
-torch and one VectorEnv thread; torch 2.13.0+cpu on a 2-vCPU AMD EPYC shared with other jobs),
-mean normalised EE over the 20 held-out trials:
-
-    --seed 1: independent DQN 1.669, energy-saving 1.567, 47 s of training
-    --seed 2: independent DQN 1.647, 64 s;  --seed 3: 1.678, 58 s
-    mean over the 3 seeds 1.665 ± 0.039 (95 % CI); energy-saving 1.567 ± 0.077 over the trials
+evaluation trials, and per trial). With the defaults (U = 2, T = 250, 8 envs, 60 000 env
+steps, one torch and one VectorEnv thread) over three training seeds: README's "Learning from
+Python" table, generated from docs/data/python-dqn/ (experiments/python_dqn.sh).
 """
 
 from __future__ import annotations
