@@ -5,6 +5,11 @@
 
 namespace fwuav {
 
+// How the users of a trial are placed (model.md §1). "ppp" (default, the paper's): a homogeneous
+// Poisson point process. "thomas" (beyond the paper): a Thomas cluster process of the same mean
+// density, users gathered in hotspots around Poisson parent centres.
+enum class UserModel { kPpp, kThomas };  // config names "ppp", "thomas"
+
 // How a Monte-Carlo trial is drawn (model.md §1).
 struct TrialParams {
   double uav_density_per_km2 = 0.2;    // lambda_uav: sets the area side L = sqrt(U / lambda_uav)
@@ -12,6 +17,11 @@ struct TrialParams {
   int kmeans_max_iterations = 300;     // Lloyd iteration cap
   int neighbours = 6;                  // |U_i|: nearest center-points per UAV
   int max_redraws = 1000;              // redraws allowed when N < U before giving up
+  UserModel users = UserModel::kPpp;   // user placement
+  // Thomas users only: density lambda_parent of the hotspot centres [1/km^2] and the standard
+  // deviation sigma of a user's offset from its centre, per axis [m].
+  double cluster_density_per_km2 = 0.5;
+  double cluster_sigma_m = 100.0;
 };
 
 // Kinematics and episode timing (model.md §2).

@@ -154,26 +154,63 @@ std::vector<std::vector<int>> NearestNeighbours(std::span<const double> x_m,
   return result;
 }
 
+void DrawThomasUsers(double area_m, const TrialParams& p, Rng& rng, std::vector<double>& x_m,
+                     std::vector<double>& y_m) {
+  x_m.clear();
+  y_m.clear();
+  const double sigma = p.cluster_sigma_m;
+  const double margin = 3.0 * sigma;
+  const double wide = area_m + 2.0 * margin;  // the area widened by 3 sigma on every side
+  const std::int64_t parents = PoissonVariate(p.cluster_density_per_km2 * wide * wide * 1e-6, rng);
+  const double per_parent = p.user_density_per_km2 / p.cluster_density_per_km2;
+  for (std::int64_t k = 0; k < parents; ++k) {
+    const double px = Uniform01(rng) * wide - margin;
+    const double py = Uniform01(rng) * wide - margin;
+    const std::int64_t daughters = PoissonVariate(per_parent, rng);
+    for (std::int64_t j = 0; j < daughters; ++j) {
+      const auto [dx, dy] = StandardNormalPair(rng);
+      const double x = px + sigma * dx, y = py + sigma * dy;
+      if (x >= 0.0 && x <= area_m && y >= 0.0 && y <= area_m) {
+        x_m.push_back(x);
+        y_m.push_back(y);
+      }
+    }
+  }
+}
+
 Trial DrawTrial(int uavs, const TrialParams& trial_params, const FlightParams& flight, Rng& rng) {
   if (uavs < 1) throw std::invalid_argument("DrawTrial: uavs must be >= 1");
   Trial t;
   t.area_m = AreaSideM(uavs, trial_params.uav_density_per_km2);
-  const double mean_users = trial_params.user_density_per_km2 * (t.area_m * t.area_m) * 1e-6;
-  std::int64_t n = 0;
-  for (int attempt = 0;; ++attempt) {
-    n = PoissonVariate(mean_users, rng);
-    if (n >= uavs) break;
+  const auto too_few = [&](int attempt) {
     if (attempt >= trial_params.max_redraws) {
       throw std::runtime_error("DrawTrial: fewer users than UAVs in " +
                                std::to_string(trial_params.max_redraws) +
                                " draws; raise trial.user_density_per_km2");
     }
-  }
-  t.user_x_m.resize(n);
-  t.user_y_m.resize(n);
-  for (std::int64_t j = 0; j < n; ++j) {
-    t.user_x_m[j] = Uniform01(rng) * t.area_m;
-    t.user_y_m[j] = Uniform01(rng) * t.area_m;
+  };
+  if (trial_params.users == UserModel::kThomas) {
+    for (int attempt = 0;; ++attempt) {
+      DrawThomasUsers(t.area_m, trial_params, rng, t.user_x_m, t.user_y_m);
+      if (t.users() >= uavs) break;
+      too_few(attempt);
+    }
+  } else {
+    // The paper's PPP: the count, then the positions (these draws, in this order, are the
+    // default trials; keep them).
+    const double mean_users = trial_params.user_density_per_km2 * (t.area_m * t.area_m) * 1e-6;
+    std::int64_t n = 0;
+    for (int attempt = 0;; ++attempt) {
+      n = PoissonVariate(mean_users, rng);
+      if (n >= uavs) break;
+      too_few(attempt);
+    }
+    t.user_x_m.resize(n);
+    t.user_y_m.resize(n);
+    for (std::int64_t j = 0; j < n; ++j) {
+      t.user_x_m[j] = Uniform01(rng) * t.area_m;
+      t.user_y_m[j] = Uniform01(rng) * t.area_m;
+    }
   }
   Centers c = KMeans(t.user_x_m, t.user_y_m, uavs, trial_params.kmeans_max_iterations, rng);
   t.center_x_m = std::move(c.x_m);

@@ -44,9 +44,19 @@ Centers KMeans(std::span<const double> x_m, std::span<const double> y_m, int k, 
 std::vector<std::vector<int>> NearestNeighbours(std::span<const double> x_m,
                                                 std::span<const double> y_m, int count);
 
-// Draws a trial of U UAVs: N ~ Poisson(lambda_user L^2) users uniform in the square, redrawn
-// while N < U (model.md §1 [decided]); K-means center-points; phases uniform in [0, 2 pi);
-// r = r_min, h = initial height. Throws std::runtime_error after max_redraws.
+// Thomas cluster users (trial.users = thomas, model.md §1) in the square [0, area_m]^2, into x_m
+// and y_m (cleared first): parent centres ~ PPP of density cluster_density_per_km2 on the square
+// widened by 3 sigma on every side (the parent count, then each parent's x, y), each parent with
+// Poisson(user_density / cluster_density) daughters (drawn after its position) at the parent
+// plus sigma N(0, 1) per axis (StandardNormalPair); daughters outside the square are dropped.
+// The mean user density inside the square is user_density_per_km2 (up to the 3 sigma cut).
+void DrawThomasUsers(double area_m, const TrialParams& trial_params, Rng& rng,
+                     std::vector<double>& x_m, std::vector<double>& y_m);
+
+// Draws a trial of U UAVs: the users (trial.users = ppp: N ~ Poisson(lambda_user L^2) users
+// uniform in the square; thomas: DrawThomasUsers), redrawn while N < U (model.md §1 [decided]);
+// K-means center-points; phases uniform in [0, 2 pi); r = r_min, h = initial height. Throws
+// std::runtime_error after max_redraws.
 Trial DrawTrial(int uavs, const TrialParams& trial_params, const FlightParams& flight, Rng& rng);
 
 // Poisson(mean) variate by inversion in log space (means here are ~10^2..10^4); defined by this

@@ -1,8 +1,11 @@
 #ifndef FWUAV_UTIL_RNG_H_
 #define FWUAV_UTIL_RNG_H_
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <random>
+#include <utility>
 
 namespace fwuav {
 
@@ -47,6 +50,17 @@ inline std::uint64_t UniformIndex(Rng& rng, std::uint64_t n) {
     x = rng();
   } while (x >= limit);
   return x % n;
+}
+
+// Two independent standard normal variates from two uniforms (Box-Muller): u1 = 1 - Uniform01
+// in (0, 1], so the logarithm is finite; defined by this code rather than by the standard
+// library's distribution, so draws are the same with every compiler.
+inline std::pair<double, double> StandardNormalPair(Rng& rng) {
+  const double u1 = 1.0 - Uniform01(rng);
+  const double u2 = Uniform01(rng);
+  const double radius = std::sqrt(-2.0 * std::log(u1));
+  const double angle = 2.0 * std::numbers::pi * u2;
+  return {radius * std::cos(angle), radius * std::sin(angle)};
 }
 
 }  // namespace fwuav
