@@ -15,6 +15,7 @@ void AddCommonOptions(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--preset", o.preset,
                  "Built-in configuration configs/NAME.toml (" + names + "), instead of --config")
       ->excludes(config);
+  cmd.add_option("--world", o.world, WorldHelp());
   cmd.add_option(
          "--set", o.overrides,
          "Override one parameter, KEY=VALUE (repeatable), e.g. --set channel.bandwidth_hz=10e6")
@@ -35,7 +36,16 @@ std::vector<std::string> Overrides(const CommonOptions& o) {
   return overrides;
 }
 
+std::string WorldHelp() {
+  std::string names;
+  for (const std::string& n : WorldNames()) names += (names.empty() ? "" : ", ") + n;
+  return "Named world configs/worlds/NAME.toml (" + names +
+         ") or a world FILE.toml: its [channel] and [trial] tables laid over the preset or "
+         "--config file, before --set";
+}
+
 Config BuildConfig(const CommonOptions& o) {
+  const std::string world = WorldName(o);
   if (o.preset) {
     const std::optional<std::string_view> text = PresetText(*o.preset);
     if (!text) {
@@ -43,9 +53,9 @@ Config BuildConfig(const CommonOptions& o) {
       for (const std::string& n : PresetNames()) names += (names.empty() ? "" : ", ") + n;
       throw UsageError("--preset = '" + *o.preset + "': expected one of " + names);
     }
-    return LoadConfigText(*text, "configs/" + *o.preset + ".toml", Overrides(o), {"sweep"});
+    return LoadConfigText(*text, "configs/" + *o.preset + ".toml", Overrides(o), {"sweep"}, world);
   }
-  return LoadConfig(o.config_path, Overrides(o), {"sweep"});
+  return LoadConfig(o.config_path, Overrides(o), {"sweep"}, world);
 }
 
 }  // namespace fwuav

@@ -72,6 +72,7 @@ CLI::Option* AddIntegerOption(CLI::App& cmd, const std::string& name, std::optio
 struct CommonOptions {
   std::optional<std::string> config_path;
   std::optional<std::string> preset;
+  std::optional<std::string> world;  // --world NAME: configs/worlds/NAME.toml (or a FILE.toml)
   std::vector<std::string> overrides;
   std::uint64_t seed = 1;
   std::optional<int> steps;
@@ -84,10 +85,17 @@ void AddCommonOptions(CLI::App& cmd, CommonOptions& o);
 // The --set overrides, with --steps as flight.steps last.
 std::vector<std::string> Overrides(const CommonOptions& o);
 
-// The run's configuration: defaults <- --preset or --config file <- --set <- --steps. A preset
+// The text of --world's help: the named worlds and what a world is.
+std::string WorldHelp();
+
+// The run's configuration: defaults <- --preset or --config file <- --world <- --set <- --steps.
+// A preset
 // (configs/NAME.toml) or a preset file given to --config may hold a [sweep] table: the run
 // commands ignore it (it is `fwuav sweep`'s).
 Config BuildConfig(const CommonOptions& o);
+
+// The world a run records in its config.json ("run": {"world": ...}): --world's name, "" none.
+inline std::string WorldName(const CommonOptions& o) { return o.world.value_or(""); }
 
 // Whether --preset or --config was given.
 inline bool HasConfigSource(const CommonOptions& o) { return o.config_path || o.preset; }

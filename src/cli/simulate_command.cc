@@ -28,7 +28,9 @@ Config EvaluationConfig(const CommonOptions& o, const Checkpoint& checkpoint) {
     c.ddqn = checkpoint.config.ddqn;
     return c;
   }
-  return ApplyOverrides(checkpoint.config, Overrides(o));
+  Config c = checkpoint.config;
+  if (o.world) ApplyWorld(c, *o.world);  // before --set, as over a preset
+  return ApplyOverrides(std::move(c), Overrides(o));
 }
 
 Checkpoint LoadCheckpointOrUsage(const std::string& path) {
@@ -153,6 +155,7 @@ int RunSimulateCommand(const SimulateOptions& o, const CLI::App& cmd) {
                         {"episodes", o.episodes},
                         {"scenario", o.scenario ? *o.scenario : ""},
                         {"checkpoint", o.checkpoint ? *o.checkpoint : ""},
+                        {"world", WorldName(o.common)},
                         {"threads", o.common.threads}};
   WriteFileAtomic(o.common.out + "/episodes.csv", EpisodesCsv(result.episodes));
   if (request.log_steps) WriteFileAtomic(o.common.out + "/steps.csv", StepsCsv(result.steps));

@@ -143,6 +143,7 @@ CLI::App* AddSweepCommand(CLI::App& app, SweepCommandOptions& o) {
                   "file, whose [ddqn] table is laid over this configuration; the first also "
                   "evaluates the heuristics, the others go to uNN/NAME/" +
                       PresetOrDefault("learners"));
+  cmd->add_option("--world", o.world, WorldHelp() + " (sweep.world) [preset's, else none]");
   AddIntegerOption(*cmd, "--threads", o.threads,
                    "Worker threads per job (results do not depend on it); 0: the node's cores "
                    "divided by its MPI ranks",
@@ -194,6 +195,13 @@ int RunSweepCommand(const SweepCommandOptions& o) {
     }
     option("learners", std::optional<std::string>(names));
   }
+  if (o.world && !IsWorld(*o.world)) {
+    std::string names;
+    for (const std::string& n : WorldNames()) names += (names.empty() ? "" : ", ") + n;
+    throw UsageError("--world = '" + *o.world + "': unknown world; expected one of " + names +
+                     " (configs/worlds/NAME.toml) or a FILE.toml");
+  }
+  option("world", o.world);
   const Config config = LoadConfigText(text, source, with_options);
   const SweepParams& params = config.sweep;
 

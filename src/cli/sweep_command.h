@@ -20,6 +20,7 @@ struct SweepCommandOptions {
       log_steps_episodes, oracle_trials;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> learners;  // ddqn,improved,FILE.toml
+  std::optional<std::string> world;     // --world NAME (sweep.world)
   int threads = 0;                      // 0: this node's cores / this node's ranks
   int checkpoint_every = 10;
   std::string out;

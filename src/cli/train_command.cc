@@ -52,6 +52,7 @@ int RunTrainCommand(const TrainOptions& o) {
   nlohmann::json run = {{"uavs", o.uavs},
                         {"episodes", o.episodes},
                         {"checkpoint_every", o.checkpoint_every},
+                        {"world", WorldName(o.common)},
                         {"threads", o.common.threads}};
   request.config_json = RunConfigJson(config, "train", o.common.seed, run).dump(2) + "\n";
   const std::string ckpt = RunTrain(config, request);

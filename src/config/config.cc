@@ -210,11 +210,6 @@ toml::table ParseToml(std::string_view text, const std::string& origin) {
   }
 }
 
-void ApplyTomlText(std::string_view text, const std::string& origin, Config& config,
-                   const std::vector<std::string>& foreign_tables) {
-  ApplyToml(ParseToml(text, origin), config, foreign_tables);
-}
-
 void ApplyOverride(std::string_view assignment, Config& config) {
   const std::size_t equals = assignment.find('=');
   std::string_view key = equals == std::string_view::npos ? "" : assignment.substr(0, equals);
@@ -222,6 +217,20 @@ void ApplyOverride(std::string_view assignment, Config& config) {
   while (!key.empty() && key.front() == ' ') key.remove_prefix(1);
   if (key.empty()) Fail("--set " + Quoted(assignment) + ": expected key=value");
   SetConfigValue(config, key, assignment.substr(equals + 1));
+}
+
+// The value of the last `key=value` of `overrides` for `key`, trimmed; nullopt if none sets it.
+std::optional<std::string> OverrideOf(const std::vector<std::string>& overrides,
+                                      std::string_view key) {
+  std::optional<std::string> value;
+  for (const std::string& assignment : overrides) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos) continue;
+    if (Trim(std::string_view(assignment).substr(0, equals)) == key) {
+      value = std::string(Trim(std::string_view(assignment).substr(equals + 1)));
+    }
+  }
+  return value;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -253,16 +262,36 @@ std::vector<std::string> ConfigKeys() {
 
 Config LoadConfig(const std::optional<std::string>& toml_path,
                   const std::vector<std::string>& overrides,
-                  const std::vector<std::string>& foreign_tables) {
-  if (!toml_path) return ApplyOverrides(Config{}, overrides);
-  return LoadConfigText(ReadConfigFile(*toml_path), *toml_path, overrides, foreign_tables);
+                  const std::vector<std::string>& foreign_tables,
+                  const std::optional<std::string>& world) {
+  if (!toml_path) return LoadConfigText("", "<defaults>", overrides, foreign_tables, world);
+  return LoadConfigText(ReadConfigFile(*toml_path), *toml_path, overrides, foreign_tables, world);
 }
 
 Config LoadConfigText(std::string_view toml_text, const std::string& origin,
                       const std::vector<std::string>& overrides,
-                      const std::vector<std::string>& foreign_tables) {
+                      const std::vector<std::string>& foreign_tables,
+                      const std::optional<std::string>& world) {
+  const toml::table root = ParseToml(toml_text, origin);
+  // The world named after the file (the caller's, else the last --set sweep.world) is laid
+  // over the file; one named only by the file's own [sweep] table goes under the file, so that
+  // the file's [channel] and [trial] keys refine its world (and a written config reads back).
+  std::optional<std::string> after = world;
+  if (!after) after = OverrideOf(overrides, "sweep.world");
+  std::string under;
+  const bool reads_sweep =
+      std::find(foreign_tables.begin(), foreign_tables.end(), "sweep") == foreign_tables.end();
+  if (!after && reads_sweep) {
+    if (const toml::table* sweep = root["sweep"].as_table()) {
+      if (const toml::node* w = sweep->get("world"); w != nullptr && w->is_string()) {
+        under = w->as_string()->get();
+      }
+    }
+  }
   Config config;
-  ApplyTomlText(toml_text, origin, config, foreign_tables);
+  if (!under.empty()) ApplyWorld(config, under, "sweep.world");
+  ApplyToml(root, config, foreign_tables);
+  if (after && !after->empty()) ApplyWorld(config, *after, world ? "--world" : "sweep.world");
   return ApplyOverrides(std::move(config), overrides);
 }
 
@@ -309,6 +338,55 @@ std::vector<std::string> PresetNames() {
   return names;
 }
 
+namespace {
+constexpr Preset kWorlds[] = {
+#include "config_worlds.inc"
+};
+
+bool IsWorldFile(std::string_view world) {
+  return world.size() > 5 && world.substr(world.size() - 5) == ".toml";
+}
+}  // namespace
+
+std::vector<std::string> WorldNames() {
+  std::vector<std::string> names;
+  for (const Preset& w : kWorlds) names.emplace_back(w.name);
+  return names;
+}
+
+std::optional<std::string_view> WorldText(std::string_view name) {
+  for (const Preset& w : kWorlds) {
+    if (name == w.name) return std::string_view(w.text);
+  }
+  return std::nullopt;
+}
+
+bool IsWorld(std::string_view world) { return IsWorldFile(world) || WorldText(world); }
+
+void ApplyWorld(Config& config, std::string_view world, std::string_view what) {
+  std::string text, origin;
+  if (IsWorldFile(world)) {
+    text = ReadConfigFile(std::string(world));
+    origin = std::string(world);
+  } else if (const std::optional<std::string_view> built_in = WorldText(world)) {
+    text = std::string(*built_in);
+    origin = "configs/worlds/" + std::string(world) + ".toml";
+  } else {
+    std::string names;
+    for (const std::string& n : WorldNames()) names += (names.empty() ? "" : ", ") + n;
+    Fail(std::string(what) + " = " + Quoted(world) + ": unknown world; expected one of " + names +
+         " (configs/worlds/NAME.toml) or a FILE.toml");
+  }
+  const toml::table root = ParseToml(text, origin);
+  for (const auto& [key, node] : root) {
+    const std::string name(key.str());
+    if (name != "channel" && name != "trial") {
+      Fail(Where(key.source()) + "[" + name + "]: a world may set only [channel] and [trial]");
+    }
+  }
+  ApplyToml(root, config, {});
+}
+
 Config ApplyOverrides(Config base, const std::vector<std::string>& overrides) {
   for (const std::string& assignment : overrides) ApplyOverride(assignment, base);
   ValidateConfig(base);
@@ -352,6 +430,26 @@ void ValidateConfig(const Config& config) {
           Show(config, "trial.user_density_per_km2") +
               " must be >= " + Show(config, "trial.uav_density_per_km2") +
               " (a trial of U UAVs expects U x user/UAV density users, and needs at least U)");
+
+  // The hotspot keys mean something only for Thomas users: set with PPP users they would be
+  // silently ignored, so they are refused.
+  if (t.users != UserModel::kThomas) {
+    const TrialParams defaults;
+    for (const auto& [key, changed] :
+         {std::pair{"trial.cluster_density_per_km2",
+                    t.cluster_density_per_km2 != defaults.cluster_density_per_km2},
+          std::pair{"trial.cluster_sigma_m", t.cluster_sigma_m != defaults.cluster_sigma_m}}) {
+      Require(!changed, Show(config, key) + " applies only to trial.users = 'thomas', not " +
+                            Show(config, "trial.users"));
+    }
+  } else {
+    // A parent's daughters are drawn one by one: cap their mean as the users per UAV are.
+    Require(t.user_density_per_km2 <= kMaxUsersPerUav * t.cluster_density_per_km2,
+            Show(config, "trial.user_density_per_km2") +
+                " must be <= " + ShortestDouble(kMaxUsersPerUav) + " x " +
+                Show(config, "trial.cluster_density_per_km2") +
+                " (at most 1e5 expected users per hotspot)");
+  }
 
   const DdqnParams& d = config.ddqn;
   Require(d.replay_capacity >= d.batch_size,

@@ -52,18 +52,40 @@ class ConfigError : public InputError {
 };
 
 // Builds the configuration of a run: the defaults, then the TOML file at `toml_path` (if
-// given; sections are tables, every key optional), then each `key=value` of `overrides` in
-// order (a later override wins), then ValidateConfig. Top-level tables named in
-// `foreign_tables` are skipped (train, simulate and evaluate skip a preset's "sweep", which only
-// `fwuav sweep` reads); an unknown table is an error. Throws ConfigError, nothing else.
+// given; sections are tables, every key optional), then the named world (below), then each
+// `key=value` of `overrides` in order (a later override wins), then ValidateConfig. Top-level
+// tables named in `foreign_tables` are skipped (train, simulate and evaluate skip a preset's
+// "sweep", which only `fwuav sweep` reads); an unknown table is an error. Throws ConfigError,
+// nothing else.
+// The world: `world` if given ("" none; train, simulate, evaluate pass their --world), else the
+// last `sweep.world=NAME` of `overrides` (how `fwuav sweep --world` arrives); either is laid over
+// the file (ApplyWorld). Else a `world` in the file's own [sweep] table (when it is read) is laid
+// under the file, so that the file's [channel] and [trial] keys refine it.
 Config LoadConfig(const std::optional<std::string>& toml_path,
                   const std::vector<std::string>& overrides,
-                  const std::vector<std::string>& foreign_tables = {});
+                  const std::vector<std::string>& foreign_tables = {},
+                  const std::optional<std::string>& world = std::nullopt);
 
 // LoadConfig from TOML text; `origin` (a path, "configs/quick.toml") prefixes its messages.
 Config LoadConfigText(std::string_view toml_text, const std::string& origin,
                       const std::vector<std::string>& overrides,
-                      const std::vector<std::string>& foreign_tables = {});
+                      const std::vector<std::string>& foreign_tables = {},
+                      const std::optional<std::string>& world = std::nullopt);
+
+// The named worlds, configs/worlds/<name>.toml compiled in ("hotspots", "paper"), and the text
+// of one (nullopt for an unknown name). A world holds only [channel] and [trial] tables.
+std::vector<std::string> WorldNames();
+std::optional<std::string_view> WorldText(std::string_view name);
+
+// Whether `world` names a world: a built-in name, or a path ending in ".toml" (not read here).
+bool IsWorld(std::string_view world);
+
+// Lays world `world` over `config` (no validation): a built-in name, or a path ending in
+// ".toml" read from disk. Throws ConfigError for an unknown name ("WHAT = 'NAME': unknown
+// world; expected one of ..."), an unreadable or malformed file, or a table other than
+// [channel] and [trial] (naming the file and the table). `what` names the source of the name
+// in messages ("--world", "sweep.world").
+void ApplyWorld(Config& config, std::string_view world, std::string_view what = "--world");
 
 // `base` with the keys of one table of the TOML text (e.g. [ddqn]) applied on top, then
 // ValidateConfig: how a sweep's extra learner (a preset or a file) is laid over the sweep's

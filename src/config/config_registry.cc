@@ -127,6 +127,18 @@ Rule Names() {
           "a non-empty list of names without commas"};
 }
 
+// A named world (configs/worlds/NAME.toml), a world file FILE.toml, or "" (none).
+Rule WorldName() {
+  std::string text = "empty, one of";
+  const std::vector<std::string> names = WorldNames();
+  for (std::size_t i = 0; i < names.size(); ++i) text += (i == 0 ? " " : ", ") + names[i];
+  return {[](const Value& v) {
+            const auto* s = std::get_if<std::string>(&v);
+            return s != nullptr && (s->empty() || IsWorld(*s));
+          },
+          text + " or a FILE.toml"};
+}
+
 // The rule of a learner hyperparameter's limits (nn/dqn_learner.h's table): its interval with
 // the configuration's cap applied.
 Rule RuleOf(const HyperparameterInterval& limits) {
@@ -267,13 +279,24 @@ Registry BuildRegistry() {
       .Add("uav_density_per_km2", &TrialParams::uav_density_per_km2,
            "UAV density lambda_uav; area side L = sqrt(U / lambda_uav) [1/km^2]", Above(0))
       .Add("user_density_per_km2", &TrialParams::user_density_per_km2,
-           "user density lambda_user of the Poisson point process [1/km^2]", Above(0))
+           "mean user density lambda_user (of the PPP, or of the Thomas process) [1/km^2]",
+           Above(0))
       .Add("kmeans_max_iterations", &TrialParams::kmeans_max_iterations,
            "Lloyd iteration cap of the K-means center-points [-]", Between(1, 1'000'000))
       .Add("neighbours", &TrialParams::neighbours,
            "|U_i|: nearest center-points counted as neighbours of a UAV [-]", Between(0, 64))
       .Add("max_redraws", &TrialParams::max_redraws,
-           "redraws allowed when a trial has fewer users than UAVs [-]", Between(0, 1'000'000));
+           "redraws allowed when a trial has fewer users than UAVs [-]", Between(0, 1'000'000))
+      .AddEnum("users", &TrialParams::users,
+               "user placement: ppp (the paper's, uniform) or thomas (hotspots: a Thomas cluster "
+               "process of the same mean density) [-]",
+               {{"ppp", UserModel::kPpp}, {"thomas", UserModel::kThomas}})
+      .Add("cluster_density_per_km2", &TrialParams::cluster_density_per_km2,
+           "lambda_parent: density of the hotspot centres, users = thomas only [1/km^2]",
+           Between(0, 10'000, /*lo_open=*/true))
+      .Add("cluster_sigma_m", &TrialParams::cluster_sigma_m,
+           "sigma: spread of a hotspot, per axis, users = thomas only [m]",
+           Between(0, 10'000, /*lo_open=*/true));
 
   SectionBuilder<FlightParams>(r, "flight", &Config::flight,
                                "Kinematics and episode timing (model.md §2)")
@@ -438,7 +461,11 @@ Registry BuildRegistry() {
            "learners trained and evaluated at every fleet size: ddqn (this configuration's), a "
            "preset name or a TOML file whose [ddqn] table is laid over it; the first also "
            "evaluates the heuristics, the others go to uNN/NAME/ (--learners) [-]",
-           Names());
+           Names())
+      .Add("world", &SweepParams::world,
+           "named world configs/worlds/NAME.toml laid over the configuration's [channel] and "
+           "[trial] tables (--world); empty: none [-]",
+           WorldName());
 
   return r;
 }

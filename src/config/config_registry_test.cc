@@ -22,7 +22,7 @@ TEST(ConfigRegistryTest, KeysAreUniqueAndWellFormed) {
     EXPECT_NE(entry.help.find('['), std::string::npos) << entry.key << ": help names no unit";
   }
   EXPECT_EQ(Sections().size(), 9u);
-  EXPECT_EQ(Entries().size(), 75u);
+  EXPECT_EQ(Entries().size(), 79u);  // 75 + trial.users, cluster_density/sigma, sweep.world
 }
 
 TEST(ConfigRegistryTest, EveryDefaultSatisfiesItsRule) {

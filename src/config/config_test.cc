@@ -54,6 +54,9 @@ const std::vector<std::string>& EveryKeyChanged() {
       "trial.kmeans_max_iterations=77",
       "trial.neighbours=4",
       "trial.max_redraws=9",
+      "trial.users=thomas",
+      "trial.cluster_density_per_km2=0.25",
+      "trial.cluster_sigma_m=80",
       "flight.timestep_s=1.5",
       "flight.steps=120",
       "flight.radius_min_m=40",
@@ -124,6 +127,7 @@ const std::vector<std::string>& EveryKeyChanged() {
       "sweep.log_steps_episodes=2",
       "sweep.oracle_trials=5",
       "sweep.learners=ddqn, improved,my file.toml",
+      "sweep.world=hotspots",
   };
   return overrides;
 }
@@ -184,6 +188,103 @@ TEST(ConfigTest, DefaultsAreTheSpecValues) {
   EXPECT_EQ(c.ddqn.epsilon_start, 1.0);
   EXPECT_EQ(c.ddqn.epsilon_decay, 0.99995);
   EXPECT_EQ(c.ddqn.epsilon_min, 0.001);
+}
+
+TEST(ConfigTest, UsersDefaultToThePaperPppAndHotspotKeysToSpec) {
+  const Config c;
+  EXPECT_EQ(c.trial.users, UserModel::kPpp);
+  EXPECT_EQ(GetConfigValue(c, "trial.users"), "ppp");
+  EXPECT_EQ(c.trial.cluster_density_per_km2, 0.5);
+  EXPECT_EQ(c.trial.cluster_sigma_m, 100.0);
+  EXPECT_EQ(c.sweep.world, "");
+  const Config t = LoadConfig(std::nullopt, {"trial.users=thomas", "trial.cluster_sigma_m=50",
+                                             "trial.cluster_density_per_km2=2"});
+  EXPECT_EQ(t.trial.users, UserModel::kThomas);
+  EXPECT_EQ(t.trial.cluster_sigma_m, 50.0);
+  EXPECT_EQ(t.trial.cluster_density_per_km2, 2.0);
+}
+
+// ---------------------------------------------------------------------------------------
+// Named worlds.
+
+TEST(WorldTest, TheBuiltInWorldsAreHotspotsAndPaper) {
+  EXPECT_EQ(WorldNames(), (std::vector<std::string>{"hotspots", "paper"}));
+  EXPECT_TRUE(IsWorld("paper"));
+  EXPECT_TRUE(IsWorld("my.toml"));
+  EXPECT_FALSE(IsWorld("mars"));
+  EXPECT_FALSE(WorldText("mars").has_value());
+}
+
+TEST(WorldTest, PaperIsTheDefaultsAndHotspotsOnlyMovesTheUsers) {
+  const nlohmann::json defaults = ConfigToJson(Config{});
+  EXPECT_EQ(ConfigToJson(LoadConfig(std::nullopt, {}, {}, "paper")), defaults);
+  const Config h = LoadConfig(std::nullopt, {}, {}, "hotspots");
+  EXPECT_EQ(h.trial.users, UserModel::kThomas);
+  EXPECT_EQ(h.trial.cluster_density_per_km2, 0.5);
+  EXPECT_EQ(h.trial.cluster_sigma_m, 100.0);
+  nlohmann::json j = ConfigToJson(h);
+  j["trial"]["users"] = "ppp";
+  EXPECT_EQ(j, defaults);  // the paper's channel and everything else
+}
+
+TEST(WorldTest, TheWorldGoesOverThePresetAndUnderSet) {
+  const std::string quick(*PresetText("quick"));
+  const Config c = LoadConfigText(quick, "configs/quick.toml", {}, {"sweep"}, "hotspots");
+  EXPECT_EQ(c.trial.users, UserModel::kThomas);
+  EXPECT_EQ(c.ddqn.batch_size, 64);  // quick's
+  const std::string file = "[trial]\nusers = \"thomas\"\ncluster_sigma_m = 50\n";
+  EXPECT_EQ(LoadConfigText(file, "f.toml", {}, {}, "hotspots").trial.cluster_sigma_m, 100.0);
+  EXPECT_EQ(LoadConfigText(file, "f.toml", {"trial.cluster_sigma_m=70"}, {}, "hotspots")
+                .trial.cluster_sigma_m,
+            70.0);
+  // --set after the world may also undo it.
+  EXPECT_EQ(LoadConfig(std::nullopt, {"trial.users=ppp"}, {}, "hotspots").trial.users,
+            UserModel::kPpp);
+}
+
+TEST(WorldTest, SweepWorldArrivesAsAnOverrideOrFromTheFile) {
+  // `fwuav sweep --world hotspots` is the override sweep.world=hotspots: over the file.
+  const std::string file = "[trial]\nusers = \"thomas\"\ncluster_sigma_m = 50\n";
+  const Config over = LoadConfigText(file, "f.toml", {"sweep.world=hotspots"});
+  EXPECT_EQ(over.sweep.world, "hotspots");
+  EXPECT_EQ(over.trial.cluster_sigma_m, 100.0);
+  // A world named in the file's own [sweep] table goes under the file's tables.
+  const Config under = LoadConfigText(
+      "[sweep]\nworld = \"hotspots\"\n[trial]\ncluster_sigma_m = 50\n", "g.toml", {});
+  EXPECT_EQ(under.sweep.world, "hotspots");
+  EXPECT_EQ(under.trial.users, UserModel::kThomas);
+  EXPECT_EQ(under.trial.cluster_sigma_m, 50.0);
+  // ... and is skipped with the table by train, simulate and evaluate.
+  EXPECT_EQ(LoadConfigText("[sweep]\nworld = \"hotspots\"\n", "g.toml", {}, {"sweep"}).trial.users,
+            UserModel::kPpp);
+  // A written configuration reads back as it was, its world included.
+  const Config every = LoadConfig(std::nullopt, EveryKeyChanged());
+  const std::string path = WriteFile("world_round_trip.toml", ConfigToToml(every));
+  ExpectSameConfig(LoadConfig(path, {}), every);
+}
+
+TEST(WorldTest, BadWorldsAreOneLineErrors) {
+  const std::string unknown = ErrorOf([] { LoadConfig(std::nullopt, {}, {}, "mars"); });
+  EXPECT_EQ(unknown,
+            "config: --world = 'mars': unknown world; expected one of hotspots, paper "
+            "(configs/worlds/NAME.toml) or a FILE.toml");
+  EXPECT_THAT(SetError({"sweep.world=mars"}),
+              HasSubstr("sweep.world = 'mars': unknown world; expected one of hotspots, paper"));
+  const std::string bad =
+      WriteFile("bad_world.toml", "[trial]\nusers = \"thomas\"\n[ddqn]\nbatch_size = 8\n");
+  const std::string message = ErrorOf([&] { LoadConfig(std::nullopt, {}, {}, bad); });
+  EXPECT_THAT(message, HasSubstr(bad + ":3:2: [ddqn]: a world may set only [channel] and [trial]"));
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+  const std::string sweep_table = WriteFile("sweep_world.toml", "[sweep]\nseeds = 2\n");
+  EXPECT_THAT(ErrorOf([&] { LoadConfig(std::nullopt, {}, {}, sweep_table); }),
+              HasSubstr("[sweep]: a world may set only [channel] and [trial]"));
+  // A world file's own keys are checked like any other file's.
+  const std::string typo = WriteFile("typo_world.toml", "[trial]\nuser = \"thomas\"\n");
+  EXPECT_THAT(ErrorOf([&] { LoadConfig(std::nullopt, {}, {}, typo); }),
+              HasSubstr("unknown key 'trial.user' (did you mean 'trial.users'?)"));
+  const std::string good = WriteFile("good_world.toml", "[trial]\ncluster_sigma_m = 40\n");
+  EXPECT_THAT(ErrorOf([&] { LoadConfig(std::nullopt, {}, {}, good); }),
+              HasSubstr("trial.cluster_sigma_m = 40.0 applies only to trial.users = 'thomas'"));
 }
 
 TEST(ConfigTest, TomlFileOverridesDefaults) {
@@ -479,6 +580,21 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{{"flight.radius_step_m=0"}, {"flight.radius_step_m = 0.0"}},
         RuleCase{{"trial.user_density_per_km2=0"}, {"trial.user_density_per_km2 = 0.0"}},
         RuleCase{{"trial.neighbours=-1"}, {"trial.neighbours = -1: must be in [0, 64]"}},
+        RuleCase{{"trial.users=uniform"}, {"trial.users = 'uniform': must be one of ppp, thomas"}},
+        RuleCase{{"trial.cluster_sigma_m=50"},
+                 {"trial.cluster_sigma_m = 50.0 applies only to trial.users = 'thomas', not "
+                  "trial.users = 'ppp'"}},
+        RuleCase{{"trial.cluster_density_per_km2=1"},
+                 {"trial.cluster_density_per_km2 = 1.0 applies only to trial.users = 'thomas'"}},
+        RuleCase{{"trial.users=thomas", "trial.cluster_sigma_m=0"},
+                 {"trial.cluster_sigma_m = 0.0: must be in (0, 10000]"}},
+        RuleCase{{"trial.users=thomas", "trial.cluster_sigma_m=20000"},
+                 {"trial.cluster_sigma_m = 20000.0: must be in (0, 10000]"}},
+        RuleCase{{"trial.users=thomas", "trial.cluster_density_per_km2=-1"},
+                 {"trial.cluster_density_per_km2 = -1.0: must be in (0, 10000]"}},
+        RuleCase{{"trial.users=thomas", "trial.cluster_density_per_km2=1e-5"},
+                 {"trial.user_density_per_km2 = 10.0 must be <= 1e5 x "
+                  "trial.cluster_density_per_km2 = 1e-5 (at most 1e5 expected users per hotspot)"}},
         RuleCase{{"trial.user_density_per_km2=1e-9"},
                  {"trial.user_density_per_km2 = 1e-9 must be >= trial.uav_density_per_km2 = 0.2",
                   "needs at least U"}},

@@ -32,6 +32,10 @@ struct SweepParams {
   // itself; any other entry is a preset name or a TOML file whose [ddqn] table is laid over it
   // (OverlayTable), e.g. "improved" (configs/improved.toml). Names (ddqn.name) must differ.
   std::vector<std::string> learners = {"ddqn"};
+  // The named world (configs/worlds/NAME.toml, --world) laid over the configuration's [channel]
+  // and [trial] tables when it was loaded; "" none. Its effect is in those tables: this records
+  // the name (and a sweep in another world is another sweep).
+  std::string world;
 };
 
 // Parses a fleet-size spec: `START:STOP:STEP` (STOP included), `START:STOP` (step 1), or a

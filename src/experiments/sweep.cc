@@ -47,6 +47,7 @@ void RunSweepJob(const Config& learner_config, const SweepJob& job,
                                           {"eval_seed", job.eval_seed},
                                           {"sweep_seed", params.seed},
                                           {"seed_index", job.seed_index},
+                                          {"world", params.world},
                                           {"checkpoint_every", options.checkpoint_every},
                                           {"threads", options.threads}});
   WriteFileAtomic((fs::path(job.dir) / "config.json").string(), j.dump(2) + "\n");

@@ -94,6 +94,8 @@ nlohmann::json SweepConfigJson(const Config& config, const SweepRunOptions& opti
     }
     j["sweep"]["learners"] = list;
   }
+  // The same: a sweep in no named world compares with one written before worlds existed.
+  if (!params.world.empty()) j["sweep"]["world"] = params.world;
   return j;
 }
 
