@@ -73,25 +73,29 @@ def build_config(
     config: ConfigLike,
     preset: str | None,
     overrides: Mapping[str, Any] | None,
+    world: str | None = None,
 ) -> _core.Config:
-    """The run configuration as the CLI builds it: defaults <- file or preset <- overrides <-
-    steps. Raises ValueError with the CLI's one-line message."""
+    """The run configuration as the CLI builds it: defaults <- file or preset <- world (the
+    CLI's --world: configs/worlds/NAME.toml or a FILE.toml) <- overrides <- steps. Raises
+    ValueError with the CLI's one-line message."""
     extra = override_strings(overrides)
     if steps is not None:
         if isinstance(steps, bool) or not isinstance(steps, numbers.Integral):
             raise ValueError(f"steps = {steps!r}: expected an integer")
         extra.append(f"flight.steps={int(steps)}")
+    if world is not None and not isinstance(world, str):
+        raise ValueError(f"world = {world!r}: expected a name such as 'hotspots'")
     if isinstance(config, _core.Config):
         if preset is not None:
             raise ValueError("config and preset: give one of them, not both")
-        return config.with_overrides(extra)
+        return config.with_overrides(extra, world)
     if config is not None:
         config = os.fspath(config)
         if not os.path.isfile(config):
             raise ValueError(f"config = {config!r}: no such file")
     if preset is not None and not isinstance(preset, str):
         raise ValueError(f"preset = {preset!r}: expected a name such as 'quick'")
-    return _core.load_config(config, preset, extra)
+    return _core.load_config(config, preset, extra, world)
 
 
 def fleet_size(uavs: int | None, scenario: _core.Trial | None) -> int:
@@ -333,6 +337,7 @@ class SessionViews:
         scenario: Any,
         render_mode: str | None,
         max_cycles: int | None,
+        world: str | None = None,
     ) -> None:
         """The set-up both envs share: the factory arguments (kept for pickling), the validated
         configuration, the trial source, the C++ session, the agent names and the spaces.
@@ -347,9 +352,10 @@ class SessionViews:
             scenario=scenario,
             render_mode=render_mode,
             max_cycles=max_cycles,
+            world=world,
         )
         self.render_mode = check_render_mode(render_mode)
-        self.config = build_config(steps_from(steps, max_cycles), config, preset, overrides)
+        self.config = build_config(steps_from(steps, max_cycles), config, preset, overrides, world)
         trial = load_scenario(scenario, self.config)
         self.num_uavs = fleet_size(uavs, trial)
         if communication == "config":

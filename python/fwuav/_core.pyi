@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CheckpointPolicy', 'Config', 'MAX_EPISODES', 'MAX_STEPS', 'MAX_UAVS', 'NUM_ACTIONS', 'STATE_FEATURES', 'STATE_NEIGHBOURS', 'Session', 'Trial', 'VectorSession', 'action_names', 'action_range', 'config_from_json', 'config_keys', 'csv_headers', 'load_config', 'load_scenario', 'measurement_names', 'observation_layout', 'preset_names', 'state_names', 'strategies']
+__all__: list[str] = ['CheckpointPolicy', 'Config', 'MAX_EPISODES', 'MAX_STEPS', 'MAX_UAVS', 'NUM_ACTIONS', 'STATE_FEATURES', 'STATE_NEIGHBOURS', 'Session', 'Trial', 'VectorSession', 'action_names', 'action_range', 'config_from_json', 'config_keys', 'csv_headers', 'load_config', 'load_scenario', 'measurement_names', 'observation_layout', 'preset_names', 'state_names', 'strategies', 'world_names']
 class Config:
     """
     A validated run configuration (as `fwuav config` prints it)
@@ -21,9 +21,9 @@ class Config:
         ...
     def to_toml(self) -> str:
         ...
-    def with_overrides(self, arg0: collections.abc.Sequence[str]) -> Config:
+    def with_overrides(self, overrides: collections.abc.Sequence[str], world: str | None = None) -> Config:
         """
-        A copy with `key=value` overrides applied and validated
+        A copy with the named world (configs/worlds/NAME.toml or a FILE.toml) laid over it, then `key=value` overrides applied, validated
         """
     @property
     def steps(self) -> int:
@@ -174,7 +174,7 @@ def csv_headers() -> dict[str, str]:
     """
     The headers of episodes.csv, steps.csv, training.csv and sweep.csv, as the CLI writes them
     """
-def load_config(path: str | None, preset: str | None, overrides: collections.abc.Sequence[str]) -> Config:
+def load_config(path: str | None, preset: str | None, overrides: collections.abc.Sequence[str], world: str | None = None) -> Config:
     ...
 def load_scenario(path: str, config: Config) -> Trial:
     ...
@@ -187,6 +187,8 @@ def observation_layout(config: Config) -> tuple[list[str], numpy.typing.NDArray[
     (names, low, high) of the stacked observation under the configuration's ddqn.action_encoding and ddqn.state_stack (python/layout.h)
     """
 def preset_names() -> list[str]:
+    ...
+def world_names() -> list[str]:
     ...
 def state_names(uavs: typing.SupportsInt | typing.SupportsIndex) -> list[str]:
     """

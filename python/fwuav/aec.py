@@ -52,10 +52,20 @@ class FwuavAECEnv(_common.SessionViews, AECEnv):
         scenario: str | os.PathLike[str] | None = None,
         render_mode: str | None = None,
         max_cycles: int | None = None,
+        world: str | None = None,
     ) -> None:
         super().__init__()
         self._init_session(
-            "config", uavs, steps, config, preset, overrides, scenario, render_mode, max_cycles
+            "config",
+            uavs,
+            steps,
+            config,
+            preset,
+            overrides,
+            scenario,
+            render_mode,
+            max_cycles,
+            world,
         )
         self.agents: list[AgentID] = []
         self.rewards: dict[AgentID, float] = {}

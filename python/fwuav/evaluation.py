@@ -89,6 +89,7 @@ def run_config(
     config: _common.ConfigLike,
     preset: str | None,
     overrides: Mapping[str, Any] | None,
+    world: str | None = None,
 ) -> _core.Config:
     """The configuration a policy is flown with, as ``fwuav evaluate`` builds it: without
     ``config`` and ``preset``, the policy's own ``config`` (a checkpoint's) if it has one, under
@@ -97,8 +98,8 @@ def run_config(
     own = getattr(policy, "config", None)
     own = own if isinstance(own, _core.Config) else None
     if own is not None and config is None and preset is None:
-        return _common.build_config(steps, own, None, overrides)
-    cfg = _common.build_config(steps, config, preset, overrides)
+        return _common.build_config(steps, own, None, overrides, world)
+    cfg = _common.build_config(steps, config, preset, overrides, world)
     if own is not None:
         doc = json.loads(cfg.to_json())
         doc["ddqn"] = json.loads(own.to_json())["ddqn"]
@@ -204,6 +205,7 @@ def evaluate(
     overrides: Mapping[str, Any] | None = None,
     steps: int | None = None,
     protocol: str = "parallel",
+    world: str | None = None,
 ) -> list[EpisodeRow]:
     """Flies `policy` (its actions as it gives them: evaluate adds no exploration) on the trials
     of ``fwuav evaluate --seed SEED --episodes N`` (episode k: trial k of the seed, for
@@ -218,8 +220,9 @@ def evaluate(
     (not a heuristic's or an oracle's). `protocol`: "parallel" (:func:`fwuav.parallel_env`,
     simultaneous moves) or "aec" (:func:`fwuav.aec_env`, the paper's turn order, in which a
     checkpoint of ``fwuav train`` flies as ``fwuav evaluate`` flies it). `config`, `preset`,
-    `overrides`, `steps`: the configuration, as for the envs; without `config` and `preset` a
-    policy's own ``config`` is used (a checkpoint's, as ``fwuav evaluate`` does).
+    `overrides`, `steps`, `world`: the configuration, as for the envs; without `config` and
+    `preset` a policy's own ``config`` is used (a checkpoint's, as ``fwuav evaluate`` does),
+    with `world` (``fwuav evaluate --world``) laid over it.
 
     With `out`, also writes OUT/episodes.csv (byte for byte the CLI's format) and
     OUT/config.json (every parameter, the seed, "run": how it was flown), each atomically and
@@ -240,7 +243,7 @@ def evaluate(
         raise ValueError(f"protocol = {protocol!r}: expected 'parallel' or 'aec'")
     if isinstance(policy, policies.CheckpointPolicy) and policy.uavs != u:
         raise ValueError(f"uavs = {u}: the checkpoint's fleet has {policy.uavs} UAVs")
-    cfg = run_config(policy, steps, config, preset, overrides)
+    cfg = run_config(policy, steps, config, preset, overrides, world)
     from .aec import FwuavAECEnv
     from .parallel import FwuavParallelEnv
 
@@ -264,6 +267,7 @@ def evaluate(
             "checkpoint": getattr(policy, "path", "")
             if isinstance(policy, policies.CheckpointPolicy)
             else "",
+            "world": world or "",
         }
         write_run(out, "episodes.csv", episodes_csv(rows), cfg, "evaluate", s, run)
     return rows

@@ -79,9 +79,19 @@ class FwuavParallelEnv(_common.SessionViews, ParallelEnv):
         scenario: str | os.PathLike[str] | None = None,
         render_mode: str | None = None,
         max_cycles: int | None = None,
+        world: str | None = None,
     ) -> None:
         self._init_session(
-            "previous", uavs, steps, config, preset, overrides, scenario, render_mode, max_cycles
+            "previous",
+            uavs,
+            steps,
+            config,
+            preset,
+            overrides,
+            scenario,
+            render_mode,
+            max_cycles,
+            world,
         )
         self.agents: list[AgentID] = []
 

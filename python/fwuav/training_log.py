@@ -61,6 +61,7 @@ class TrainingLog:
         overrides: Mapping[str, Any] | None = None,
         steps: int | None = None,
         heuristics: Sequence[str] = HEURISTICS,
+        world: str | None = None,
     ) -> None:
         self.name = check_name(name)
         self.uavs = _integer("uavs", uavs, 1, _core.MAX_UAVS)
@@ -70,7 +71,7 @@ class TrainingLog:
             raise ValueError(f"heuristics: {unknown[0]!r} is not one of {', '.join(HEURISTICS)}")
         # min-radius first (the baseline), then the others in the CLI's order.
         self.heuristics = [h for h in HEURISTICS if h == "min-radius" or h in heuristics]
-        self.config = _common.build_config(steps, config, preset, overrides)
+        self.config = _common.build_config(steps, config, preset, overrides, world)
         self.folder = os.fspath(out)
         self.path = os.path.join(self.folder, "training.csv")
         if os.path.exists(self.path):
@@ -84,6 +85,7 @@ class TrainingLog:
                 "strategies": [self.name],
                 "uavs": self.uavs,
                 "heuristics": self.heuristics,
+                "world": world or "",
             }
             write_text_atomically(cfg_path, run_config_json(self.config, "train", self.seed, run))
         write_text_atomically(self.path, ",".join(TRAINING_COLUMNS) + "\n")

@@ -68,6 +68,7 @@ class VectorEnv:
         overrides: Mapping[str, Any] | None = None,
         scenario: str | os.PathLike[str] | None = None,
         threads: int | None = None,
+        world: str | None = None,
     ) -> None:
         if isinstance(num_envs, bool) or not isinstance(num_envs, numbers.Integral):
             raise ValueError(f"num_envs = {num_envs!r}: expected an integer")
@@ -84,8 +85,9 @@ class VectorEnv:
             overrides=_common.copied(overrides),
             scenario=scenario,
             threads=threads,
+            world=world,
         )
-        self.config: _core.Config = _common.build_config(steps, config, preset, overrides)
+        self.config: _core.Config = _common.build_config(steps, config, preset, overrides, world)
         trial = _common.load_scenario(scenario, self.config)
         self.num_uavs: int = _common.fleet_size(uavs, trial)
         self._vec: _core.VectorSession = _core.VectorSession(

@@ -41,7 +41,10 @@ Communication CommunicationByName(const std::string& name) {
 
 Config LoadPyConfig(const std::optional<std::string>& path,
                     const std::optional<std::string>& preset,
-                    const std::vector<std::string>& overrides) {
+                    const std::vector<std::string>& overrides,
+                    const std::optional<std::string>& world) {
+  // As the CLI's --world: laid over the file or preset, before the overrides ("" none).
+  const std::string w = world.value_or("");
   if (path && preset) {
     throw InputError("config and preset: give one of them, not both");
   }
@@ -52,9 +55,9 @@ Config LoadPyConfig(const std::optional<std::string>& path,
       for (const std::string& n : PresetNames()) names += (names.empty() ? "" : ", ") + n;
       throw InputError("preset = '" + *preset + "': expected one of " + names);
     }
-    return LoadConfigText(*text, "configs/" + *preset + ".toml", overrides, {"sweep"});
+    return LoadConfigText(*text, "configs/" + *preset + ".toml", overrides, {"sweep"}, w);
   }
-  return LoadConfig(path, overrides, {"sweep"});
+  return LoadConfig(path, overrides, {"sweep"}, w);
 }
 
 template <typename T>
@@ -160,8 +163,15 @@ PYBIND11_MODULE(_core, m) {
       .def("get", [](const Config& c, const std::string& key) { return GetConfigValue(c, key); })
       .def(
           "with_overrides",
-          [](const Config& c, const std::vector<std::string>& o) { return ApplyOverrides(c, o); },
-          "A copy with `key=value` overrides applied and validated")
+          [](const Config& c, const std::vector<std::string>& o,
+             const std::optional<std::string>& world) {
+            Config copy = c;
+            if (world && !world->empty()) ApplyWorld(copy, *world, "world");
+            return ApplyOverrides(std::move(copy), o);
+          },
+          py::arg("overrides"), py::arg("world") = py::none(),
+          "A copy with the named world (configs/worlds/NAME.toml or a FILE.toml) laid over it, "
+          "then `key=value` overrides applied, validated")
       .def_property_readonly("steps", [](const Config& c) { return c.flight.steps; })
       .def(py::pickle(
           [](const Config& c) { return ConfigToJson(c).dump(); },
@@ -186,8 +196,10 @@ PYBIND11_MODULE(_core, m) {
       "ddqn.action_encoding and ddqn.state_stack (python/layout.h)");
   m.def("config_from_json",
         [](const std::string& s) { return ConfigFromJson(nlohmann::json::parse(s), "config"); });
-  m.def("load_config", &LoadPyConfig, py::arg("path"), py::arg("preset"), py::arg("overrides"));
+  m.def("load_config", &LoadPyConfig, py::arg("path"), py::arg("preset"), py::arg("overrides"),
+        py::arg("world") = py::none());
   m.def("preset_names", &PresetNames);
+  m.def("world_names", &WorldNames);
   m.def("config_keys", &ConfigKeys);
   m.def("strategies", &SessionStrategies);
 
