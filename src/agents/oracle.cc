@@ -102,8 +102,46 @@ std::vector<double> Every(const std::vector<double>& grid, double step, double u
 
 }  // namespace
 
-OraclePolicy::OraclePolicy(const WorldParams& world, const OracleParams& params)
-    : world_(world), params_(params) {}
+namespace {
+
+// Two trials are the same when every drawn quantity is (neighbours follow from the centers).
+bool SameTrial(const Trial& a, const Trial& b) {
+  return a.area_m == b.area_m && a.user_x_m == b.user_x_m && a.user_y_m == b.user_y_m &&
+         a.center_x_m == b.center_x_m && a.center_y_m == b.center_y_m &&
+         a.phase_rad == b.phase_rad && a.radius_m == b.radius_m && a.height_m == b.height_m &&
+         a.mobility_seed == b.mobility_seed;
+}
+
+}  // namespace
+
+std::optional<EpisodeStart> OracleSearchCache::Find(const Trial& trial,
+                                                    std::uint64_t episode_seed) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const Entry& e : entries_) {
+    if (e.episode_seed == episode_seed && SameTrial(e.trial, trial)) return e.start;
+  }
+  return std::nullopt;
+}
+
+void OracleSearchCache::Insert(const Trial& trial, std::uint64_t episode_seed,
+                               const EpisodeStart& start) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (entries_.size() == kEntries) entries_.pop_front();
+  entries_.push_back({trial, episode_seed, start});
+}
+
+OraclePolicy::OraclePolicy(const WorldParams& world, const OracleParams& params,
+                           std::shared_ptr<OracleSearchCache> cache)
+    : world_(world), params_(params), cache_(std::move(cache)) {}
+
+EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
+  if (cache_) {
+    if (std::optional<EpisodeStart> found = cache_->Find(trial, episode_seed)) return *found;
+  }
+  EpisodeStart start = Search(trial, episode_seed);
+  if (cache_) cache_->Insert(trial, episode_seed, start);
+  return start;
+}
 
 std::vector<double> OraclePolicy::RadiusGrid(const Trial&) const {
   const FlightParams& f = world_.flight;
@@ -130,7 +168,7 @@ double OraclePolicy::StaticEe(const Trial& trial, const std::vector<double>& rad
   return scorer.Bits(0, radius_m[0], height_m[0]) / FleetEnergyJ(world_, radius_m);
 }
 
-EpisodeStart OraclePolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
+EpisodeStart OraclePolicy::Search(const Trial& trial, std::uint64_t episode_seed) {
   const int u = trial.uavs();
   const FlightParams& f = world_.flight;
   const std::vector<double> radii = RadiusGrid(trial);

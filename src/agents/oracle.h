@@ -1,6 +1,11 @@
 #ifndef FWUAV_AGENTS_ORACLE_H_
 #define FWUAV_AGENTS_ORACLE_H_
 
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +29,32 @@ namespace fwuav {
 // joint problem: the result is a lower bound on the best static orbits, not a certificate.
 // Cost per trial ~ (2 + restarts) * rounds * U * (coarse + fine candidates) * T * N link
 // evaluations.
+//
+// The search is a pure function of (world, params, trial, episode seed) and costs seconds to
+// minutes per trial, and wherever the oracle runs oracle-transit runs the same search on the same
+// trial: policies made with one OracleSearchCache (one configuration: BaselineFactory) share
+// their results, so each trial is searched once.
+class OracleSearchCache {
+ public:
+  std::optional<EpisodeStart> Find(const Trial& trial, std::uint64_t episode_seed) const;
+  void Insert(const Trial& trial, std::uint64_t episode_seed, const EpisodeStart& start);
+
+ private:
+  struct Entry {
+    Trial trial;
+    std::uint64_t episode_seed;
+    EpisodeStart start;
+  };
+  static constexpr std::size_t kEntries = 16;  // a few trials per worker thread
+  mutable std::mutex mutex_;
+  std::deque<Entry> entries_;
+};
+
 class OraclePolicy : public Policy {
  public:
-  explicit OraclePolicy(const WorldParams& world, const OracleParams& params = {});
+  // `cache`: shared with the other oracle policies of the same world and params (or none).
+  explicit OraclePolicy(const WorldParams& world, const OracleParams& params = {},
+                        std::shared_ptr<OracleSearchCache> cache = nullptr);
   std::string name() const override { return "oracle"; }
   EpisodeStart Start(const Trial& trial, std::uint64_t episode_seed) override;
   void Act(const Environment& env, std::span<int> actions) override;
@@ -41,8 +69,11 @@ class OraclePolicy : public Policy {
   std::vector<double> HeightGrid(const Trial& trial, int uav) const;
 
  private:
+  EpisodeStart Search(const Trial& trial, std::uint64_t episode_seed);
+
   WorldParams world_;
   OracleParams params_;
+  std::shared_ptr<OracleSearchCache> cache_;
 };
 
 }  // namespace fwuav

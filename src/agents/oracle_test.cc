@@ -182,6 +182,33 @@ TEST(OracleTest, MoreRestartsAndRoundsNeverLoseAndRepeatFromTheSeed) {
   }
 }
 
+TEST(OracleTest, SharedCacheReturnsTheSearchOfTheSameTrialAndSeedOnly) {
+  WorldParams w;
+  w.flight.steps = 6;
+  auto cache = std::make_shared<OracleSearchCache>();
+  OraclePolicy cached(w, {}, cache), fresh(w);
+  OracleTransitPolicy transit(w, {}, cache);
+  Rng rng(DeriveSeed(11, RngStream::kTrial, 0));
+  const Trial a = DrawTrial(3, SparseUsers(), w.flight, rng);
+  const Trial b = DrawTrial(3, SparseUsers(), w.flight, rng);
+  EXPECT_FALSE(cache->Find(a, 1).has_value());
+  const EpisodeStart s = cached.Start(a, 1);
+  const std::optional<EpisodeStart> hit = cache->Find(a, 1);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->radius_m, s.radius_m);
+  EXPECT_EQ(hit->height_m, s.height_m);
+  EXPECT_FALSE(cache->Find(a, 2).has_value());  // another episode seed: another search
+  EXPECT_FALSE(cache->Find(b, 1).has_value());  // another trial
+  // oracle-transit flies to the cached orbits, which are the uncached search's.
+  transit.Start(a, 1);
+  EXPECT_EQ(transit.target_radius_m(), fresh.Start(a, 1).radius_m);
+  EXPECT_EQ(transit.target_height_m(), fresh.Start(a, 1).height_m);
+  // A trial differing in one user's position is not a hit.
+  Trial moved = a;
+  moved.user_x_m[0] += 1.0;
+  EXPECT_FALSE(cache->Find(moved, 1).has_value());
+}
+
 TEST(OracleTransitTest, FliesRadiusThenHeightToTheOraclesOrbitsOneIncrementAStep) {
   WorldParams w;
   w.flight.steps = 120;  // long enough to reach any target: (r_max - r_min) / r_inc = 45 steps

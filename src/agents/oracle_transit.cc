@@ -6,8 +6,9 @@
 
 namespace fwuav {
 
-OracleTransitPolicy::OracleTransitPolicy(const WorldParams& world, const OracleParams& params)
-    : flight_(world.flight), oracle_(world, params) {}
+OracleTransitPolicy::OracleTransitPolicy(const WorldParams& world, const OracleParams& params,
+                                         std::shared_ptr<OracleSearchCache> cache)
+    : flight_(world.flight), oracle_(world, params, std::move(cache)) {}
 
 EpisodeStart OracleTransitPolicy::Start(const Trial& trial, std::uint64_t episode_seed) {
   const EpisodeStart orbits = oracle_.Start(trial, episode_seed);

@@ -27,7 +27,8 @@ inline bool IsOracle(std::string_view name) { return name == "oracle" || name ==
 // costs any strategy that starts at r_min. Its search is the oracle's (same cost per trial).
 class OracleTransitPolicy : public Policy {
  public:
-  explicit OracleTransitPolicy(const WorldParams& world, const OracleParams& params = {});
+  explicit OracleTransitPolicy(const WorldParams& world, const OracleParams& params = {},
+                               std::shared_ptr<OracleSearchCache> cache = nullptr);
   std::string name() const override { return "oracle-transit"; }
   EpisodeStart Start(const Trial& trial, std::uint64_t episode_seed) override;
   void Act(const Environment& env, std::span<int> actions) override;

@@ -20,9 +20,12 @@ namespace fwuav {
 PolicyFactory BaselineFactory(const Config& config) {
   const WorldParams world = WorldOf(config);
   const OracleParams oracle = config.oracle;
-  return [world, oracle](const std::string& name) -> std::unique_ptr<Policy> {
-    if (name == "oracle") return std::make_unique<OraclePolicy>(world, oracle);
-    if (name == "oracle-transit") return std::make_unique<OracleTransitPolicy>(world, oracle);
+  auto cache = std::make_shared<OracleSearchCache>();  // each trial searched once, for both
+  return [world, oracle, cache](const std::string& name) -> std::unique_ptr<Policy> {
+    if (name == "oracle") return std::make_unique<OraclePolicy>(world, oracle, cache);
+    if (name == "oracle-transit") {
+      return std::make_unique<OracleTransitPolicy>(world, oracle, cache);
+    }
     return MakeHeuristic(name, world.flight);
   };
 }
