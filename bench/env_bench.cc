@@ -55,6 +55,39 @@ void BM_EnvStep(benchmark::State& state) {
 }
 BENCHMARK(BM_EnvStep)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(100);
 
+// BM_EnvStep with the channel model of model.md §11 selected: model 0 = paper, 1 = al-hourani
+// (urban), 2 = 3gpp-uma-av, 3 = 3gpp-umi-av; los 0 = db-mean, 1 = power-mean (the paper model
+// ignores it); the default cone antenna. Model 0 is BM_EnvStep itself, for side-by-side ratios.
+void BM_EnvStepModel(benchmark::State& state) {
+  const int uavs = static_cast<int>(state.range(2));
+  Config config;
+  config.flight.steps = 1 << 30;  // never done
+  config.channel.model = static_cast<ChannelModel>(state.range(0));
+  config.channel.los = state.range(1) == 0 ? LosMode::kDbMean : LosMode::kPowerMean;
+  const Trial trial = EpisodeTrial(config, uavs, 1, 0);
+  Environment env(WorldOf(config));
+  env.Reset(trial);
+  std::vector<int> up(uavs, 1), down(uavs, 2);
+  bool flip = false;
+  for (auto _ : state) {
+    env.Step(flip ? down : up);
+    flip = !flip;
+    benchmark::DoNotOptimize(env.total_throughput_bits());
+  }
+  const double links = static_cast<double>(uavs) * trial.users();
+  state.counters["users"] = trial.users();
+  LinkCounters(state, links);
+}
+BENCHMARK(BM_EnvStepModel)
+    ->ArgNames({"model", "los", "uavs"})
+    ->Args({0, 0, 20})
+    ->Args({1, 0, 20})
+    ->Args({1, 1, 20})
+    ->Args({2, 0, 20})
+    ->Args({2, 1, 20})
+    ->Args({3, 0, 20})
+    ->Args({3, 1, 20});
+
 void BM_Episode(benchmark::State& state) {
   const int uavs = static_cast<int>(state.range(0));
   Config config;  // T = 250

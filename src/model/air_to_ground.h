@@ -7,6 +7,8 @@
 // environment's vectorised kernel is checked against them. Users stand at ground level, so
 // d3D = sqrt(d^2 + h^2) with d the horizontal distance and h the UAV's height.
 
+#include "model/channel_params.h"
+
 namespace fwuav {
 
 // The speed of light [m/s], for the free-space term.
@@ -29,8 +31,8 @@ struct LinkLossDb {
   double sigma_nlos_db = 0.0;
 };
 
-// Al-Hourani, Kandeepan and Lardner (IEEE WCL 2014): the four environments' fits at 2 GHz.
-enum class AlHouraniEnvironment { kSuburban, kUrban, kDenseUrban, kHighriseUrban };
+// Al-Hourani, Kandeepan and Lardner (IEEE WCL 2014): the four environments' fits at 2 GHz
+// (AlHouraniEnvironment is declared in channel_params.h).
 struct AlHouraniFit {
   double a;           // S-curve parameters of P_LoS(theta_e) = 1 / (1 + a exp(-b (theta_e - a)))
   double b;           //   [degrees^-1]

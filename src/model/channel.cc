@@ -1,17 +1,81 @@
 #include "model/channel.h"
 
 #include <cmath>
+#include <string>
 
+#include "model/air_to_ground.h"
 #include "model/antenna.h"
+#include "util/errors.h"
 
 namespace fwuav {
+
+void ValidateChannelParams(const ChannelParams& params) {
+  switch (params.model) {
+    case ChannelModel::kPaper:
+      break;
+    case ChannelModel::kAlHourani:
+      switch (params.environment) {
+        case AlHouraniEnvironment::kSuburban:
+        case AlHouraniEnvironment::kUrban:
+        case AlHouraniEnvironment::kDenseUrban:
+        case AlHouraniEnvironment::kHighriseUrban:
+          break;
+        default:
+          throw InputError("channel.environment: unknown Al-Hourani environment " +
+                           std::to_string(static_cast<int>(params.environment)));
+      }
+      [[fallthrough]];
+    case ChannelModel::kUmaAv:
+    case ChannelModel::kUmiAv:
+      if (params.los == LosMode::kSampled) {
+        throw InputError(
+            "channel.los = sampled is not implemented yet (use db-mean or power-mean)");
+      }
+      if (params.los != LosMode::kDbMean && params.los != LosMode::kPowerMean) {
+        throw InputError("channel.los: unknown LoS mode " +
+                         std::to_string(static_cast<int>(params.los)));
+      }
+      if (!(params.carrier_ghz > 0.0) || !std::isfinite(params.carrier_ghz)) {
+        throw InputError("channel.carrier_ghz must be positive and finite, not " +
+                         std::to_string(params.carrier_ghz));
+      }
+      break;
+    default:
+      throw InputError("channel.model: unknown channel model " +
+                       std::to_string(static_cast<int>(params.model)));
+  }
+  if (params.antenna != AntennaPattern::kCone && params.antenna != AntennaPattern::kIsotropic) {
+    throw InputError("channel.antenna: unknown antenna pattern " +
+                     std::to_string(static_cast<int>(params.antenna)));
+  }
+}
 
 double ReceivedPowerW(double horizontal_distance_m, double height_m, const ChannelParams& params) {
   const double d = horizontal_distance_m;
   const double h = height_m;
-  const double gain = LinearFromDb(AntennaGainDb(OffVerticalAngleDeg(d, h), params));
-  return params.tx_power_w * LinearFromDb(params.near_field_loss_db) * gain *
-         std::pow(d * d + h * h, -params.pathloss_exponent / 2.0);
+  const double gain = params.antenna == AntennaPattern::kIsotropic
+                          ? 1.0
+                          : LinearFromDb(AntennaGainDb(OffVerticalAngleDeg(d, h), params));
+  if (params.model == ChannelModel::kPaper) {
+    return params.tx_power_w * LinearFromDb(params.near_field_loss_db) * gain *
+           std::pow(d * d + h * h, -params.pathloss_exponent / 2.0);
+  }
+  ValidateChannelParams(params);
+  LinkLossDb link;
+  switch (params.model) {
+    case ChannelModel::kAlHourani:
+      link = AlHouraniLossDb(params.environment, d, h, params.carrier_ghz);
+      break;
+    case ChannelModel::kUmaAv:
+      link = UmaAvLossDb(d, h, params.carrier_ghz);
+      break;
+    default:  // kUmiAv (ValidateChannelParams rejected everything else)
+      link = UmiAvLossDb(d, h, params.carrier_ghz);
+      break;
+  }
+  const double loss_db =
+      params.los == LosMode::kPowerMean ? PowerMeanLossDb(link) : DbMeanLossDb(link);
+  return params.tx_power_w * gain * LinearFromDb(-loss_db);
 }
 
 double Sinr(double serving_w, double interference_w, const ChannelParams& params) {

@@ -9,10 +9,20 @@
 
 namespace fwuav {
 
-// Received power of a user from a UAV (model.md §3 eq. 2), line-of-sight:
-//   S = p * c * mu(theta) * (d^2 + h^2)^(-alpha/2)   [W]
-// with c and mu converted from dB to linear. Scalar reference implementation.
+// Received power of a user from a UAV at horizontal distance d and height h > 0 [W]. Scalar
+// reference implementation in double precision (libm), for every model of params.model:
+//   paper (model.md §3 eq. 2):  S = p * c * mu(theta) * (d^2 + h^2)^(-alpha/2)
+//   §11 models:                 S = p * mu(theta) * 10^(-PL/10)
+// with c and mu converted from dB to linear, mu = 1 for AntennaPattern::kIsotropic, and PL the
+// model's path loss (air_to_ground.h) at f_c = params.carrier_ghz, combined over the LoS state
+// by DbMeanLossDb or PowerMeanLossDb (params.los). Throws InputError where
+// ValidateChannelParams does.
 double ReceivedPowerW(double horizontal_distance_m, double height_m, const ChannelParams& params);
+
+// Throws InputError for selections the channel does not implement (LosMode::kSampled with a §11
+// model), an enumerator out of range, or a carrier frequency that is not positive and finite.
+// Every entry point below calls it (once per call, not per link).
+void ValidateChannelParams(const ChannelParams& params);
 
 // SINR of the serving link (model.md §3 eq. 3): S_serving / (sum of other S + sigma^2).
 double Sinr(double serving_w, double interference_w, const ChannelParams& params);
@@ -34,8 +44,9 @@ struct LinkWorkspace {
 // Each user associates to the UAV of largest received power (ties: lowest index), gets
 // tau B log2(1 + SINR) bits; per-UAV sums are written to throughput_bits[i] and users_served[i].
 // Positions in metres; heights must be > 0. Fixed-sequence vector math (channel_kernel.cc): the
-// same bits in every build type; each received power within 6.2e-7 relative of ReceivedPowerW
-// (single-precision logarithm and exponential), sums and rates in double.
+// same bits in every build type. The paper model: each received power within 6.2e-7 relative of
+// ReceivedPowerW (single-precision logarithm and exponential), sums and rates in double. The §11
+// models: every per-link quantity in double, each power within 1e-12 relative (channel_kernel.cc).
 void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const double> user_x_m,
                  std::span<const double> user_y_m, std::span<const double> uav_x_m,
                  std::span<const double> uav_y_m, std::span<const double> uav_height_m,

@@ -49,7 +49,9 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <vector>
 
+#include "model/air_to_ground.h"
 #include "model/antenna.h"
 #include "model/channel.h"
 #include "model/simd_math.h"
@@ -198,18 +200,313 @@ struct LinkConstants {
   float floor_c_hi, floor_c_lo, nha_hi, nha_lo, nha_log2e;
 };
 
+// ---- The §11 models (al-hourani, 3gpp-uma-av, 3gpp-umi-av) ----
+//
+// Every per-link quantity in double precision, with the fixed-sequence functions of simd_math.h
+// (Log2, Atan, Exp2, Sqrt) on the machine's native register (simd::F64N: 4 doubles with AVX2, 8
+// with AVX-512; GCC lowers the 64-byte registers of the paper's kernel badly without AVX-512,
+// and the lane width changes no result). One template instance per (model, LoS mode, antenna),
+// chosen by one switch per call (DispatchModel): no branch on the model inside the loops.
+//
+// In log2 units (k = log2(10)/10 per dB, l = log2 d3D^2 = log2(d^2 + h^2)), a path loss
+// A + B log10(d3D) dB is the gain -A k - (B / 20) l, since log10 d3D = log10(2) l / 2 and
+// log10(2) log2(10) = 1. With base = log2 p + mu_dB k (mu_dB = 0 for the isotropic antenna):
+//   3GPP db-mean:     S = 2^(base + P g_LoS + (1 - P) g_NLoS)
+//   3GPP power-mean:  S = P 2^(base + g_LoS) + (1 - P) 2^(base + g_NLoS)
+// with the height terms (log10 of the clamped h, d1, p1, the slopes B / 20) once per UAV, and per
+// link l, d = sqrt(d^2) and P = q + 2^(-d log2(e) / p1) (1 - q), q = d1 / max(d, d1), which is
+// exactly 1 for d <= d1. UMi's maxima of losses are minima of gains.
+// Al-Hourani's free-space term is 1 / d3D^2 exactly, so no logarithm: with the constant
+// D = (eta_NLoS - eta_LoS) k,
+//   db-mean:          S = 2^(base + P D - (FSPL(1 m) + eta_NLoS) k) / r^2
+//   power-mean:       S = 2^(base - (FSPL(1 m) + eta_NLoS) k) (1 + P (2^D - 1)) / r^2
+//                     (the exponential is a constant with the isotropic antenna)
+// and P = 1 / (1 + 2^(log2 a + a b log2(e) - b log2(e) theta_e)), theta_e = 90 - atan(d / h)
+// in degrees, for every link (with it the cone's gain). The 3GPP models compute the cone's angle
+// only for groups with a user inside the cone, as the paper's kernel does (outside, the gain's
+// min gives the floor exactly, so the shortcut changes no value).
+//
+// Precision: the exponent is a sum of terms of magnitude < 200 in double, each within a few
+// ulps; Log2's absolute error (1.7e-14 + 2u |l|) enters with a factor <= 46/20, Atan's relative
+// 4e-16 through theta_e (|dP/dtheta_e| <= b/4 per degree), Exp2 adds 4u. Each power is within
+// ~1e-13 relative of the exact formula and of the scalar reference ReceivedPowerW (libm, whose
+// own rounding is similar): measured at most 2.8e-14 over 24 x 300 random layouts
+// (channel_models_test.cc, which asserts 1e-12 per link and 1e-10 per episode).
+
+constexpr double kLog2PerDb = std::numbers::ln10 / 10.0 / std::numbers::ln2;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+struct ModelConstants {
+  explicit ModelConstants(const ChannelParams& p)
+      : log2_p(std::log2(p.tx_power_w)),
+        rad_to_scaled(kDegPerRad / p.beamwidth_deg),
+        slope_db(p.gain_slope_db),
+        floor_db(p.gain_floor_db),
+        cone_tan2(p.antenna == AntennaPattern::kCone ? LinkConstants::ConeTan2(p) : -1.0) {
+    floor_base = log2_p - floor_db * kLog2PerDb;
+    const double lg_fc = std::log10(p.carrier_ghz);
+    const double lg_fs = std::log10(40.0 * std::numbers::pi * p.carrier_ghz / 3.0);
+    if (p.model == ChannelModel::kAlHourani) {
+      const AlHouraniFit fit = AlHouraniFitOf(p.environment);
+      const double fs1m = FreeSpaceLossAt1mDb(p.carrier_ghz);
+      ah_g_nlos0 = -(fs1m + fit.eta_nlos_db) * kLog2PerDb;
+      ah_dlos = (fit.eta_nlos_db - fit.eta_los_db) * kLog2PerDb;
+      ah_rho_m1 = std::pow(10.0, (fit.eta_nlos_db - fit.eta_los_db) / 10.0) - 1.0;
+      ah_c0 = std::log2(fit.a) + fit.a * fit.b * std::numbers::log2e;
+      ah_b = fit.b * std::numbers::log2e;
+      ah_isotropic_power_mean = std::exp2(log2_p + ah_g_nlos0);
+    } else if (p.model == ChannelModel::kUmaAv) {
+      a_los = -(28.0 + 20.0 * lg_fc) * kLog2PerDb;
+      a_nlos = -(-17.5 + 20.0 * lg_fs) * kLog2PerDb;
+    } else {
+      a_fs = -(20.0 * lg_fs) * kLog2PerDb;
+      a_los = -(30.9 + 20.0 * lg_fc) * kLog2PerDb;
+      a_nlos = -(32.4 + 20.0 * lg_fc) * kLog2PerDb;
+    }
+  }
+
+  double log2_p, rad_to_scaled, slope_db, floor_db, cone_tan2, floor_base;
+  // Al-Hourani: g_NLoS = ah_g_nlos0 - l, g_LoS = g_NLoS + ah_dlos, 2^ah_dlos - 1, and P's
+  // exponent ah_c0 - ah_b theta_e.
+  double ah_g_nlos0 = 0.0, ah_dlos = 0.0, ah_rho_m1 = 0.0, ah_c0 = 0.0, ah_b = 0.0;
+  double ah_isotropic_power_mean = 0.0;  // p 10^(-(FSPL(1 m) + eta_NLoS)/10) [W m^2]
+  // 3GPP: the constant gains [log2 units] (UMi: free space, LoS and NLoS fits).
+  double a_fs = 0.0, a_los = 0.0, a_nlos = 0.0;
+};
+
+// One UAV's terms of a §11 model, from its height h.
+struct UavTerms {
+  double h, h2, inv_h, cone_d2;
+  bool all_los = false;   // UMa-AV above 100 m: P = 1
+  double d1 = 0.0;        // 3GPP: P = 1 within d1 [m]
+  double neg_rate = 0.0;  // 3GPP: -log2(e) / p1 [1/m]
+  double b_los = 0.0;     // 3GPP: slopes of the gains in l [-]
+  double b_nlos = 0.0;
+  UavTerms() = default;
+  UavTerms(ChannelModel model, const ModelConstants& c, double height_m)
+      : h(height_m), h2(height_m * height_m), inv_h(1.0 / height_m), cone_d2(c.cone_tan2 * h2) {
+    if (model == ChannelModel::kAlHourani) return;
+    const double lh = std::log10(std::clamp(height_m, 22.5, 300.0));
+    double p1;
+    if (model == ChannelModel::kUmaAv) {
+      all_los = std::clamp(height_m, 22.5, 300.0) > 100.0;
+      d1 = std::max(460.0 * lh - 700.0, 18.0);
+      p1 = 4300.0 * lh - 3800.0;
+      b_los = -22.0 / 20.0;
+      b_nlos = -(46.0 - 7.0 * lh) / 20.0;
+    } else {
+      d1 = std::max(294.05 * lh - 432.94, 18.0);
+      p1 = 233.98 * lh - 0.95;
+      b_los = -(22.25 - 0.5 * lh) / 20.0;
+      b_nlos = -(43.2 - 7.6 * lh) / 20.0;
+    }
+    neg_rate = -std::numbers::log2e / p1;
+  }
+};
+
+// log2 p + mu_dB k for the lanes of a group with a user inside the cone (3GPP models). Out of
+// line, like LinkConstants::ConeGain.
+template <std::size_t K>
+__attribute__((noinline)) simd::Pack<simd::F64N, K> ConeBase(const ModelConstants& c,
+                                                             const UavTerms& u,
+                                                             const simd::Pack<simd::F64N, K>& d2) {
+  const simd::Pack<simd::F64N, K> x = simd::Atan(simd::Sqrt(d2) * u.inv_h) * c.rad_to_scaled;
+  return c.log2_p -
+         simd::Min(x * x * c.slope_db, simd::Splat<simd::F64N, K>(c.floor_db)) * kLog2PerDb;
+}
+
+// Received powers [W] of a group of users at squared horizontal distances d2 from one UAV.
+template <ChannelModel M, LosMode L, AntennaPattern A, std::size_t K>
+FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowers(const ModelConstants& c, const UavTerms& u,
+                                                        const simd::Pack<simd::F64N, K>& d2) {
+  using Q = simd::Pack<simd::F64N, K>;
+  static_assert(L == LosMode::kDbMean || L == LosMode::kPowerMean);
+  const Q r2 = d2 + u.h2;  // d3D^2
+  if constexpr (M == ChannelModel::kAlHourani) {
+    const Q theta = simd::Atan(simd::Sqrt(d2) * u.inv_h);  // off the vertical [rad]
+    Q base = simd::Splat<simd::F64N, K>(c.log2_p);
+    if constexpr (A == AntennaPattern::kCone) {
+      const Q x = theta * c.rad_to_scaled;
+      base = c.log2_p -
+             simd::Min(x * x * c.slope_db, simd::Splat<simd::F64N, K>(c.floor_db)) * kLog2PerDb;
+    }
+    const Q elevation_deg = 90.0 - theta * kDegPerRad;
+    const Q p_los = 1.0 / (simd::Exp2(c.ah_c0 - elevation_deg * c.ah_b) + 1.0);
+    // The free-space term is 1 / d3D^2 exactly: a division, no logarithm.
+    if constexpr (L == LosMode::kDbMean) {
+      return simd::Exp2(base + (p_los * c.ah_dlos + c.ah_g_nlos0)) / r2;
+    } else if constexpr (A == AntennaPattern::kCone) {
+      return simd::Exp2(base + c.ah_g_nlos0) * (p_los * c.ah_rho_m1 + 1.0) / r2;
+    } else {
+      return (p_los * c.ah_rho_m1 + 1.0) * c.ah_isotropic_power_mean / r2;
+    }
+  } else {
+    const Q l = simd::Log2Finish(simd::Log2Start(r2));  // log2 d3D^2
+    Q base = simd::Splat<simd::F64N, K>(c.log2_p);
+    if constexpr (A == AntennaPattern::kCone) {
+      base = simd::Splat<simd::F64N, K>(c.floor_base);
+      if (simd::AnyLess(d2, u.cone_d2)) base = ConeBase<K>(c, u, d2);
+    }
+    Q g_los, g_nlos;
+    if constexpr (M == ChannelModel::kUmaAv) {
+      g_los = l * u.b_los + c.a_los;
+      g_nlos = l * u.b_nlos + c.a_nlos;
+    } else {
+      // PL_LoS = max(FSPL, fit), PL_NLoS = max(PL_LoS, fit): minima of gains.
+      g_los = simd::Min(c.a_fs - l, l * u.b_los + c.a_los);
+      g_nlos = simd::Min(g_los, l * u.b_nlos + c.a_nlos);
+    }
+    if (u.all_los) return simd::Exp2(base + g_los);
+    const Q d = simd::Sqrt(d2);
+    const Q q = u.d1 / simd::Max(d, simd::Splat<simd::F64N, K>(u.d1));
+    const Q p_los = q + simd::Exp2(d * u.neg_rate) * (1.0 - q);
+    if constexpr (L == LosMode::kDbMean) {
+      return simd::Exp2(base + (p_los * g_los + (1.0 - p_los) * g_nlos));
+    } else {
+      return simd::Exp2(base + g_los) * p_los + simd::Exp2(base + g_nlos) * (1.0 - p_los);
+    }
+  }
+}
+
+// Calls f.template operator()<M, L, A>() for the selection of `p` (one switch per call).
+template <typename F>
+void DispatchModel(const ChannelParams& p, F&& f) {
+  auto with_los = [&]<ChannelModel M>() {
+    const bool cone = p.antenna == AntennaPattern::kCone;
+    if (p.los == LosMode::kDbMean) {
+      cone ? f.template operator()<M, LosMode::kDbMean, AntennaPattern::kCone>()
+           : f.template operator()<M, LosMode::kDbMean, AntennaPattern::kIsotropic>();
+    } else {
+      cone ? f.template operator()<M, LosMode::kPowerMean, AntennaPattern::kCone>()
+           : f.template operator()<M, LosMode::kPowerMean, AntennaPattern::kIsotropic>();
+    }
+  };
+  switch (p.model) {
+    case ChannelModel::kAlHourani:
+      with_los.template operator()<ChannelModel::kAlHourani>();
+      break;
+    case ChannelModel::kUmaAv:
+      with_los.template operator()<ChannelModel::kUmaAv>();
+      break;
+    default:  // kUmiAv: ValidateChannelParams rejected everything else
+      with_los.template operator()<ChannelModel::kUmiAv>();
+      break;
+  }
+}
+
+// The paper kernel's constants for `p`: an isotropic antenna is the pattern with no attenuation
+// (floor 0 dB: no angle, c' = log2(p c) everywhere); the default cone takes `p` as it is.
+ChannelParams PaperKernelParams(const ChannelParams& p) {
+  if (p.antenna != AntennaPattern::kIsotropic) return p;
+  ChannelParams q = p;
+  q.gain_floor_db = 0.0;
+  return q;
+}
+
+struct KernelConstants {
+  explicit KernelConstants(const ChannelParams& p) : paper(PaperKernelParams(p)) {
+    if (p.model != ChannelModel::kPaper) model.emplace(p);
+  }
+  LinkConstants paper;
+  std::optional<ModelConstants> model;
+};
+
 // The constants of `params`, kept per thread for the last parameters seen: the oracle calls
 // ReceivedPowersW with a few hundred users at a time, and the constants cost a tan, a log2 and a
-// pow (~10 % of its time at U = 2).
-const LinkConstants& ConstantsFor(const ChannelParams& params) {
-  static_assert(sizeof(ChannelParams) == 8 * sizeof(double), "compared bytewise: no padding");
+// pow (~10 % of its time at U = 2). The parameters are validated here, once per change.
+const KernelConstants& ConstantsFor(const ChannelParams& params) {
+  // (channel_params.h asserts that ChannelParams has no padding, so bytes equal = values equal.)
   thread_local ChannelParams cached_params;
-  thread_local std::optional<LinkConstants> cached;
+  thread_local std::optional<KernelConstants> cached;
   if (!cached || std::memcmp(&cached_params, &params, sizeof params) != 0) {
+    ValidateChannelParams(params);
     cached.emplace(params);
     cached_params = params;
   }
   return *cached;
+}
+
+template <std::size_t K>
+FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> LoadUsersK(std::span<const double> v, std::size_t j,
+                                                       std::size_t lanes, double pad) {
+  return lanes == simd::Pack<simd::F64N, K>::kLanes
+             ? simd::Load<simd::F64N, K>(&v[j])
+             : simd::LoadPartial<K, simd::F64N>(&v[j], lanes, pad);
+}
+template <typename V, std::size_t K, typename E>
+FWUAV_SIMD_INLINE void StoreUsersK(E* out, const simd::Pack<V, K>& v, std::size_t lanes) {
+  if (lanes == K * (sizeof(V) / sizeof(E))) {  // a whole group
+    simd::Store(out, v);
+  } else {
+    simd::StorePartial(out, v, lanes);
+  }
+}
+
+// Users per group of the §11 kernels [vectors of 8 doubles].
+constexpr std::size_t kModelGroup = 4;
+
+template <ChannelModel M, LosMode L, AntennaPattern A>
+void ModelReceivedPowersW(const ModelConstants& c, std::span<const double> user_x_m,
+                          std::span<const double> user_y_m, double uav_x_m, double uav_y_m,
+                          double uav_height_m, std::span<double> out_w) {
+  constexpr std::size_t K = kModelGroup;
+  using Q = simd::Pack<simd::F64N, K>;
+  const UavTerms u(M, c, uav_height_m);
+  const std::size_t n = user_x_m.size();
+  for (std::size_t j = 0; j < n; j += Q::kLanes) {
+    const std::size_t lanes = std::min(Q::kLanes, n - j);
+    const Q dx = LoadUsersK<K>(user_x_m, j, lanes, kPadM) - uav_x_m;
+    const Q dy = LoadUsersK<K>(user_y_m, j, lanes, kPadM) - uav_y_m;
+    StoreUsersK(&out_w[j], ModelPowers<M, L, A, K>(c, u, dx * dx + dy * dy), lanes);
+  }
+}
+
+// One step of a §11 model: users in groups of kModelGroup native registers (outer loop), UAVs in
+// the inner loop, as in the paper's ChannelStep, without its software pipelining. Out of line
+// (one call per step), so that each instance shows in a profile.
+template <ChannelModel M, LosMode L, AntennaPattern A>
+__attribute__((noinline)) void ModelChannelStep(
+    const ModelConstants& c, const ChannelParams& params, double timestep_s,
+    std::span<const double> user_x_m, std::span<const double> user_y_m,
+    std::span<const double> uav_x_m, std::span<const double> uav_y_m,
+    std::span<const double> uav_height_m, LinkWorkspace& workspace) {
+  constexpr std::size_t K = kModelGroup;
+  using Q = simd::Pack<simd::F64N, K>;
+  using QI = simd::Pack<simd::I64N, K>;
+  const std::size_t n = user_x_m.size();
+  const std::size_t u = uav_x_m.size();
+  // The per-UAV terms, once per step (the buffer grows once per thread, then is reused).
+  thread_local std::vector<UavTerms> terms;
+  if (terms.size() < u) terms.resize(u);
+  for (std::size_t i = 0; i < u; ++i) terms[i] = UavTerms(M, c, uav_height_m[i]);
+  const double noise = params.noise_power_w;
+  const double bits_per_log2 = timestep_s * params.bandwidth_hz;
+  for (std::size_t j = 0; j < n; j += Q::kLanes) {
+    const std::size_t lanes = std::min(Q::kLanes, n - j);
+    const Q x = LoadUsersK<K>(user_x_m, j, lanes, kPadM);
+    const Q y = LoadUsersK<K>(user_y_m, j, lanes, kPadM);
+    Q best = simd::Splat<simd::F64N, K>(-1.0), total = simd::Splat<simd::F64N, K>(0.0);
+    QI serving = simd::Splat<simd::I64N, K>(0);
+    for (std::size_t i = 0; i < u; ++i) {
+      const Q dx = x - uav_x_m[i], dy = y - uav_y_m[i];
+      const Q s = ModelPowers<M, L, A, K>(c, terms[i], dx * dx + dy * dy);
+      total = total + s;
+      const QI stronger = s > best;  // ties: the lower index stays
+      best = simd::Select(stronger, s, best);
+      serving =
+          simd::Select(stronger, simd::Splat<simd::I64N, K>(static_cast<std::int64_t>(i)), serving);
+    }
+    StoreUsersK(&workspace.best_w[j], best, lanes);
+    StoreUsersK(&workspace.total_w[j], total, lanes);
+    const Q rate = simd::Log2(best / ((total - best) + noise) + 1.0);
+    StoreUsersK(&workspace.bits[j], rate * bits_per_log2, lanes);
+    using I32N = simd::I32Of<simd::F64N>;
+    simd::Pack<I32N, K> serving32;
+    for (std::size_t v = 0; v < K; ++v) {
+      serving32.v[v] = __builtin_convertvector(serving.v[v], I32N);
+    }
+    StoreUsersK(&workspace.serving[j], serving32, lanes);
+  }
 }
 
 // log2(1 + serving / (interference + noise)) per lane, first stage (see simd::Log2Start).
@@ -218,12 +515,31 @@ FWUAV_SIMD_INLINE simd::Log2Split<kGroup> RateStart(const P& serving_w, const P&
   return simd::Log2Start(serving_w / (interference_w + noise_w) + 1.0);
 }
 
+// Per-UAV sums of the users' bits and counts, in user order.
+void SumPerUav(const LinkWorkspace& workspace, std::size_t n, std::span<double> throughput_bits,
+               std::span<std::int32_t> users_served) {
+  std::fill(throughput_bits.begin(), throughput_bits.end(), 0.0);
+  std::fill(users_served.begin(), users_served.end(), 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    throughput_bits[workspace.serving[j]] += workspace.bits[j];
+    ++users_served[workspace.serving[j]];
+  }
+}
+
 }  // namespace
 
 void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x_m,
                      std::span<const double> user_y_m, double uav_x_m, double uav_y_m,
                      double uav_height_m, std::span<double> out_w) {
-  const LinkConstants& k = ConstantsFor(params);
+  const KernelConstants& constants = ConstantsFor(params);
+  if (params.model != ChannelModel::kPaper) {
+    DispatchModel(params, [&]<ChannelModel M, LosMode L, AntennaPattern A>() {
+      ModelReceivedPowersW<M, L, A>(*constants.model, user_x_m, user_y_m, uav_x_m, uav_y_m,
+                                    uav_height_m, out_w);
+    });
+    return;
+  }
+  const LinkConstants& k = constants.paper;
   const double h = uav_height_m, h2 = h * h, cone_d2 = k.cone_tan2 * h2;
   const std::size_t n = user_x_m.size();
   auto stage1 = [&](std::size_t j) FWUAV_SIMD_LAMBDA_INLINE {
@@ -251,9 +567,19 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
   const std::size_t n = user_x_m.size();
   const std::size_t u = uav_x_m.size();
   if (workspace.best_w.size() < n) workspace.Resize(n);
-  const LinkConstants& k = ConstantsFor(params);
+  const KernelConstants& constants = ConstantsFor(params);
+  const LinkConstants& k = constants.paper;
   const double noise = params.noise_power_w;
   const double bits_per_log2 = timestep_s * params.bandwidth_hz;
+
+  if (params.model != ChannelModel::kPaper) {
+    DispatchModel(params, [&]<ChannelModel M, LosMode L, AntennaPattern A>() {
+      ModelChannelStep<M, L, A>(*constants.model, params, timestep_s, user_x_m, user_y_m, uav_x_m,
+                                uav_y_m, uav_height_m, workspace);
+    });
+    SumPerUav(workspace, n, throughput_bits, users_served);
+    return;
+  }
 
   for (std::size_t j = 0; j < n; j += kLanes) {
     const std::size_t lanes = std::min(kLanes, n - j);
@@ -288,12 +614,7 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
     }
     StoreUsers(&workspace.serving[j], serving32, lanes);
   }
-  std::fill(throughput_bits.begin(), throughput_bits.end(), 0.0);
-  std::fill(users_served.begin(), users_served.end(), 0);
-  for (std::size_t j = 0; j < n; ++j) {
-    throughput_bits[workspace.serving[j]] += workspace.bits[j];
-    ++users_served[workspace.serving[j]];
-  }
+  SumPerUav(workspace, n, throughput_bits, users_served);
 }
 
 double StepBitsWithCandidate(const ChannelParams& params, double timestep_s,

@@ -95,6 +95,34 @@ TEST(SimdMathTest, AtanWithinItsBound) {
   std::printf("Atan: worst relative error %.3g\n", worst);
 }
 
+// Bound of simd_math.h: relative error of Exp2 <= 4u = 4.4e-16 on [-1022, 1023], saturating
+// outside.
+TEST(SimdMathTest, Exp2WithinItsBound) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> wide(-1022.0, 1023.0), narrow(-80.0, 10.0),
+      half(-0.5, 0.5);
+  std::vector<double> x;
+  for (int j = 0; j < 200000; ++j) x.push_back(wide(rng));
+  for (int j = 0; j < 200000; ++j) x.push_back(narrow(rng));
+  for (int j = 0; j < 100000; ++j) x.push_back(std::round(narrow(rng)) + 0.5 + 1e-3 * half(rng));
+  for (double v :
+       {0.0, -0.0, 1.0, -1.0, 0.5, -0.5, 0.4999999999999999, 1023.0, -1022.0, 1e-300, -37.25}) {
+    x.push_back(v);
+  }
+  const std::vector<double> got = Map(x, [](const V& v) { return simd::Exp2(v); });
+  double worst = 0.0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    const long double exact = std::exp2(static_cast<long double>(x[j]));
+    const double rel = static_cast<double>(std::fabs(got[j] / exact - 1.0L));
+    worst = std::max(worst, rel);
+    ASSERT_LE(rel, 4.0 * 0x1p-53) << "x = " << x[j];
+  }
+  EXPECT_EQ(Map({0.0}, [](const V& v) { return simd::Exp2(v); })[0], 1.0);
+  EXPECT_EQ(Map({-5000.0}, [](const V& v) { return simd::Exp2(v); })[0], 0x1p-1022);
+  EXPECT_TRUE(std::isfinite(Map({5000.0}, [](const V& v) { return simd::Exp2(v); })[0]));
+  std::printf("Exp2: worst relative error %.3g (%.2f u)\n", worst, worst / 0x1p-53);
+}
+
 // The kernel's d^2 threshold of the antenna floor: theta* = eta sqrt(floor/slope), so with the
 // defaults theta* = 30 sqrt(20/12) = 38.73 deg and the floor starts at d = tan(theta*) h =
 // 0.8018 h. Links on either side must match the reference, whatever the pattern.

@@ -12,10 +12,17 @@
 // in channel_kernel_test.cc):
 //   Log2(x), x positive normal:  |error| <= 1.72e-14 + 2u |log2 x|   (absolute)
 //   Atan(t), finite t:            relative error <= 4e-16 (Cephes's rational approximation)
+//   Exp2(x), |x| <= 1022:          relative error <= 4u = 4.4e-16 (Taylor to degree 13)
+//
+// Every function is a template over the register type V as well as K: the paper's kernel uses
+// the 64-byte F64 (8 doubles) everywhere; the §11 kernels use F64N, this machine's native
+// register (64 bytes with AVX-512, 32 with AVX, 16 otherwise), because GCC lowers operations on
+// 64-byte vectors without AVX-512 through shuffles and the stack. The lane width changes no
+// per-lane operation, so it changes no result.
 #ifndef FWUAV_MODEL_SIMD_MATH_H_
 #define FWUAV_MODEL_SIMD_MATH_H_
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || defined(__AVX__)
 #include <immintrin.h>
 #endif
 
@@ -45,11 +52,53 @@ using U32 = std::uint32_t __attribute__((vector_size(64)));
 using F32x8 = float __attribute__((vector_size(32)));
 using I32x8 = std::int32_t __attribute__((vector_size(32)));
 
+// Vectors of 64-bit lanes by size in bytes, and the 32-bit integers of the same lane count.
+template <std::size_t Bytes>
+struct VectorTypes;
+template <>
+struct VectorTypes<64> {
+  using F64 = double __attribute__((vector_size(64)));
+  using I64 = std::int64_t __attribute__((vector_size(64)));
+  using U64 = std::uint64_t __attribute__((vector_size(64)));
+  using I32 = std::int32_t __attribute__((vector_size(32)));
+};
+template <>
+struct VectorTypes<32> {
+  using F64 = double __attribute__((vector_size(32)));
+  using I64 = std::int64_t __attribute__((vector_size(32)));
+  using U64 = std::uint64_t __attribute__((vector_size(32)));
+  using I32 = std::int32_t __attribute__((vector_size(16)));
+};
+template <>
+struct VectorTypes<16> {
+  using F64 = double __attribute__((vector_size(16)));
+  using I64 = std::int64_t __attribute__((vector_size(16)));
+  using U64 = std::uint64_t __attribute__((vector_size(16)));
+  using I32 = std::int32_t __attribute__((vector_size(8)));
+};
+template <typename V>
+using I64Of = typename VectorTypes<sizeof(V)>::I64;
+template <typename V>
+using U64Of = typename VectorTypes<sizeof(V)>::U64;
+template <typename V>
+using I32Of = typename VectorTypes<sizeof(V)>::I32;
+
+// This machine's native register of doubles.
+#if defined(__AVX512F__)
+inline constexpr std::size_t kNativeBytes = 64;
+#elif defined(__AVX__)
+inline constexpr std::size_t kNativeBytes = 32;
+#else
+inline constexpr std::size_t kNativeBytes = 16;
+#endif
+using F64N = VectorTypes<kNativeBytes>::F64;
+using I64N = VectorTypes<kNativeBytes>::I64;
+
 // K vectors: K * 8 lanes. Lanes are reached only through memory (Load/Store below), so that
 // the registers of a Pack never need to live on the stack.
 template <typename V, std::size_t K>
 struct Pack {
-  static constexpr std::size_t kLanes = K * kVectorLanes;
+  static constexpr std::size_t kLanes = K * (sizeof(V) / 8);  // (of 64-bit values)
   V v[K];
 };
 
@@ -100,7 +149,9 @@ template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Splat(std::remove_cvref_t<decltype(V{}[0])> x) {
   Pack<V, K> r;
   for (std::size_t k = 0; k < K; ++k) {
-    if constexpr (sizeof(x) == 8) {
+    if constexpr (sizeof(V) != 64) {
+      for (std::size_t l = 0; l < sizeof(V) / sizeof(x); ++l) r.v[k][l] = x;
+    } else if constexpr (sizeof(x) == 8) {
       r.v[k] = V{x, x, x, x, x, x, x, x};
     } else {
       r.v[k] = V{x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x};
@@ -182,73 +233,104 @@ FWUAV_SIMD_INLINE Pack<F64, 2 * K> ToDouble(const Pack<F32, K>& a) {
 }
 
 // min(a, b) = a < b ? a : b per lane.
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> Min(const Pack<F64, K>& a, const Pack<F64, K>& b) {
-  Pack<F64, K> r;
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Min(const Pack<V, K>& a, const Pack<V, K>& b) {
+  Pack<V, K> r;
   for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] < b.v[k] ? a.v[k] : b.v[k];
+  return r;
+}
+// max(a, b) = a > b ? a : b per lane.
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Max(const Pack<V, K>& a, const Pack<V, K>& b) {
+  Pack<V, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] > b.v[k] ? a.v[k] : b.v[k];
   return r;
 }
 
 // True if a < b in any lane. Only decides whether to skip work whose result would be
 // discarded, so it never changes a value.
-template <std::size_t K>
-FWUAV_SIMD_INLINE bool AnyLess(const Pack<F64, K>& a, double b) {
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE bool AnyLess(const Pack<V, K>& a, double b) {
 #if defined(__AVX512F__)
-  unsigned any = 0;
-  const __m512d bv = _mm512_set1_pd(b);
-  for (std::size_t k = 0; k < K; ++k) {
-    any |= _mm512_cmp_pd_mask(reinterpret_cast<__m512d>(a.v[k]), bv, _CMP_LT_OQ);
+  if constexpr (sizeof(V) == 64) {
+    unsigned any = 0;
+    const __m512d bv = _mm512_set1_pd(b);
+    for (std::size_t k = 0; k < K; ++k) {
+      any |= _mm512_cmp_pd_mask(reinterpret_cast<__m512d>(a.v[k]), bv, _CMP_LT_OQ);
+    }
+    return any != 0;
   }
-  return any != 0;
-#else
-  I64 any = a.v[0] < b;
-  for (std::size_t k = 1; k < K; ++k) any |= a.v[k] < b;
-  for (std::size_t l = 1; l < kVectorLanes; ++l) any[0] |= any[l];
-  return any[0] != 0;
 #endif
+#if defined(__AVX__)
+  if constexpr (sizeof(V) == 32) {
+    int any = 0;
+    const __m256d bv = _mm256_set1_pd(b);
+    for (std::size_t k = 0; k < K; ++k) {
+      any |= _mm256_movemask_pd(_mm256_cmp_pd(reinterpret_cast<__m256d>(a.v[k]), bv, _CMP_LT_OQ));
+    }
+    return any != 0;
+  }
+#endif
+  I64Of<V> any = a.v[0] < b;
+  for (std::size_t k = 1; k < K; ++k) any |= a.v[k] < b;
+  for (std::size_t l = 1; l < sizeof(V) / 8; ++l) any[0] |= any[l];
+  return any[0] != 0;
 }
 
 template <typename V, std::size_t K, typename E>
 FWUAV_SIMD_INLINE Pack<V, K> Load(const E* p) {
-  static_assert(sizeof(E) * kVectorLanes == sizeof(V));
+  constexpr std::size_t kPer = sizeof(V) / sizeof(E);
+  static_assert(sizeof(E) * kPer == sizeof(V));
   Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) std::memcpy(&r.v[k], p + k * kVectorLanes, sizeof(V));
+  for (std::size_t k = 0; k < K; ++k) std::memcpy(&r.v[k], p + k * kPer, sizeof(V));
   return r;
 }
 template <typename V, std::size_t K, typename E>
 FWUAV_SIMD_INLINE void Store(E* p, const Pack<V, K>& a) {
-  static_assert(sizeof(E) * kVectorLanes == sizeof(V));
-  for (std::size_t k = 0; k < K; ++k) std::memcpy(p + k * kVectorLanes, &a.v[k], sizeof(V));
+  constexpr std::size_t kPer = sizeof(V) / sizeof(E);
+  static_assert(sizeof(E) * kPer == sizeof(V));
+  for (std::size_t k = 0; k < K; ++k) std::memcpy(p + k * kPer, &a.v[k], sizeof(V));
 }
 // The first `lanes` values from p, the others `pad`: a masked tail.
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> LoadPartial(const double* p, std::size_t lanes, double pad) {
-  double buffer[K * kVectorLanes];
-  for (std::size_t l = 0; l < K * kVectorLanes; ++l) buffer[l] = l < lanes ? p[l] : pad;
-  return Load<F64, K>(buffer);
+template <std::size_t K, typename V = F64>
+FWUAV_SIMD_INLINE Pack<V, K> LoadPartial(const double* p, std::size_t lanes, double pad) {
+  constexpr std::size_t kCount = K * (sizeof(V) / sizeof(double));
+  double buffer[kCount];
+  for (std::size_t l = 0; l < kCount; ++l) buffer[l] = l < lanes ? p[l] : pad;
+  return Load<V, K>(buffer);
 }
 template <typename V, std::size_t K, typename E>
 FWUAV_SIMD_INLINE void StorePartial(E* p, const Pack<V, K>& a, std::size_t lanes) {
-  E buffer[K * kVectorLanes];
+  E buffer[K * (sizeof(V) / sizeof(E))];
   Store(buffer, a);
   for (std::size_t l = 0; l < lanes; ++l) p[l] = buffer[l];
 }
 
 // Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> Sqrt(const Pack<F64, K>& x) {
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Sqrt(const Pack<V, K>& x) {
 #if defined(__AVX512F__)
-  Pack<F64, K> r;
-  for (std::size_t k = 0; k < K; ++k) {
-    r.v[k] = reinterpret_cast<F64>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x.v[k])));
+  if constexpr (sizeof(V) == 64) {
+    Pack<V, K> r;
+    for (std::size_t k = 0; k < K; ++k) {
+      r.v[k] = reinterpret_cast<V>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x.v[k])));
+    }
+    return r;
   }
-  return r;
-#else
-  double buffer[K * kVectorLanes];
+#endif
+#if defined(__AVX__)
+  if constexpr (sizeof(V) == 32) {
+    Pack<V, K> r;
+    for (std::size_t k = 0; k < K; ++k) {
+      r.v[k] = reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x.v[k])));
+    }
+    return r;
+  }
+#endif
+  double buffer[K * (sizeof(V) / 8)];
   Store(buffer, x);
   for (double& b : buffer) b = __builtin_sqrt(b);
-  return Load<F64, K>(buffer);
-#endif
+  return Load<V, K>(buffer);
 }
 
 // log2(x) for positive normal x, in two parts: log2 x = k + ln_z * log2(e).
@@ -262,42 +344,62 @@ FWUAV_SIMD_INLINE Pack<F64, K> Sqrt(const Pack<F64, K>& x) {
 //
 // In two stages, so that callers can overlap the second stage (the polynomial) of one group with
 // the first (the division) of the next: Log2Split gives k and s, Log2Finish k + ln_z log2(e).
-template <std::size_t K>
+template <std::size_t K, typename V = F64>
 struct Log2Split {
-  Pack<F64, K> k, s;
+  Pack<V, K> k, s;
 };
-template <std::size_t K>
-FWUAV_SIMD_INLINE Log2Split<K> Log2Start(const Pack<F64, K>& x) {
+// Exact conversion of integers |n| < 2^51 to double by two IEEE operations (the 1.5 * 2^52
+// shifter): the values of ToDouble, without the vector int64 conversion that only AVX-512DQ has.
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> SmallToDouble(const Pack<I64Of<V>, K>& n) {
+  constexpr double kShifter = 0x1.8p52;
+  return BitCast<V>(n + BitCast<I64Of<V>>(Splat<V, K>(kShifter))) - kShifter;
+}
+// With any register but F64 (and optionally with it: kLogicalShift), the exponent comes from a
+// logical shift and SmallToDouble (there is no 64-bit arithmetic shift or int64 conversion
+// before AVX-512): tmp + 1024 * 2^52 does not wrap for positive normal x, so its top 12 bits
+// are k + 1024, in [2, 2048], and the shifter's subtraction gives k exactly. The same values.
+template <bool kLogicalShift = false, typename V, std::size_t K>
+FWUAV_SIMD_INLINE Log2Split<K, V> Log2Start(const Pack<V, K>& x) {
   constexpr std::uint64_t kSqrtHalfBits = 0x3fe6a09e667f3bcdULL;
   constexpr std::uint64_t kExponentMask = 0xfff0000000000000ULL;
-  const Pack<U64, K> ix = BitCast<U64>(x);
-  const Pack<U64, K> tmp = ix - kSqrtHalfBits;
-  const Pack<F64, K> z = BitCast<F64>(ix - (tmp & kExponentMask));
-  // Arithmetic shift: the floor of the exponent.
-  return {ToDouble(BitCast<I64>(tmp) >> 52), (z - 1.0) / (z + 1.0)};
+  using U = U64Of<V>;
+  const Pack<U, K> ix = BitCast<U>(x);
+  const Pack<U, K> tmp = ix - kSqrtHalfBits;
+  const Pack<V, K> z = BitCast<V>(ix - (tmp & kExponentMask));
+  if constexpr (kLogicalShift || sizeof(V) != 64) {
+    constexpr double kShifter = 0x1.8p52;
+    const Pack<U, K> biased = (tmp + (std::uint64_t{1024} << 52)) >> 52;
+    const Pack<V, K> k =
+        BitCast<V>(biased + BitCast<U>(Splat<V, K>(kShifter))) - (kShifter + 1024.0);
+    return {k, (z - 1.0) / (z + 1.0)};
+  } else {
+    // Arithmetic shift: the floor of the exponent.
+    return {ToDouble(BitCast<I64>(tmp) >> 52), (z - 1.0) / (z + 1.0)};
+  }
 }
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> LnZ(const Pack<F64, K>& s) {
-  const Pack<F64, K> w = s * s;
-  const Pack<F64, K> w2 = w * w;
-  const Pack<F64, K> w4 = w2 * w2;
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> LnZ(const Pack<V, K>& s) {
+  const Pack<V, K> w = s * s;
+  const Pack<V, K> w2 = w * w;
+  const Pack<V, K> w4 = w2 * w2;
   // 2/(2i+1), i = 0..7, correctly rounded.
-  const Pack<F64, K> a0 = w * 0x1.5555555555555p-1 + 0x1.0000000000000p+1;
-  const Pack<F64, K> a1 = w * 0x1.2492492492492p-2 + 0x1.999999999999ap-2;
-  const Pack<F64, K> a2 = w * 0x1.745d1745d1746p-3 + 0x1.c71c71c71c71cp-3;
-  const Pack<F64, K> a3 = w * 0x1.1111111111111p-3 + 0x1.3b13b13b13b14p-3;
-  const Pack<F64, K> b0 = a1 * w2 + a0;
-  const Pack<F64, K> b1 = a3 * w2 + a2;
+  const Pack<V, K> a0 = w * 0x1.5555555555555p-1 + 0x1.0000000000000p+1;
+  const Pack<V, K> a1 = w * 0x1.2492492492492p-2 + 0x1.999999999999ap-2;
+  const Pack<V, K> a2 = w * 0x1.745d1745d1746p-3 + 0x1.c71c71c71c71cp-3;
+  const Pack<V, K> a3 = w * 0x1.1111111111111p-3 + 0x1.3b13b13b13b14p-3;
+  const Pack<V, K> b0 = a1 * w2 + a0;
+  const Pack<V, K> b1 = a3 * w2 + a2;
   return s * (b1 * w4 + b0);
 }
 // |Log2(x) - log2 x| <= 1.7e-14 + 2.3e-16 + u |log2 x| (1.44 times the bound of ln_z plus the
 // final rounding).
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> Log2Finish(const Log2Split<K>& split) {
+template <std::size_t K, typename V>
+FWUAV_SIMD_INLINE Pack<V, K> Log2Finish(const Log2Split<K, V>& split) {
   return split.k + LnZ(split.s) * 0x1.71547652b82fep+0;  // log2(e)
 }
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> Log2(const Pack<F64, K>& x) {
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Log2(const Pack<V, K>& x) {
   return Log2Finish(Log2Start(x));
 }
 
@@ -306,23 +408,23 @@ FWUAV_SIMD_INLINE Pack<F64, K> Log2(const Pack<F64, K>& x) {
 // (t > 0.66), then x + x^3 P(x^2)/Q(x^2) with Cephes's degree-4/5 coefficients (their own
 // error < 2.6e-18 on |x| <= 0.66, checked with 50-digit arithmetic; Cephes documents 1.8e-16
 // peak relative error for the whole function). Odd: the sign is restored at the end.
-template <std::size_t K>
-FWUAV_SIMD_INLINE Pack<F64, K> Atan(const Pack<F64, K>& t) {
-  using P = Pack<F64, K>;
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Atan(const Pack<V, K>& t) {
+  using P = Pack<V, K>;
   constexpr double kTan3Pi8 = 2.41421356237309504880;
   constexpr double kMoreBits = 6.123233995736765886130e-17;  // pi/2 - double(pi/2)
   const auto negative = t < 0.0;
   const P a = Select(negative, -t, t);
   const auto big = a > kTan3Pi8;
   const auto mid = a > 0.66;  // (and not big)
-  const P zero = Splat<F64, K>(0.0), one = Splat<F64, K>(1.0);
+  const P zero = Splat<V, K>(0.0), one = Splat<V, K>(1.0);
   const P num = Select(big, -one, Select(mid, a - 1.0, a));
   const P den = Select(big, a, Select(mid, a + 1.0, one));
   const P x = num / den;
-  const P base = Select(big, Splat<F64, K>(1.57079632679489661923),
-                        Select(mid, Splat<F64, K>(0.78539816339744830962), zero));
+  const P base = Select(big, Splat<V, K>(1.57079632679489661923),
+                        Select(mid, Splat<V, K>(0.78539816339744830962), zero));
   const P more =
-      Select(big, Splat<F64, K>(kMoreBits), Select(mid, Splat<F64, K>(0.5 * kMoreBits), zero));
+      Select(big, Splat<V, K>(kMoreBits), Select(mid, Splat<V, K>(0.5 * kMoreBits), zero));
   const P z = x * x;
   P p = z * -8.750608600031904122785e-1 + -1.615753718733365076637e1;
   p = p * z + -7.500855792314704667340e1;
@@ -335,6 +437,42 @@ FWUAV_SIMD_INLINE Pack<F64, K> Atan(const Pack<F64, K>& t) {
   q = q * z + 1.945506571482613964425e2;
   const P r = base + ((x * (z * p / q) + x) + more);
   return Select(negative, -r, r);
+}
+
+// 2^x for finite x, saturating outside [-1022, 1023] (x is clamped to that range first, so the
+// result is always a normal number). x = n + f with n = round(x) (the 1.5 * 2^52 shifter: exact
+// for |x| < 2^51) and f = x - n exact, |f| <= 1/2; then 2^f = sum_k (ln 2)^k / k! f^k to degree
+// 13, whose truncation is <= (ln 2 / 2)^14 / 14! / (1 - 0.35) = 6e-18 relative, and 2^n is put
+// into the exponent field. The coefficients are correctly rounded (relative error <= u/2 each);
+// the Estrin evaluation in w = f^2 keeps the chain short, and since every term beyond the first
+// two is below 0.06 its rounding adds <= 3u relative (the sum lies in [0.70, 1.42]):
+// |Exp2(x) / 2^x - 1| <= 4u = 4.4e-16 (measured 3.5u; channel_kernel_test.cc, long double).
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Exp2(const Pack<V, K>& x_in) {
+  using P = Pack<V, K>;
+  constexpr double kShifter = 0x1.8p52;
+  const P x = Min(Max(x_in, Splat<V, K>(-1022.0)), Splat<V, K>(1023.0));
+  const P t = x + kShifter;
+  const P f = x - (t - kShifter);
+  // (ln 2)^k / k!, k = 0..13, correctly rounded, in pairs a_i = c_2i + c_2i+1 f.
+  const P w = f * f;
+  const P a0 = f * 0x1.62e42fefa39efp-1 + 0x1.0000000000000p+0;
+  const P a1 = f * 0x1.c6b08d704a0c0p-5 + 0x1.ebfbdff82c58fp-3;
+  const P a2 = f * 0x1.5d87fe78a6731p-10 + 0x1.3b2ab6fba4e77p-7;
+  const P a3 = f * 0x1.ffcbfc588b0c7p-17 + 0x1.430912f86c787p-13;
+  const P a4 = f * 0x1.b5253d395e7c4p-24 + 0x1.62c0223a5c824p-20;
+  const P a5 = f * 0x1.e8cac7351bb25p-32 + 0x1.e4cf5158b8ecap-28;
+  const P a6 = f * 0x1.816193166d0f9p-40 + 0x1.c3bd650fc2986p-36;
+  const P w2 = w * w;
+  const P w4 = w2 * w2;
+  const P b0 = a1 * w + a0;
+  const P b1 = a3 * w + a2;
+  const P b2 = a5 * w + a4;
+  const P q = (a6 * w2 + b2) * w4 + (b1 * w2 + b0);
+  // n + 1023 in the exponent field: t's low mantissa bits hold n + 2^51.
+  using I = I64Of<V>;
+  const Pack<I, K> n = BitCast<I>(t) - BitCast<I>(Splat<V, K>(kShifter));
+  return q * BitCast<V>((n + 1023) << 52);
 }
 
 }  // namespace fwuav::simd

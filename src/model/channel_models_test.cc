@@ -1,0 +1,455 @@
+// The channel models of model.md §11 (al-hourani, 3gpp-uma-av, 3gpp-umi-av) and the antenna
+// selection, through the channel's entry points (channel.h):
+//   - the scalar reference ReceivedPowerW against the §11 check values;
+//   - the vectorised kernel (ReceivedPowersW, ChannelStep, StepBitsWithCandidate) against the
+//     scalar reference per link, per step and per episode, for every model x LoS mode x antenna;
+//   - golden hashes of the kernel's bits on fixed inputs, so that Debug and Release (and every
+//     other build type) must agree for the new models as for the paper's;
+//   - the selections that are rejected (LosMode::kSampled).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "model/air_to_ground.h"
+#include "model/antenna.h"
+#include "model/channel.h"
+#include "model/channel_test_util.h"
+#include "model/energy.h"
+#include "util/errors.h"
+
+namespace fwuav {
+namespace {
+
+// One selection of the channel: model (and environment), LoS mode, antenna.
+struct Variant {
+  ChannelModel model;
+  AlHouraniEnvironment environment;
+  LosMode los;
+  AntennaPattern antenna;
+};
+
+std::string Name(const Variant& v) {
+  static const char* const kEnvironments[] = {"suburban", "urban", "dense-urban", "highrise-urban"};
+  std::string s;
+  switch (v.model) {
+    case ChannelModel::kPaper:
+      s = "paper";
+      break;
+    case ChannelModel::kAlHourani:
+      s = std::string("al-hourani ") + kEnvironments[static_cast<int>(v.environment) & 3];
+      break;
+    case ChannelModel::kUmaAv:
+      s = "3gpp-uma-av";
+      break;
+    case ChannelModel::kUmiAv:
+      s = "3gpp-umi-av";
+      break;
+  }
+  s += v.los == LosMode::kDbMean ? " db-mean" : " power-mean";
+  s += v.antenna == AntennaPattern::kCone ? " cone" : " isotropic";
+  return s;
+}
+
+ChannelParams ParamsOf(const Variant& v) {
+  ChannelParams p;
+  p.model = v.model;
+  p.environment = v.environment;
+  p.los = v.los;
+  p.antenna = v.antenna;
+  return p;
+}
+
+// Every §11 model (Al-Hourani in all four environments) x LoS mode x antenna: 24 variants.
+std::vector<Variant> AllVariants() {
+  std::vector<Variant> out;
+  const std::vector<std::pair<ChannelModel, AlHouraniEnvironment>> models{
+      {ChannelModel::kAlHourani, AlHouraniEnvironment::kSuburban},
+      {ChannelModel::kAlHourani, AlHouraniEnvironment::kUrban},
+      {ChannelModel::kAlHourani, AlHouraniEnvironment::kDenseUrban},
+      {ChannelModel::kAlHourani, AlHouraniEnvironment::kHighriseUrban},
+      {ChannelModel::kUmaAv, AlHouraniEnvironment::kUrban},
+      {ChannelModel::kUmiAv, AlHouraniEnvironment::kUrban},
+  };
+  for (const auto& [m, e] : models) {
+    for (LosMode los : {LosMode::kDbMean, LosMode::kPowerMean}) {
+      for (AntennaPattern a : {AntennaPattern::kCone, AntennaPattern::kIsotropic}) {
+        out.push_back({m, e, los, a});
+      }
+    }
+  }
+  return out;
+}
+
+// The kernel's bound per link for the §11 models (every per-link quantity in double:
+// channel_kernel.cc) and per rate (twice that, through the SINR).
+constexpr double kModelPowerBound = 1e-12;
+constexpr double kModelRateBound = 2.0 * kModelPowerBound;
+// The paper kernel's bound (single precision per link), for the paper model's isotropic antenna.
+constexpr double kPaperPowerBound = 6.2e-7;
+
+// model.md §11's check values: with p = 1 W and the isotropic antenna, S = 10^(-PL/10), so
+// -10 log10 S is the table's db-mean or power-mean loss; the cone multiplies S by mu(theta).
+TEST(ChannelModelsTest, ScalarReferenceGivesTheCheckValues) {
+  struct Row {
+    ChannelModel model;
+    AlHouraniEnvironment environment;
+    double h_m, d_m, db_mean_db, power_mean_db;
+  };
+  using E = AlHouraniEnvironment;
+  const Row rows[] = {
+      {ChannelModel::kAlHourani, E::kUrban, 100, 100, 83.092537, 82.619487},
+      {ChannelModel::kAlHourani, E::kUrban, 50, 500, 111.487522, 105.379347},
+      {ChannelModel::kAlHourani, E::kDenseUrban, 100, 100, 88.305118, 84.284608},
+      {ChannelModel::kAlHourani, E::kHighriseUrban, 20, 1000, 132.326314, 123.602167},
+      {ChannelModel::kUmaAv, E::kUrban, 50, 500, 95.631003, 93.951791},
+      {ChannelModel::kUmaAv, E::kUrban, 20, 1000, 111.760469, 102.126123},
+      {ChannelModel::kUmiAv, E::kUrban, 50, 500, 110.566914, 98.920539},
+      {ChannelModel::kUmiAv, E::kUrban, 200, 300, 91.939039, 91.217237},
+  };
+  for (const Row& r : rows) {
+    for (LosMode los : {LosMode::kDbMean, LosMode::kPowerMean}) {
+      const Variant v{r.model, r.environment, los, AntennaPattern::kIsotropic};
+      SCOPED_TRACE(Name(v) + " h " + std::to_string(r.h_m) + " d " + std::to_string(r.d_m));
+      const ChannelParams p = ParamsOf(v);
+      const double s = ReceivedPowerW(r.d_m, r.h_m, p);
+      EXPECT_NEAR(-10.0 * std::log10(s), los == LosMode::kDbMean ? r.db_mean_db : r.power_mean_db,
+                  1e-6);
+      ChannelParams cone = p;
+      cone.antenna = AntennaPattern::kCone;
+      const double mu = LinearFromDb(AntennaGainDb(OffVerticalAngleDeg(r.d_m, r.h_m), cone));
+      EXPECT_NEAR(ReceivedPowerW(r.d_m, r.h_m, cone) / (s * mu), 1.0, 1e-14);
+      ChannelParams watts = p;
+      watts.tx_power_w = 0.25;
+      EXPECT_NEAR(ReceivedPowerW(r.d_m, r.h_m, watts) / s, 0.25, 1e-15);
+    }
+  }
+  // The carrier moves only the free-space part: Al-Hourani's loss at 4 GHz is 6.0206 dB more.
+  ChannelParams p4 =
+      ParamsOf({ChannelModel::kAlHourani, E::kUrban, LosMode::kDbMean, AntennaPattern::kIsotropic});
+  const double s2 = ReceivedPowerW(100.0, 100.0, p4);
+  p4.carrier_ghz = 4.0;
+  EXPECT_NEAR(10.0 * std::log10(s2 / ReceivedPowerW(100.0, 100.0, p4)), 20.0 * std::log10(2.0),
+              1e-9);
+  // The paper model never reads f_c, environment or los; its isotropic antenna drops mu.
+  ChannelParams paper;
+  const double paper_s = ReceivedPowerW(50.0, 100.0, paper);
+  paper.carrier_ghz = 5.0;
+  paper.los = LosMode::kPowerMean;
+  paper.environment = E::kHighriseUrban;
+  EXPECT_EQ(ReceivedPowerW(50.0, 100.0, paper), paper_s);
+  paper.antenna = AntennaPattern::kIsotropic;
+  EXPECT_NEAR(ReceivedPowerW(50.0, 100.0, paper) / (1.445440e-4 * std::pow(12500.0, -1.05)), 1.0,
+              1e-6);
+}
+
+TEST(ChannelModelsTest, SampledLosModeIsRejected) {
+  ChannelParams p;
+  p.los = LosMode::kSampled;
+  EXPECT_NO_THROW(ValidateChannelParams(p));  // the paper model ignores `los`
+  for (ChannelModel m : {ChannelModel::kAlHourani, ChannelModel::kUmaAv, ChannelModel::kUmiAv}) {
+    p.model = m;
+    EXPECT_THROW(ValidateChannelParams(p), InputError);
+    EXPECT_THROW(ReceivedPowerW(10.0, 100.0, p), InputError);
+    std::vector<double> x{0.0}, y{0.0}, out(1);
+    EXPECT_THROW(ReceivedPowersW(p, x, y, 0.0, 0.0, 100.0, out), InputError);
+  }
+  p.los = LosMode::kDbMean;
+  p.carrier_ghz = 0.0;
+  EXPECT_THROW(ValidateChannelParams(p), InputError);
+  p.carrier_ghz = 2.0;
+  EXPECT_NO_THROW(ValidateChannelParams(p));
+  p.model = static_cast<ChannelModel>(7);
+  EXPECT_THROW(ValidateChannelParams(p), InputError);
+}
+
+// Received powers per link against the scalar reference: heights 20-300 m (across the 3GPP
+// clamp at 22.5 m and UMa's 100 m), d/h from 0 to 3 (the cone's edge at 0.80 h) and beyond,
+// every tail length.
+TEST(ChannelModelsTest, ReceivedPowersMatchScalarReference) {
+  double worst_all = 0.0;
+  for (const Variant& v : AllVariants()) {
+    const ChannelParams p = ParamsOf(v);
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> height(20.0, 300.0), ratio(0.0, 3.0), dir(0.0, 6.3),
+        log_far(std::log(300.0), std::log(2e4));
+    std::uniform_int_distribution<int> count(1, 40);
+    double worst = 0.0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const double h = trial % 50 == 0 ? 22.5 : trial % 50 == 1 ? 100.0 : height(rng);
+      const int n = count(rng);
+      std::vector<double> ux(n), uy(n), d(n), out(n);
+      for (int j = 0; j < n; ++j) {
+        const double q = j % 7 == 0 ? 0.80178372573727319 : ratio(rng);
+        const double r = j % 3 == 0 ? std::exp(log_far(rng)) : q * h;
+        const double a = dir(rng);
+        ux[j] = 300.0 + r * std::cos(a);
+        uy[j] = -700.0 + r * std::sin(a);
+        d[j] = std::hypot(ux[j] - 300.0, uy[j] + 700.0);
+      }
+      ReceivedPowersW(p, ux, uy, 300.0, -700.0, h, out);
+      for (int j = 0; j < n; ++j) {
+        const double ref = ReceivedPowerW(d[j], h, p);
+        const double rel = std::fabs(out[j] / ref - 1.0);
+        worst = std::max(worst, rel);
+        ASSERT_LE(rel, kModelPowerBound) << Name(v) << " d " << d[j] << " h " << h;
+      }
+    }
+    worst_all = std::max(worst_all, worst);
+  }
+  std::printf("model powers: worst relative difference %.3g\n", worst_all);
+}
+
+// The paper model with the isotropic antenna goes through the paper kernel (floor 0 dB).
+TEST(ChannelModelsTest, PaperIsotropicMatchesScalarReference) {
+  ChannelParams p;
+  p.antenna = AntennaPattern::kIsotropic;
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> pos(-2000.0, 2000.0);
+  std::vector<double> ux(333), uy(333), out(333);
+  for (int j = 0; j < 333; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
+  ReceivedPowersW(p, ux, uy, 10.0, 20.0, 80.0, out);
+  for (int j = 0; j < 333; ++j) {
+    const double d = std::hypot(ux[j] - 10.0, uy[j] - 20.0);
+    const double ref = 1.445440e-4 * std::pow(d * d + 6400.0, -1.05);
+    ASSERT_NEAR(out[j] / ReceivedPowerW(d, 80.0, p), 1.0, kPaperPowerBound) << "d " << d;
+    ASSERT_NEAR(ReceivedPowerW(d, 80.0, p) / ref, 1.0, 1e-6);  // c = -38.4 dB is 1.44544e-4
+  }
+}
+
+// Whole steps against the scalar association and rate, for every variant.
+TEST(ChannelModelsTest, StepMatchesScalarReference) {
+  const testing::Layout l = testing::RandomLayout(21, 203, 7, 2000.0);
+  for (const Variant& v : AllVariants()) {
+    const ChannelParams p = ParamsOf(v);
+    LinkWorkspace ws;
+    std::vector<double> bits(7);
+    std::vector<std::int32_t> served(7);
+    ChannelStep(p, 2.0, l.ux, l.uy, l.vx, l.vy, l.vh, ws, bits, served);
+    const testing::ReferenceStep expected = testing::ScalarStep(p, 2.0, l);
+    for (int j = 0; j < 203; ++j) {
+      ASSERT_EQ(ws.serving[j], expected.serving[j]) << Name(v) << " user " << j;
+    }
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_EQ(served[i], expected.served[i]) << Name(v) << " uav " << i;
+      EXPECT_NEAR(bits[i], expected.bits[i], kModelRateBound * expected.bits[i] + 1e-6)
+          << Name(v) << " uav " << i;
+    }
+  }
+}
+
+// The oracle's path (ReceivedPowersW + StepBitsWithCandidate) against the scalar step.
+TEST(ChannelModelsTest, CandidateBitsMatchScalarReference) {
+  for (const Variant& v : AllVariants()) {
+    const ChannelParams p = ParamsOf(v);
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> pos(0.0, 3000.0), height(20.0, 300.0);
+    for (int n : {1, 9, 100, 333}) {
+      const int u = 5;
+      std::vector<double> ux(n), uy(n), vx(u), vy(u), vh(u);
+      for (int j = 0; j < n; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
+      for (int i = 0; i < u; ++i) vx[i] = pos(rng), vy[i] = pos(rng), vh[i] = height(rng);
+      std::vector<double> total(n, 0.0), best(n, 0.0), s(n);
+      for (int i = 1; i < u; ++i) {
+        ReceivedPowersW(p, ux, uy, vx[i], vy[i], vh[i], s);
+        for (int j = 0; j < n; ++j) total[j] += s[j], best[j] = std::max(best[j], s[j]);
+      }
+      ReceivedPowersW(p, ux, uy, vx[0], vy[0], vh[0], s);
+      const double got = StepBitsWithCandidate(p, 2.0, s, total, best);
+      double expected = 0.0;
+      for (int j = 0; j < n; ++j) {
+        double ref_best = 0.0, ref_total = 0.0;
+        for (int i = 0; i < u; ++i) {
+          const double si = ReceivedPowerW(std::hypot(ux[j] - vx[i], uy[j] - vy[i]), vh[i], p);
+          ref_total += si;
+          ref_best = std::max(ref_best, si);
+        }
+        expected += ThroughputBits(Sinr(ref_best, ref_total - ref_best, p), 2.0, p);
+      }
+      EXPECT_NEAR(got / expected, 1.0, kModelRateBound) << Name(v) << " users " << n;
+    }
+  }
+}
+
+// Episodes as in channel_kernel_test.cc's paper test: U UAVs on circular orbits over static
+// users at the paper's densities (a quarter of the users within 300 m of an orbit's centre),
+// steps of 2 s; per-episode throughput and energy efficiency by the kernel against the scalar
+// reference, to the 1e-6 (and to 1e-10, the kernel's double-precision bound).
+struct EpisodePair {
+  double fast_bits, fast_ee, ref_bits, ref_ee;
+};
+
+EpisodePair RunEpisodePair(const ChannelParams& channel, std::mt19937_64& rng, int uavs,
+                           int steps) {
+  const FixedWingParams airframe;
+  const double tau = 2.0;
+  const double side_m = 1000.0 * std::sqrt(5.0 * uavs);
+  std::uniform_real_distribution<double> pos(0.0, side_m), height(20.0, 300.0), radius(50.0, 500.0),
+      unit(0.0, 1.0);
+  std::poisson_distribution<int> users(50.0 * uavs);
+  const int n = std::max(1, users(rng));
+  std::vector<double> cx(uavs), cy(uavs), r(uavs), h(uavs), phase(uavs), speed(uavs);
+  for (int i = 0; i < uavs; ++i) {
+    cx[i] = pos(rng), cy[i] = pos(rng), h[i] = height(rng), r[i] = radius(rng);
+    phase[i] = 2.0 * std::numbers::pi * unit(rng);
+    speed[i] = OptimalSpeedMps(r[i], airframe);
+  }
+  std::vector<double> ux(n), uy(n);
+  for (int j = 0; j < n; ++j) {
+    if (j % 4 == 0) {
+      const int i = static_cast<int>(unit(rng) * uavs) % uavs;
+      const double a = 2.0 * std::numbers::pi * unit(rng), d = 300.0 * std::sqrt(unit(rng));
+      ux[j] = cx[i] + d * std::cos(a), uy[j] = cy[i] + d * std::sin(a);
+    } else {
+      ux[j] = pos(rng), uy[j] = pos(rng);
+    }
+  }
+  LinkWorkspace ws;
+  std::vector<double> x(uavs), y(uavs), bits(uavs);
+  std::vector<std::int32_t> served(uavs);
+  EpisodePair result{0.0, 0.0, 0.0, 0.0};
+  double energy_j = 0.0;
+  for (int t = 0; t < steps; ++t) {
+    for (int i = 0; i < uavs; ++i) {
+      x[i] = cx[i] + r[i] * std::cos(phase[i]);
+      y[i] = cy[i] + r[i] * std::sin(phase[i]);
+      phase[i] += speed[i] * tau / r[i];
+      energy_j += tau * FixedWingPowerW(r[i], speed[i], airframe);
+    }
+    ChannelStep(channel, tau, ux, uy, x, y, h, ws, bits, served);
+    for (double b : bits) result.fast_bits += b;
+    for (int j = 0; j < n; ++j) {
+      double best = -1.0, total = 0.0;
+      for (int i = 0; i < uavs; ++i) {
+        const double s = ReceivedPowerW(std::hypot(ux[j] - x[i], uy[j] - y[i]), h[i], channel);
+        total += s;
+        best = std::max(best, s);
+      }
+      result.ref_bits += ThroughputBits(Sinr(best, total - best, channel), tau, channel);
+    }
+  }
+  result.fast_ee = result.fast_bits / energy_j;
+  result.ref_ee = result.ref_bits / energy_j;
+  return result;
+}
+
+// Every model x LoS mode x antenna, 100 random trials each (U = 1..20; Al-Hourani's environment
+// cycles with the trial). The scalar reference costs most of the time, so the steps are few.
+TEST(ChannelModelsTest, EpisodeThroughputAndEeMatchScalarReference) {
+  double worst = 0.0;
+  for (const Variant& base : AllVariants()) {
+    if (base.model == ChannelModel::kAlHourani &&
+        base.environment != AlHouraniEnvironment::kSuburban) {
+      continue;  // the environments are cycled below
+    }
+    std::mt19937_64 rng(2027);
+    std::uniform_int_distribution<int> fleet(1, 20);
+    for (int trial = 0; trial < 100; ++trial) {
+      Variant v = base;
+      if (v.model == ChannelModel::kAlHourani) v.environment = AlHouraniEnvironment(trial % 4);
+      const int uavs = trial < 20 ? trial + 1 : fleet(rng);
+      const EpisodePair e = RunEpisodePair(ParamsOf(v), rng, uavs, 2);
+      const double rel_bits = std::fabs(e.fast_bits / e.ref_bits - 1.0);
+      const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
+      EXPECT_LE(rel_bits, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
+      EXPECT_LE(rel_ee, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
+      EXPECT_LE(rel_bits, 1e-10) << Name(v) << " trial " << trial << ", U = " << uavs;
+      worst = std::max({worst, rel_bits, rel_ee});
+    }
+  }
+  std::printf("model episodes: worst relative difference %.3g\n", worst);
+}
+
+// Golden hashes of the kernel's bits on fixed inputs (the paper golden test's layout), one per
+// variant: every build type must reproduce them. To regenerate after an intended change of the
+// kernel's arithmetic, run
+//   cd build/release/src/model
+//   FWUAV_PRINT_GOLDEN=1 ./model_channel_models_test --gtest_filter='*Golden*'
+// paste the printed table below, and check that a Debug build agrees.
+std::uint64_t GoldenHash(const ChannelParams& p) {
+  const std::vector<double> ux{0.0,    30.0,   -75.0,  79.9, 80.3, 400.0, 1000.0, 999.0, 1050.0,
+                               2500.0, -300.0, 1200.5, 10.0, 5.0,  -17.0, 250.0,  3.0,   -90.0};
+  const std::vector<double> uy{0.0,   -10.0, 20.0,  0.0,    0.0,  -400.0, 0.0,   30.0, 0.0,
+                               100.0, 250.0, 900.0, 3000.0, 12.0, 40.0,   -60.0, 1.0,  5.0};
+  const std::vector<double> vx{0.0, 1000.0, 1500.0}, vy{0.0, 0.0, 900.0}, vh{100.0, 21.0, 290.0};
+  std::vector<double> values;
+  for (std::size_t i = 0; i < vx.size(); ++i) {
+    std::vector<double> s(ux.size());
+    ReceivedPowersW(p, ux, uy, vx[i], vy[i], vh[i], s);
+    values.insert(values.end(), s.begin(), s.end());
+  }
+  LinkWorkspace ws;
+  std::vector<double> bits(vx.size());
+  std::vector<std::int32_t> served(vx.size());
+  ChannelStep(p, 2.0, ux, uy, vx, vy, vh, ws, bits, served);
+  values.insert(values.end(), bits.begin(), bits.end());
+  values.insert(values.end(), ws.bits.begin(), ws.bits.begin() + ux.size());
+  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a over the bit patterns
+  for (double v : values) {
+    const std::uint64_t b = std::bit_cast<std::uint64_t>(v);
+    for (int k = 0; k < 8; ++k) {
+      hash ^= (b >> (8 * k)) & 0xff;
+      hash *= 1099511628211ULL;
+    }
+  }
+  return hash;
+}
+
+TEST(ChannelModelsTest, GoldenBitHashes) {
+  const std::vector<std::uint64_t> kGolden{
+      0xebd38734e5bda98dULL,  // al-hourani suburban db-mean cone
+      0xd6483946852ec74fULL,  // al-hourani suburban db-mean isotropic
+      0xbf6def9bca132ac4ULL,  // al-hourani suburban power-mean cone
+      0xf9258227c34e634bULL,  // al-hourani suburban power-mean isotropic
+      0x078735b6f47842e0ULL,  // al-hourani urban db-mean cone
+      0x7f2b4b4c177fc3baULL,  // al-hourani urban db-mean isotropic
+      0xfa370770ee80d6dfULL,  // al-hourani urban power-mean cone
+      0xda2667d3e0ba85c8ULL,  // al-hourani urban power-mean isotropic
+      0x48ddd3c6aa15b66aULL,  // al-hourani dense-urban db-mean cone
+      0xedd5da8e98943808ULL,  // al-hourani dense-urban db-mean isotropic
+      0x62e420f0b1c5296bULL,  // al-hourani dense-urban power-mean cone
+      0x459b7a36066775d4ULL,  // al-hourani dense-urban power-mean isotropic
+      0x54ff5bf252e5dcb0ULL,  // al-hourani highrise-urban db-mean cone
+      0xfeb330fe3e6abadbULL,  // al-hourani highrise-urban db-mean isotropic
+      0x1a1a146b33c43d96ULL,  // al-hourani highrise-urban power-mean cone
+      0xbaa571395c6a8bc0ULL,  // al-hourani highrise-urban power-mean isotropic
+      0xec1d07085363bfe3ULL,  // 3gpp-uma-av db-mean cone
+      0xae97ca33d17811c0ULL,  // 3gpp-uma-av db-mean isotropic
+      0xe86b569e066ceca5ULL,  // 3gpp-uma-av power-mean cone
+      0x258c2829757b2471ULL,  // 3gpp-uma-av power-mean isotropic
+      0xd75c9139d5aba0a6ULL,  // 3gpp-umi-av db-mean cone
+      0x24e71e3f3bf4bbf0ULL,  // 3gpp-umi-av db-mean isotropic
+      0x3e392150df271e71ULL,  // 3gpp-umi-av power-mean cone
+      0x4780037efd87c8b8ULL,  // 3gpp-umi-av power-mean isotropic
+      0x4cfd0be11994826bULL,  // paper db-mean cone
+      0x532634b5c99048d5ULL,  // paper db-mean isotropic
+  };
+
+  std::vector<Variant> variants = AllVariants();
+  for (AntennaPattern a : {AntennaPattern::kCone, AntennaPattern::kIsotropic}) {
+    variants.push_back({ChannelModel::kPaper, AlHouraniEnvironment::kUrban, LosMode::kDbMean, a});
+  }
+  const bool print = std::getenv("FWUAV_PRINT_GOLDEN") != nullptr;
+  if (print) std::printf("  const std::vector<std::uint64_t> kGolden{\n");
+  for (std::size_t k = 0; k < variants.size(); ++k) {
+    const std::uint64_t got = GoldenHash(ParamsOf(variants[k]));
+    if (print) {
+      std::printf("      0x%016llxULL,  // %s\n", static_cast<unsigned long long>(got),
+                  Name(variants[k]).c_str());
+    } else {
+      EXPECT_EQ(got, kGolden.at(k)) << Name(variants[k]);
+    }
+  }
+  if (print) std::printf("  };\n");
+}
+
+}  // namespace
+}  // namespace fwuav
