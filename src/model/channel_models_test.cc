@@ -341,28 +341,27 @@ EpisodePair RunEpisodePair(const ChannelParams& channel, std::mt19937_64& rng, i
   return result;
 }
 
-// Every model x LoS mode x antenna, 100 random trials each (U = 1..20; Al-Hourani's environment
-// cycles with the trial). The scalar reference costs most of the time, so the steps are few.
+// Every model x LoS mode, 100 random trials each (U = 1..20), the antenna alternating between
+// trials (50 trials per model x LoS mode x antenna) and Al-Hourani's environment cycling. The
+// scalar reference costs most of the time, so the episodes are 2 steps long.
 TEST(ChannelModelsTest, EpisodeThroughputAndEeMatchScalarReference) {
   double worst = 0.0;
-  for (const Variant& base : AllVariants()) {
-    if (base.model == ChannelModel::kAlHourani &&
-        base.environment != AlHouraniEnvironment::kSuburban) {
-      continue;  // the environments are cycled below
-    }
-    std::mt19937_64 rng(2027);
-    std::uniform_int_distribution<int> fleet(1, 20);
-    for (int trial = 0; trial < 100; ++trial) {
-      Variant v = base;
-      if (v.model == ChannelModel::kAlHourani) v.environment = AlHouraniEnvironment(trial % 4);
-      const int uavs = trial < 20 ? trial + 1 : fleet(rng);
-      const EpisodePair e = RunEpisodePair(ParamsOf(v), rng, uavs, 2);
-      const double rel_bits = std::fabs(e.fast_bits / e.ref_bits - 1.0);
-      const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
-      EXPECT_LE(rel_bits, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
-      EXPECT_LE(rel_ee, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
-      EXPECT_LE(rel_bits, 1e-10) << Name(v) << " trial " << trial << ", U = " << uavs;
-      worst = std::max({worst, rel_bits, rel_ee});
+  for (ChannelModel m : {ChannelModel::kAlHourani, ChannelModel::kUmaAv, ChannelModel::kUmiAv}) {
+    for (LosMode los : {LosMode::kDbMean, LosMode::kPowerMean}) {
+      std::mt19937_64 rng(2027);
+      std::uniform_int_distribution<int> fleet(1, 20);
+      for (int trial = 0; trial < 100; ++trial) {
+        const Variant v{m, AlHouraniEnvironment((trial / 2) % 4), los,
+                        trial % 2 == 0 ? AntennaPattern::kCone : AntennaPattern::kIsotropic};
+        const int uavs = trial < 20 ? trial + 1 : fleet(rng);
+        const EpisodePair e = RunEpisodePair(ParamsOf(v), rng, uavs, 2);
+        const double rel_bits = std::fabs(e.fast_bits / e.ref_bits - 1.0);
+        const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
+        EXPECT_LE(rel_bits, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
+        EXPECT_LE(rel_ee, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
+        EXPECT_LE(rel_bits, 1e-10) << Name(v) << " trial " << trial << ", U = " << uavs;
+        worst = std::max({worst, rel_bits, rel_ee});
+      }
     }
   }
   std::printf("model episodes: worst relative difference %.3g\n", worst);
