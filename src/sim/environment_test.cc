@@ -44,6 +44,35 @@ TEST(EnvironmentTest, ResetMeasuresTheFirstTimestep) {
   EXPECT_NEAR(env.ee_bits_per_j() / (519151134.15280956 / 365.22846531500073), 1.0, 1e-6);
 }
 
+// The channel selection of WorldParams::channel reaches the measurement (model.md §11): each
+// UAV's bits are the scalar reference's at the environment's positions.
+TEST(EnvironmentTest, MeasuresWithTheSelectedChannelModel) {
+  for (ChannelModel model :
+       {ChannelModel::kAlHourani, ChannelModel::kUmaAv, ChannelModel::kUmiAv}) {
+    for (LosMode los : {LosMode::kDbMean, LosMode::kPowerMean}) {
+      WorldParams world;
+      world.channel.model = model;
+      world.channel.los = los;
+      Environment env(world);
+      env.Reset(TwoUavTrial());
+      for (int j = 0; j < 2; ++j) {
+        double s[2];
+        for (int i = 0; i < 2; ++i) {
+          s[i] = ReceivedPowerW(
+              std::hypot(env.user_x_m()[j] - env.x_m()[i], env.user_y_m()[j] - env.y_m()[i]),
+              env.height_m()[i], world.channel);
+        }
+        const int own = j;  // each user is below its own UAV
+        ASSERT_EQ(env.serving_uav()[j], own);
+        const double bits = ThroughputBits(Sinr(s[own], s[1 - own], world.channel),
+                                           world.flight.timestep_s, world.channel);
+        EXPECT_NEAR(env.throughput_bits()[own] / bits, 1.0, 1e-12)
+            << static_cast<int>(model) << " " << static_cast<int>(los);
+      }
+    }
+  }
+}
+
 TEST(EnvironmentTest, StepAppliesActionsThenMovesAlongTheOrbit) {
   // A takes radius +10 m: r = 60, v*(60) = 17.82231 m/s, phase += 17.82231 * 2 / 60 = 0.594077,
   //   position (500 + 60 cos 0.594077, 500 + 60 sin 0.594077) = (549.7199, 533.5846),
