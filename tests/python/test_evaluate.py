@@ -347,3 +347,28 @@ def test_bad_action_in_the_aec_protocol_names_the_deciding_agent() -> None:
     # The turn order is the paper's random permutation: every agent decides each timestep.
     first = seen[:UAVS]
     assert sorted(first) == ["uav_0", "uav_1", "uav_2"]
+
+
+def test_a_record_without_a_newer_key_names_the_trials_of_one_with_its_default(
+    cli, tmp_path: Path
+) -> None:
+    """config.json written before trial.users existed (docs/data/paper's) pairs with today's
+    record at the default, ppp, and not with one that has thomas users."""
+    from fwuav.report.trials import trial_key
+
+    simulate(cli, tmp_path / "new", "min-radius")
+    new = json.loads((tmp_path / "new" / "config.json").read_text())
+    assert new["trial"]["users"] == "ppp"
+    for name, edit in (("old", None), ("thomas", "thomas")):
+        cfg = json.loads(json.dumps(new))
+        if edit is None:
+            for key in ("users", "cluster_density_per_km2", "cluster_sigma_m"):
+                del cfg["trial"][key]
+        else:
+            cfg["trial"]["users"] = edit
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "config.json").write_text(json.dumps(cfg))
+        (tmp_path / name / "episodes.csv").write_text("")
+    key = trial_key(str(tmp_path / "new" / "episodes.csv"))
+    assert trial_key(str(tmp_path / "old" / "episodes.csv")) == key
+    assert trial_key(str(tmp_path / "thomas" / "episodes.csv")) != key

@@ -8,6 +8,7 @@ uNN/ or a folder of their own). Every paired comparison of the report and of the
 drivers goes through ``TrialTable.pairs``.
 """
 
+import functools
 import json
 import os
 from collections.abc import Sequence
@@ -23,6 +24,28 @@ from fwuav.strategies import BASELINE, ORACLE, is_oracle, learners, order_strate
 
 Trial = tuple[Any, ...]  # trial_key(file) + (U, episode)
 Pair = tuple[float, float]  # (value of a, value of b) on one trial
+
+
+@functools.cache
+def config_defaults() -> dict[str, Any]:
+    """Every configuration key at its default, by section (the extension's own defaults)."""
+    from fwuav import _core  # the report's other modules need only numpy
+
+    defaults: dict[str, Any] = json.loads(_core.load_config(None, "paper", []).to_json())
+    return defaults
+
+
+def with_default_keys(cfg: dict[str, Any]) -> dict[str, Any]:
+    """``cfg`` with the keys its sections lack at their defaults: a record written before a key
+    existed ran with its default (a new key's default keeps the old behaviour), so it names the
+    same trials as a record that has the key at that value (as `fwuav sweep` reads an older
+    sweep's config.json when it resumes)."""
+    out = dict(cfg)
+    for section, members in config_defaults().items():
+        have = out.get(section)
+        if isinstance(have, dict) and isinstance(members, dict):
+            out[section] = {**members, **have}
+    return out
 
 
 def trial_key(path: str) -> tuple[Any, ...]:
@@ -41,7 +64,7 @@ def trial_key(path: str) -> tuple[Any, ...]:
         if seed is not None:
             world = {
                 k: v
-                for k, v in cfg.items()
+                for k, v in with_default_keys(cfg).items()
                 if k not in ("run", "ddqn", "oracle", "sweep", "command", "seed", "version")
             }
             return (
