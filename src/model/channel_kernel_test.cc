@@ -232,70 +232,6 @@ TEST(ChannelKernelTest, CandidateBitsMatchScalarReference) {
   }
 }
 
-// One random trial of the episode test: U UAVs on circular orbits at fixed heights over static
-// users, T steps of tau = 2 s; returns {total bits, energy-efficiency bits/J} by the kernel and
-// by the scalar reference.
-struct EpisodeResult {
-  double fast_bits, fast_ee, ref_bits, ref_ee;
-};
-
-EpisodeResult RunEpisodePair(std::mt19937_64& rng, int uavs, int steps) {
-  const ChannelParams channel;
-  const FixedWingParams airframe;
-  const double tau = 2.0;
-  // The paper's densities: 0.2 UAVs and 10 users per km^2, so a square of side sqrt(5 U) km
-  // with ~50 U users; a quarter of them within 300 m of a centre, so that many links fall
-  // inside the antenna cone and take the angle path.
-  const double side_m = 1000.0 * std::sqrt(5.0 * uavs);
-  std::uniform_real_distribution<double> pos(0.0, side_m), height(20.0, 300.0), radius(50.0, 500.0),
-      unit(0.0, 1.0);
-  std::poisson_distribution<int> users(50.0 * uavs);
-  const int n = std::max(1, users(rng));
-  std::vector<double> cx(uavs), cy(uavs), r(uavs), h(uavs), phase(uavs), speed(uavs);
-  for (int i = 0; i < uavs; ++i) {
-    cx[i] = pos(rng), cy[i] = pos(rng), h[i] = height(rng), r[i] = radius(rng);
-    phase[i] = 2.0 * std::numbers::pi * unit(rng);
-    speed[i] = OptimalSpeedMps(r[i], airframe);
-  }
-  std::vector<double> ux(n), uy(n);
-  for (int j = 0; j < n; ++j) {
-    if (j % 4 == 0) {
-      const int i = static_cast<int>(unit(rng) * uavs) % uavs;
-      const double a = 2.0 * std::numbers::pi * unit(rng), d = 300.0 * std::sqrt(unit(rng));
-      ux[j] = cx[i] + d * std::cos(a), uy[j] = cy[i] + d * std::sin(a);
-    } else {
-      ux[j] = pos(rng), uy[j] = pos(rng);
-    }
-  }
-  LinkWorkspace ws;
-  std::vector<double> x(uavs), y(uavs), bits(uavs);
-  std::vector<std::int32_t> served(uavs);
-  EpisodeResult result{0.0, 0.0, 0.0, 0.0};
-  double energy_j = 0.0;
-  for (int t = 0; t < steps; ++t) {
-    for (int i = 0; i < uavs; ++i) {
-      x[i] = cx[i] + r[i] * std::cos(phase[i]);
-      y[i] = cy[i] + r[i] * std::sin(phase[i]);
-      phase[i] += speed[i] * tau / r[i];
-      energy_j += tau * FixedWingPowerW(r[i], speed[i], airframe);
-    }
-    ChannelStep(channel, tau, ux, uy, x, y, h, ws, bits, served);
-    for (double b : bits) result.fast_bits += b;
-    for (int j = 0; j < n; ++j) {
-      double best = -1.0, total = 0.0;
-      for (int i = 0; i < uavs; ++i) {
-        const double s = ReceivedPowerW(std::hypot(ux[j] - x[i], uy[j] - y[i]), h[i], channel);
-        total += s;
-        best = std::max(best, s);
-      }
-      result.ref_bits += ThroughputBits(Sinr(best, total - best, channel), tau, channel);
-    }
-  }
-  result.fast_ee = result.fast_bits / energy_j;
-  result.ref_ee = result.ref_bits / energy_j;
-  return result;
-}
-
 // The acceptance bound: per-episode throughput and EE of the fast kernel within 1e-6
 // relative of the scalar double-precision reference over 100 random trials, U = 1..20, heights
 // 20-300 m. The per-link errors are unbiased (next test) and average out over the ~10^5 links
@@ -306,7 +242,7 @@ TEST(ChannelKernelTest, EpisodeThroughputAndEeMatchScalarReference) {
   double worst = 0.0;
   for (int trial = 0; trial < 100; ++trial) {
     const int uavs = trial < 20 ? trial + 1 : fleet(rng);
-    const EpisodeResult e = RunEpisodePair(rng, uavs, 25);
+    const testing::EpisodePair e = testing::RunEpisodePair(ChannelParams{}, rng, uavs, 25);
     const double rel_bits = std::fabs(e.fast_bits / e.ref_bits - 1.0);
     const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
     EXPECT_LE(rel_bits, 1e-6) << "trial " << trial << ", U = " << uavs;

@@ -279,68 +279,6 @@ TEST(ChannelModelsTest, CandidateBitsMatchScalarReference) {
   }
 }
 
-// Episodes as in channel_kernel_test.cc's paper test: U UAVs on circular orbits over static
-// users at the paper's densities (a quarter of the users within 300 m of an orbit's centre),
-// steps of 2 s; per-episode throughput and energy efficiency by the kernel against the scalar
-// reference, to the 1e-6 (and to 1e-10, the kernel's double-precision bound).
-struct EpisodePair {
-  double fast_bits, fast_ee, ref_bits, ref_ee;
-};
-
-EpisodePair RunEpisodePair(const ChannelParams& channel, std::mt19937_64& rng, int uavs,
-                           int steps) {
-  const FixedWingParams airframe;
-  const double tau = 2.0;
-  const double side_m = 1000.0 * std::sqrt(5.0 * uavs);
-  std::uniform_real_distribution<double> pos(0.0, side_m), height(20.0, 300.0), radius(50.0, 500.0),
-      unit(0.0, 1.0);
-  std::poisson_distribution<int> users(50.0 * uavs);
-  const int n = std::max(1, users(rng));
-  std::vector<double> cx(uavs), cy(uavs), r(uavs), h(uavs), phase(uavs), speed(uavs);
-  for (int i = 0; i < uavs; ++i) {
-    cx[i] = pos(rng), cy[i] = pos(rng), h[i] = height(rng), r[i] = radius(rng);
-    phase[i] = 2.0 * std::numbers::pi * unit(rng);
-    speed[i] = OptimalSpeedMps(r[i], airframe);
-  }
-  std::vector<double> ux(n), uy(n);
-  for (int j = 0; j < n; ++j) {
-    if (j % 4 == 0) {
-      const int i = static_cast<int>(unit(rng) * uavs) % uavs;
-      const double a = 2.0 * std::numbers::pi * unit(rng), d = 300.0 * std::sqrt(unit(rng));
-      ux[j] = cx[i] + d * std::cos(a), uy[j] = cy[i] + d * std::sin(a);
-    } else {
-      ux[j] = pos(rng), uy[j] = pos(rng);
-    }
-  }
-  LinkWorkspace ws;
-  std::vector<double> x(uavs), y(uavs), bits(uavs);
-  std::vector<std::int32_t> served(uavs);
-  EpisodePair result{0.0, 0.0, 0.0, 0.0};
-  double energy_j = 0.0;
-  for (int t = 0; t < steps; ++t) {
-    for (int i = 0; i < uavs; ++i) {
-      x[i] = cx[i] + r[i] * std::cos(phase[i]);
-      y[i] = cy[i] + r[i] * std::sin(phase[i]);
-      phase[i] += speed[i] * tau / r[i];
-      energy_j += tau * FixedWingPowerW(r[i], speed[i], airframe);
-    }
-    ChannelStep(channel, tau, ux, uy, x, y, h, ws, bits, served);
-    for (double b : bits) result.fast_bits += b;
-    for (int j = 0; j < n; ++j) {
-      double best = -1.0, total = 0.0;
-      for (int i = 0; i < uavs; ++i) {
-        const double s = ReceivedPowerW(std::hypot(ux[j] - x[i], uy[j] - y[i]), h[i], channel);
-        total += s;
-        best = std::max(best, s);
-      }
-      result.ref_bits += ThroughputBits(Sinr(best, total - best, channel), tau, channel);
-    }
-  }
-  result.fast_ee = result.fast_bits / energy_j;
-  result.ref_ee = result.ref_bits / energy_j;
-  return result;
-}
-
 // Every model x LoS mode, 100 random trials each (U = 1..20), the antenna alternating between
 // trials (50 trials per model x LoS mode x antenna) and Al-Hourani's environment cycling. The
 // scalar reference costs most of the time, so the episodes are 2 steps long.
@@ -354,7 +292,7 @@ TEST(ChannelModelsTest, EpisodeThroughputAndEeMatchScalarReference) {
         const Variant v{m, AlHouraniEnvironment((trial / 2) % 4), los,
                         trial % 2 == 0 ? AntennaPattern::kCone : AntennaPattern::kIsotropic};
         const int uavs = trial < 20 ? trial + 1 : fleet(rng);
-        const EpisodePair e = RunEpisodePair(ParamsOf(v), rng, uavs, 2);
+        const testing::EpisodePair e = testing::RunEpisodePair(ParamsOf(v), rng, uavs, 2);
         const double rel_bits = std::fabs(e.fast_bits / e.ref_bits - 1.0);
         const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
         EXPECT_LE(rel_bits, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;

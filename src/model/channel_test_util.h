@@ -3,11 +3,15 @@
 
 // Test helpers of the channel tests: random layouts and the scalar reference of one step.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
+#include <random>
 #include <vector>
 
 #include "model/channel.h"
+#include "model/energy.h"
 #include "util/rng.h"
 
 namespace fwuav::testing {
@@ -54,6 +58,69 @@ inline ReferenceStep ScalarStep(const ChannelParams& p, double timestep_s, const
     ++r.served[arg];
   }
   return r;
+}
+
+// One random trial of the episode tests: U UAVs on circular orbits at fixed heights over static
+// users (the paper's densities: a square of side sqrt(5 U) km with ~50 U users, a quarter of
+// them within 300 m of a centre, so that many links fall inside the antenna cone), T steps of
+// tau = 2 s under `channel`; {total bits, EE bits/J} by the kernel (ChannelStep) and by the scalar
+// reference (ReceivedPowerW).
+struct EpisodePair {
+  double fast_bits, fast_ee, ref_bits, ref_ee;
+};
+
+inline EpisodePair RunEpisodePair(const ChannelParams& channel, std::mt19937_64& rng, int uavs,
+                                  int steps) {
+  const FixedWingParams airframe;
+  const double tau = 2.0;
+  const double side_m = 1000.0 * std::sqrt(5.0 * uavs);
+  std::uniform_real_distribution<double> pos(0.0, side_m), height(20.0, 300.0), radius(50.0, 500.0),
+      unit(0.0, 1.0);
+  std::poisson_distribution<int> users(50.0 * uavs);
+  const int n = std::max(1, users(rng));
+  std::vector<double> cx(uavs), cy(uavs), r(uavs), h(uavs), phase(uavs), speed(uavs);
+  for (int i = 0; i < uavs; ++i) {
+    cx[i] = pos(rng), cy[i] = pos(rng), h[i] = height(rng), r[i] = radius(rng);
+    phase[i] = 2.0 * std::numbers::pi * unit(rng);
+    speed[i] = OptimalSpeedMps(r[i], airframe);
+  }
+  std::vector<double> ux(n), uy(n);
+  for (int j = 0; j < n; ++j) {
+    if (j % 4 == 0) {
+      const int i = static_cast<int>(unit(rng) * uavs) % uavs;
+      const double a = 2.0 * std::numbers::pi * unit(rng), d = 300.0 * std::sqrt(unit(rng));
+      ux[j] = cx[i] + d * std::cos(a), uy[j] = cy[i] + d * std::sin(a);
+    } else {
+      ux[j] = pos(rng), uy[j] = pos(rng);
+    }
+  }
+  LinkWorkspace ws;
+  std::vector<double> x(uavs), y(uavs), bits(uavs);
+  std::vector<std::int32_t> served(uavs);
+  EpisodePair result{0.0, 0.0, 0.0, 0.0};
+  double energy_j = 0.0;
+  for (int t = 0; t < steps; ++t) {
+    for (int i = 0; i < uavs; ++i) {
+      x[i] = cx[i] + r[i] * std::cos(phase[i]);
+      y[i] = cy[i] + r[i] * std::sin(phase[i]);
+      phase[i] += speed[i] * tau / r[i];
+      energy_j += tau * FixedWingPowerW(r[i], speed[i], airframe);
+    }
+    ChannelStep(channel, tau, ux, uy, x, y, h, ws, bits, served);
+    for (double b : bits) result.fast_bits += b;
+    for (int j = 0; j < n; ++j) {
+      double best = -1.0, total = 0.0;
+      for (int i = 0; i < uavs; ++i) {
+        const double s = ReceivedPowerW(std::hypot(ux[j] - x[i], uy[j] - y[i]), h[i], channel);
+        total += s;
+        best = std::max(best, s);
+      }
+      result.ref_bits += ThroughputBits(Sinr(best, total - best, channel), tau, channel);
+    }
+  }
+  result.fast_ee = result.fast_bits / energy_j;
+  result.ref_ee = result.ref_bits / energy_j;
+  return result;
 }
 
 }  // namespace fwuav::testing
