@@ -80,6 +80,69 @@ TEST_F(WorldE2eTest, ThePaperWorldIsTheDefaultRunByteForByte) {
   EXPECT_EQ(w, d);
 }
 
+// The ee_bits_per_j column of a run's episodes.csv.
+std::vector<double> Ee(const fs::path& run) {
+  std::vector<double> ee;
+  const auto rows = ReadCsv(run / "episodes.csv");
+  for (std::size_t i = 1; i < rows.size(); ++i) ee.push_back(std::stod(rows[i][6]));
+  return ee;
+}
+
+TEST_F(WorldE2eTest, UrbanChangesTheChannelOnTheSameTrials) {
+  ASSERT_EQ(Run(std::string(kSim) + "--world urban --out " + Out("u")).status, 0);
+  ASSERT_EQ(Run(std::string(kSim) + "--world urban-power --out " + Out("w")).status, 0);
+  ASSERT_EQ(Run(std::string(kSim) + "--out " + Out("p")).status, 0);
+  const nlohmann::json u = Json(dir_ / "u" / "config.json");
+  EXPECT_EQ(u["run"]["world"], "urban");
+  EXPECT_EQ(u["channel"]["model"], "al-hourani");
+  EXPECT_EQ(u["channel"]["environment"], "urban");
+  EXPECT_EQ(u["channel"]["los"], "db-mean");
+  EXPECT_EQ(u["channel"]["antenna"], "cone");
+  EXPECT_EQ(u["channel"]["carrier_ghz"], 2.0);
+  EXPECT_EQ(Json(dir_ / "w" / "config.json")["channel"]["los"], "power-mean");
+  const nlohmann::json p = Json(dir_ / "p" / "config.json");
+  EXPECT_EQ(p["channel"]["model"], "paper");
+  // The same trials (the channel draws nothing), another energy efficiency on each.
+  EXPECT_EQ(Users("u"), Users("p"));
+  const std::vector<double> ee_u = Ee(dir_ / "u"), ee_w = Ee(dir_ / "w"), ee_p = Ee(dir_ / "p");
+  ASSERT_EQ(ee_u.size(), 4u);
+  ASSERT_EQ(ee_p.size(), 4u);
+  ASSERT_EQ(ee_w.size(), 4u);
+  for (std::size_t i = 0; i < ee_u.size(); ++i) {
+    // Urban losses (eta, NLoS) are above the paper's LoS-only law: less EE at the same orbits.
+    EXPECT_LT(ee_u[i], ee_p[i]) << i;
+    EXPECT_NE(ee_w[i], ee_u[i]) << i;
+  }
+}
+
+TEST_F(WorldE2eTest, ChannelKeysThatDoNotApplyAreBadInput) {
+  ExpectBadInput(
+      Run(std::string(kSim) + "--world urban --set channel.los=sampled --out " + Out("a")),
+      {"channel.los = 'sampled' is not implemented yet (use 'db-mean' or "
+       "'power-mean')"},
+      Out("a"));
+  ExpectBadInput(
+      Run(std::string(kSim) + "--world urban --set channel.pathloss_exponent=3 --out " + Out("b")),
+      {"channel.pathloss_exponent = 3.0 applies only to channel.model = 'paper', not "
+       "channel.model = 'al-hourani'"},
+      Out("b"));
+  ExpectBadInput(Run(std::string(kSim) + "--set channel.carrier_ghz=3.5 --out " + Out("c")),
+                 {"channel.carrier_ghz = 3.5 applies only to channel.model = 'al-hourani', "
+                  "'3gpp-uma-av' or '3gpp-umi-av', not channel.model = 'paper'"},
+                 Out("c"));
+  ExpectBadInput(Run(std::string(kSim) +
+                     "--world dense-urban --set channel.model=3gpp-uma-av "
+                     "--out " +
+                     Out("d")),
+                 {"channel.environment = 'dense-urban' applies only to channel.model = "
+                  "'al-hourani', not channel.model = '3gpp-uma-av'"},
+                 Out("d"));
+  ExpectBadInput(Run(std::string(kSim) + "--set channel.model=al-hourni --out " + Out("e")),
+                 {"channel.model = 'al-hourni': must be one of paper, al-hourani, 3gpp-uma-av, "
+                  "3gpp-umi-av (did you mean 'al-hourani'?)"},
+                 Out("e"));
+}
+
 TEST_F(WorldE2eTest, SetGoesOverTheWorld) {
   ASSERT_EQ(
       Run(std::string(kSim) + "--world hotspots --set trial.cluster_sigma_m=50 --out " + Out("s"))
@@ -92,7 +155,9 @@ TEST_F(WorldE2eTest, SetGoesOverTheWorld) {
 
 TEST_F(WorldE2eTest, BadWorldsAndHotspotKeysAreBadInput) {
   ExpectBadInput(Run(std::string(kSim) + "--world mars --out " + Out("a")),
-                 {"--world = 'mars': unknown world; expected one of hotspots, paper"}, Out("a"));
+                 {"--world = 'mars': unknown world; expected one of dense-urban, hotspots, paper, "
+                  "urban, urban-hotspots, urban-power"},
+                 Out("a"));
   std::ofstream(dir_ / "bad.toml") << "[trial]\nusers = \"thomas\"\n[flight]\nsteps = 9\n";
   ExpectBadInput(Run(std::string(kSim) + "--world " + Out("bad.toml") + " --out " + Out("b")),
                  {Out("bad.toml") + ":3:2: [flight]: a world may set only [channel] and [trial]"},
@@ -105,7 +170,9 @@ TEST_F(WorldE2eTest, BadWorldsAndHotspotKeysAreBadInput) {
                      "--world hotspots --set trial.cluster_density_per_km2=0 --out " + Out("d")),
                  {"trial.cluster_density_per_km2 = 0.0: must be in (0, 10000]"}, Out("d"));
   ExpectBadInput(Run("sweep --world mars --uavs 2 --out " + Out("e")),
-                 {"--world = 'mars': unknown world; expected one of hotspots, paper"}, Out("e"));
+                 {"--world = 'mars': unknown world; expected one of dense-urban, hotspots, paper, "
+                  "urban, urban-hotspots, urban-power"},
+                 Out("e"));
 }
 
 constexpr const char* kSmallLearner =

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -449,6 +450,42 @@ void ValidateConfig(const Config& config) {
                 " must be <= " + ShortestDouble(kMaxUsersPerUav) + " x " +
                 Show(config, "trial.cluster_density_per_km2") +
                 " (at most 1e5 expected users per hotspot)");
+  }
+
+  // The channel model's keys (model.md §11): a key that the chosen model or antenna does not
+  // read would be silently ignored, so one set away from its default is refused, as the hotspot
+  // keys are with PPP users.
+  const ChannelParams& ch = config.channel;
+  const ChannelParams channel_defaults;
+  Require(ch.los != LosMode::kSampled,
+          Show(config, "channel.los") + " is not implemented yet (use 'db-mean' or 'power-mean')");
+  const auto refuse_changed = [&](std::initializer_list<std::pair<const char*, bool>> keys,
+                                  const std::string& applies_to, const char* selector) {
+    for (const auto& [key, changed] : keys) {
+      Require(!changed, Show(config, key) + " applies only to " + applies_to + ", not " +
+                            Show(config, selector));
+    }
+  };
+  if (ch.model == ChannelModel::kPaper) {
+    refuse_changed({{"channel.carrier_ghz", ch.carrier_ghz != channel_defaults.carrier_ghz},
+                    {"channel.los", ch.los != channel_defaults.los}},
+                   "channel.model = 'al-hourani', '3gpp-uma-av' or '3gpp-umi-av'", "channel.model");
+  } else {
+    refuse_changed(
+        {{"channel.near_field_loss_db",
+          ch.near_field_loss_db != channel_defaults.near_field_loss_db},
+         {"channel.pathloss_exponent", ch.pathloss_exponent != channel_defaults.pathloss_exponent}},
+        "channel.model = 'paper'", "channel.model");
+  }
+  if (ch.model != ChannelModel::kAlHourani) {
+    refuse_changed({{"channel.environment", ch.environment != channel_defaults.environment}},
+                   "channel.model = 'al-hourani'", "channel.model");
+  }
+  if (ch.antenna != AntennaPattern::kCone) {
+    refuse_changed({{"channel.beamwidth_deg", ch.beamwidth_deg != channel_defaults.beamwidth_deg},
+                    {"channel.gain_slope_db", ch.gain_slope_db != channel_defaults.gain_slope_db},
+                    {"channel.gain_floor_db", ch.gain_floor_db != channel_defaults.gain_floor_db}},
+                   "channel.antenna = 'cone'", "channel.antenna");
   }
 
   const DdqnParams& d = config.ddqn;

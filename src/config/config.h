@@ -72,7 +72,8 @@ Config LoadConfigText(std::string_view toml_text, const std::string& origin,
                       const std::vector<std::string>& foreign_tables = {},
                       const std::optional<std::string>& world = std::nullopt);
 
-// The named worlds, configs/worlds/<name>.toml compiled in ("hotspots", "paper"), and the text
+// The named worlds, configs/worlds/<name>.toml compiled in (sorted: "dense-urban", "hotspots",
+// "paper", "urban", "urban-hotspots", "urban-power"), and the text
 // of one (nullopt for an unknown name). A world holds only [channel] and [trial] tables.
 std::vector<std::string> WorldNames();
 std::optional<std::string_view> WorldText(std::string_view name);

@@ -237,7 +237,10 @@ class SectionBuilder {
     entry.check_when_set = true;
     entry.help = std::move(help);
     std::string text = "one of";
-    for (const auto& [n, e] : names) text += (n == names.front().first ? " " : ", ") + n;
+    for (const auto& [n, e] : names) {
+      text += (n == names.front().first ? " " : ", ") + n;
+      entry.choices.push_back(n);
+    }
     std::vector<std::pair<std::string, E>> accepted = names;
     accepted.insert(accepted.end(), aliases.begin(), aliases.end());
     entry.rule = {[accepted](const Value& v) {
@@ -316,13 +319,14 @@ Registry BuildRegistry() {
       .Add("initial_height_m", &FlightParams::initial_height_m,
            "height of every UAV at t = 1, within [h_min, h_max] [m]", Above(0));
 
-  SectionBuilder<ChannelParams>(r, "channel", &Config::channel,
-                                "Radio channel, all links line-of-sight (model.md §3)")
+  SectionBuilder<ChannelParams>(
+      r, "channel", &Config::channel,
+      "Radio channel: the paper's, all links line-of-sight (model.md §3), or a §11 model")
       .Add("tx_power_w", &ChannelParams::tx_power_w, "p: UAV transmit power [W]", Above(0))
       .Add("near_field_loss_db", &ChannelParams::near_field_loss_db,
-           "c: near-field path loss, linear 10^(c/10) [dB]", Finite())
-      .Add("pathloss_exponent", &ChannelParams::pathloss_exponent, "alpha: path-loss exponent [-]",
-           Above(0))
+           "c: near-field path loss, linear 10^(c/10), model = paper only [dB]", Finite())
+      .Add("pathloss_exponent", &ChannelParams::pathloss_exponent,
+           "alpha: path-loss exponent, model = paper only [-]", Above(0))
       .Add("noise_power_w", &ChannelParams::noise_power_w, "sigma^2: noise power [W]", Above(0))
       .Add("bandwidth_hz", &ChannelParams::bandwidth_hz, "B: per-user bandwidth [Hz]", Above(0))
       .Add("beamwidth_deg", &ChannelParams::beamwidth_deg,
@@ -331,7 +335,36 @@ Registry BuildRegistry() {
       .Add("gain_slope_db", &ChannelParams::gain_slope_db,
            "12 in mu_dB = -min(floor, 12 (theta/eta)^2) [dB]", AtLeast(0))
       .Add("gain_floor_db", &ChannelParams::gain_floor_db,
-           "largest attenuation of the antenna pattern [dB]", AtLeast(0));
+           "largest attenuation of the antenna pattern [dB]", AtLeast(0))
+      .AddEnum("model", &ChannelParams::model,
+               "path-loss law (model.md §11): paper (§3, every link line-of-sight), al-hourani "
+               "(Al-Hourani et al. 2014, with environment), 3gpp-uma-av or 3gpp-umi-av (TR "
+               "36.777 by reciprocity, a stress test) [-]",
+               {{"paper", ChannelModel::kPaper},
+                {"al-hourani", ChannelModel::kAlHourani},
+                {"3gpp-uma-av", ChannelModel::kUmaAv},
+                {"3gpp-umi-av", ChannelModel::kUmiAv}})
+      .AddEnum("environment", &ChannelParams::environment,
+               "the Al-Hourani fit (a, b, eta_LoS, eta_NLoS at 2 GHz), model = al-hourani only [-]",
+               {{"suburban", AlHouraniEnvironment::kSuburban},
+                {"urban", AlHouraniEnvironment::kUrban},
+                {"dense-urban", AlHouraniEnvironment::kDenseUrban},
+                {"highrise-urban", AlHouraniEnvironment::kHighriseUrban}})
+      .AddEnum("antenna", &ChannelParams::antenna,
+               "UAV antenna: cone (the down-tilted pattern of §3 eq. 1) or isotropic (mu = 1); "
+               "beamwidth_deg, gain_slope_db and gain_floor_db shape the cone only [-]",
+               {{"cone", AntennaPattern::kCone}, {"isotropic", AntennaPattern::kIsotropic}})
+      .Add("carrier_ghz", &ChannelParams::carrier_ghz,
+           "f_c of the §11 models' path loss (never the paper's c); TR 38.901's range, which "
+           "TR 36.777 inherits; not with model = paper [GHz]",
+           Between(0.5, 100))
+      .AddEnum("los", &ChannelParams::los,
+               "LoS/NLoS of the §11 models: db-mean (P PL_LoS + (1 - P) PL_NLoS in dB), "
+               "power-mean (the mean received power) or sampled (not implemented yet); not with "
+               "model = paper [-]",
+               {{"db-mean", LosMode::kDbMean},
+                {"power-mean", LosMode::kPowerMean},
+                {"sampled", LosMode::kSampled}});
 
   SectionBuilder<FixedWingParams>(r, "fixed_wing", &Config::fixed_wing,
                                   "Fixed-wing propulsion energy, Zeng & Zhang 2017 (model.md §4)")
@@ -544,6 +577,11 @@ std::string SuggestSection(std::string_view name) {
   std::vector<std::string> names;
   for (const SectionInfo& s : Sections()) names.push_back(s.name);
   return Closest(name, names, [&](const std::string& c) { return EditDistance(name, c); });
+}
+
+std::string SuggestChoice(const ConfigEntry& entry, std::string_view value) {
+  return Closest(value, entry.choices,
+                 [&](const std::string& c) { return EditDistance(value, c); });
 }
 
 }  // namespace fwuav::config_internal

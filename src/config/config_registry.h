@@ -47,6 +47,8 @@ struct ConfigEntry {
   std::function<void(Config&, const Value&)> set;  // the Value holds the alternative `type`
   // Enum options: a value outside the rule cannot be stored, so it is refused when set.
   bool check_when_set = false;
+  // Enum options: the names written back, from which a refused value's "did you mean" comes.
+  std::vector<std::string> choices;
 };
 
 struct SectionInfo {
@@ -69,6 +71,8 @@ bool IsSection(std::string_view name);
 // else "".
 std::string SuggestKey(std::string_view key);
 std::string SuggestSection(std::string_view name);
+// The same for a value of an enum option among `entry.choices` ("" for other keys).
+std::string SuggestChoice(const ConfigEntry& entry, std::string_view value);
 
 // Parses the textual form of a value of `type` (the syntax of `--set`). On failure returns
 // nullopt and sets `problem` to what was expected, e.g. "expected a number".

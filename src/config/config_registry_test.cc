@@ -22,7 +22,9 @@ TEST(ConfigRegistryTest, KeysAreUniqueAndWellFormed) {
     EXPECT_NE(entry.help.find('['), std::string::npos) << entry.key << ": help names no unit";
   }
   EXPECT_EQ(Sections().size(), 9u);
-  EXPECT_EQ(Entries().size(), 79u);  // 75 + trial.users, cluster_density/sigma, sweep.world
+  // 75 + trial.users, cluster_density/sigma, sweep.world; + channel.model, environment, antenna,
+  // carrier_ghz, los.
+  EXPECT_EQ(Entries().size(), 84u);
 }
 
 TEST(ConfigRegistryTest, EveryDefaultSatisfiesItsRule) {

@@ -35,7 +35,9 @@ std::optional<int> NarrowToInt(std::int64_t n) {
 void Assign(const ConfigEntry& entry, Config& config, const Value& value,
             const std::string& where) {
   if (entry.check_when_set && !entry.rule.allows(value)) {
-    Fail(where + entry.key + " = " + Quoted(FormatValue(value)) + ": must be " + entry.rule.text);
+    const std::string* name = std::get_if<std::string>(&value);
+    Fail(where + entry.key + " = " + Quoted(FormatValue(value)) + ": must be " + entry.rule.text +
+         (name != nullptr ? SuggestChoice(entry, *name) : ""));
   }
   entry.set(config, value);
 }

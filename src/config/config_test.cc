@@ -132,6 +132,17 @@ const std::vector<std::string>& EveryKeyChanged() {
   return overrides;
 }
 
+// The channel keys that EveryKeyChanged cannot change with the paper's law keys (a §11 model
+// refuses c and alpha away from their defaults, the isotropic antenna the cone's keys): a value
+// different from the default for each, all together valid.
+const std::vector<std::string>& EveryChannelModelKeyChanged() {
+  static const std::vector<std::string> overrides = {
+      "channel.model=al-hourani", "channel.environment=dense-urban", "channel.antenna=isotropic",
+      "channel.carrier_ghz=3.5",  "channel.los=power-mean",
+  };
+  return overrides;
+}
+
 void ExpectSameConfig(const Config& a, const Config& b) {
   for (const std::string& key : ConfigKeys()) {
     EXPECT_EQ(GetConfigValue(a, key), GetConfigValue(b, key)) << key;
@@ -204,11 +215,65 @@ TEST(ConfigTest, UsersDefaultToThePaperPppAndHotspotKeysToSpec) {
   EXPECT_EQ(t.trial.cluster_density_per_km2, 2.0);
 }
 
+TEST(ConfigTest, ChannelModelKeysDefaultToThePapersWorld) {
+  const Config c;
+  EXPECT_EQ(c.channel.model, ChannelModel::kPaper);
+  EXPECT_EQ(c.channel.environment, AlHouraniEnvironment::kUrban);
+  EXPECT_EQ(c.channel.antenna, AntennaPattern::kCone);
+  EXPECT_EQ(c.channel.carrier_ghz, 2.0);
+  EXPECT_EQ(c.channel.los, LosMode::kDbMean);
+  EXPECT_EQ(GetConfigValue(c, "channel.model"), "paper");
+  EXPECT_EQ(GetConfigValue(c, "channel.environment"), "urban");
+  EXPECT_EQ(GetConfigValue(c, "channel.antenna"), "cone");
+  EXPECT_EQ(GetConfigValue(c, "channel.carrier_ghz"), "2.0");
+  EXPECT_EQ(GetConfigValue(c, "channel.los"), "db-mean");
+  // Every name reads and writes back.
+  for (const char* model : {"paper", "al-hourani", "3gpp-uma-av", "3gpp-umi-av"}) {
+    EXPECT_EQ(GetConfigValue(LoadConfig(std::nullopt, {std::string("channel.model=") + model}),
+                             "channel.model"),
+              model);
+  }
+  for (const char* env : {"suburban", "urban", "dense-urban", "highrise-urban"}) {
+    const Config a = LoadConfig(
+        std::nullopt, {"channel.model=al-hourani", std::string("channel.environment=") + env});
+    EXPECT_EQ(GetConfigValue(a, "channel.environment"), env);
+  }
+  const Config u =
+      LoadConfig(std::nullopt, {"channel.model=3gpp-umi-av", "channel.los=power-mean",
+                                "channel.carrier_ghz=0.5", "channel.antenna=isotropic"});
+  EXPECT_EQ(u.channel.model, ChannelModel::kUmiAv);
+  EXPECT_EQ(u.channel.los, LosMode::kPowerMean);
+  EXPECT_EQ(u.channel.carrier_ghz, 0.5);
+  EXPECT_EQ(u.channel.antenna, AntennaPattern::kIsotropic);
+  EXPECT_EQ(LoadConfig(std::nullopt, {"channel.model=3gpp-uma-av", "channel.carrier_ghz=100"})
+                .channel.carrier_ghz,
+            100.0);
+  // The antenna applies to every model, the paper's too.
+  EXPECT_EQ(LoadConfig(std::nullopt, {"channel.antenna=isotropic"}).channel.antenna,
+            AntennaPattern::kIsotropic);
+  // "Set" means "differs from the default" (as the hotspot keys): a default value is accepted.
+  EXPECT_NO_THROW(LoadConfig(
+      std::nullopt, {"channel.carrier_ghz=2", "channel.los=db-mean", "channel.environment=urban"}));
+  EXPECT_NO_THROW(
+      LoadConfig(std::nullopt, {"channel.model=3gpp-uma-av", "channel.pathloss_exponent=2.1",
+                                "channel.near_field_loss_db=-38.4"}));
+  EXPECT_NO_THROW(
+      LoadConfig(std::nullopt, {"channel.antenna=isotropic", "channel.beamwidth_deg=30"}));
+  // The same rules for a TOML file.
+  EXPECT_THAT(TomlError("env_paper.toml", "[channel]\nenvironment = \"dense-urban\"\n"),
+              HasSubstr("channel.environment = 'dense-urban' applies only to channel.model = "
+                        "'al-hourani', not channel.model = 'paper'"));
+  EXPECT_THAT(TomlError("los_typo.toml", "[channel]\nmodel = \"al-hourani\"\nlos = \"power\"\n"),
+              HasSubstr("los_typo.toml:3:7: channel.los = 'power': must be one of db-mean, "
+                        "power-mean, sampled"));
+}
+
 // ---------------------------------------------------------------------------------------
 // Named worlds.
 
 TEST(WorldTest, TheBuiltInWorldsAreHotspotsAndPaper) {
-  EXPECT_EQ(WorldNames(), (std::vector<std::string>{"hotspots", "paper"}));
+  EXPECT_EQ(WorldNames(), (std::vector<std::string>{"dense-urban", "hotspots", "paper", "urban",
+                                                    "urban-hotspots", "urban-power"}));
   EXPECT_TRUE(IsWorld("paper"));
   EXPECT_TRUE(IsWorld("my.toml"));
   EXPECT_FALSE(IsWorld("mars"));
@@ -225,6 +290,39 @@ TEST(WorldTest, PaperIsTheDefaultsAndHotspotsOnlyMovesTheUsers) {
   nlohmann::json j = ConfigToJson(h);
   j["trial"]["users"] = "ppp";
   EXPECT_EQ(j, defaults);  // the paper's channel and everything else
+}
+
+TEST(WorldTest, TheUrbanWorldsSetOnlyTheAlHouraniChannelAndTheirUsers) {
+  const nlohmann::json defaults = ConfigToJson(Config{});
+  struct Expected {
+    const char* world;
+    AlHouraniEnvironment environment;
+    LosMode los;
+    bool thomas;
+  };
+  for (const Expected& e :
+       {Expected{"urban", AlHouraniEnvironment::kUrban, LosMode::kDbMean, false},
+        Expected{"urban-power", AlHouraniEnvironment::kUrban, LosMode::kPowerMean, false},
+        Expected{"dense-urban", AlHouraniEnvironment::kDenseUrban, LosMode::kDbMean, false},
+        Expected{"urban-hotspots", AlHouraniEnvironment::kUrban, LosMode::kDbMean, true}}) {
+    const Config c = LoadConfig(std::nullopt, {}, {}, e.world);
+    EXPECT_EQ(c.channel.model, ChannelModel::kAlHourani) << e.world;
+    EXPECT_EQ(c.channel.environment, e.environment) << e.world;
+    EXPECT_EQ(c.channel.los, e.los) << e.world;
+    EXPECT_EQ(c.trial.users, e.thomas ? UserModel::kThomas : UserModel::kPpp) << e.world;
+    // Nothing else moves: the paper's antenna, f_c, power, noise, band and everything else.
+    nlohmann::json j = ConfigToJson(c);
+    for (const char* key : {"model", "environment", "los"})
+      j["channel"][key] = defaults["channel"][key];
+    j["trial"] = defaults["trial"];
+    EXPECT_EQ(j, defaults) << e.world;
+    EXPECT_THAT(std::string(*WorldText(e.world)), HasSubstr("Al-Hourani")) << e.world;
+  }
+  // --set channel.model=paper after urban is the paper's world again (urban's other keys are
+  // the defaults); after urban-power the power mean no longer applies.
+  EXPECT_EQ(ConfigToJson(LoadConfig(std::nullopt, {"channel.model=paper"}, {}, "urban")), defaults);
+  EXPECT_THAT(ErrorOf([] { LoadConfig(std::nullopt, {"channel.model=paper"}, {}, "urban-power"); }),
+              HasSubstr("channel.los = 'power-mean' applies only to channel.model = 'al-hourani'"));
 }
 
 TEST(WorldTest, TheWorldGoesOverThePresetAndUnderSet) {
@@ -266,10 +364,12 @@ TEST(WorldTest, SweepWorldArrivesAsAnOverrideOrFromTheFile) {
 TEST(WorldTest, BadWorldsAreOneLineErrors) {
   const std::string unknown = ErrorOf([] { LoadConfig(std::nullopt, {}, {}, "mars"); });
   EXPECT_EQ(unknown,
-            "config: --world = 'mars': unknown world; expected one of hotspots, paper "
+            "config: --world = 'mars': unknown world; expected one of dense-urban, hotspots, "
+            "paper, urban, urban-hotspots, urban-power "
             "(configs/worlds/NAME.toml) or a FILE.toml");
   EXPECT_THAT(SetError({"sweep.world=mars"}),
-              HasSubstr("sweep.world = 'mars': unknown world; expected one of hotspots, paper"));
+              HasSubstr("sweep.world = 'mars': unknown world; expected one of dense-urban, "
+                        "hotspots, paper, urban, urban-hotspots, urban-power"));
   const std::string bad =
       WriteFile("bad_world.toml", "[trial]\nusers = \"thomas\"\n[ddqn]\nbatch_size = 8\n");
   const std::string message = ErrorOf([&] { LoadConfig(std::nullopt, {}, {}, bad); });
@@ -511,7 +611,8 @@ TEST(ConfigTest, ActionEncodingParsesBothNamesAndRejectsOthers) {
   EXPECT_EQ(one_hot.ddqn.action_encoding, ActionEncoding::kOneHot);
   EXPECT_EQ(ConfigToJson(one_hot)["ddqn"]["action_encoding"], "one-hot");
   EXPECT_EQ(SetError({"ddqn.action_encoding=onehot"}),
-            "config: ddqn.action_encoding = 'onehot': must be one of scalar, one-hot");
+            "config: ddqn.action_encoding = 'onehot': must be one of scalar, one-hot (did you "
+            "mean 'one-hot'?)");
 }
 
 TEST(ConfigErrorTest, TomlValuesOfTheWrongType) {
@@ -605,6 +706,57 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{{"channel.pathloss_exponent=0"}, {"channel.pathloss_exponent = 0.0"}},
         RuleCase{{"channel.beamwidth_deg=180"},
                  {"channel.beamwidth_deg = 180.0: must be in (0, 180)"}},
+        // The channel model's keys (model.md §11): ranges, names, what applies to which model.
+        RuleCase{{"channel.model=al-hourani", "channel.carrier_ghz=0.4"},
+                 {"channel.carrier_ghz = 0.4: must be in [0.5, 100]"}},
+        RuleCase{{"channel.model=3gpp-uma-av", "channel.carrier_ghz=101"},
+                 {"channel.carrier_ghz = 101.0: must be in [0.5, 100]"}},
+        RuleCase{{"channel.model=alhourani"},
+                 {"channel.model = 'alhourani': must be one of paper, al-hourani, 3gpp-uma-av, "
+                  "3gpp-umi-av (did you mean 'al-hourani'?)"}},
+        RuleCase{{"channel.model=3gpp-uma-a"},
+                 {"channel.model = '3gpp-uma-a': must be one of", "(did you mean '3gpp-uma-av'?)"}},
+        RuleCase{{"channel.model=free-space"},
+                 {"channel.model = 'free-space': must be one of paper, al-hourani, 3gpp-uma-av, "
+                  "3gpp-umi-av"}},
+        RuleCase{{"channel.environment=dense_urban"},
+                 {"channel.environment = 'dense_urban': must be one of suburban, urban, "
+                  "dense-urban, highrise-urban (did you mean 'dense-urban'?)"}},
+        RuleCase{{"channel.antenna=isotropc"},
+                 {"channel.antenna = 'isotropc': must be one of cone, isotropic (did you mean "
+                  "'isotropic'?)"}},
+        RuleCase{{"channel.los=dbmean"},
+                 {"channel.los = 'dbmean': must be one of db-mean, power-mean, sampled (did you "
+                  "mean 'db-mean'?)"}},
+        RuleCase{{"channel.model=al-hourani", "channel.los=sampled"},
+                 {"channel.los = 'sampled' is not implemented yet (use 'db-mean' or "
+                  "'power-mean')"}},
+        RuleCase{{"channel.los=sampled"}, {"channel.los = 'sampled' is not implemented yet"}},
+        RuleCase{{"channel.environment=suburban"},
+                 {"channel.environment = 'suburban' applies only to channel.model = "
+                  "'al-hourani', not channel.model = 'paper'"}},
+        RuleCase{{"channel.model=3gpp-umi-av", "channel.environment=highrise-urban"},
+                 {"channel.environment = 'highrise-urban' applies only to channel.model = "
+                  "'al-hourani', not channel.model = '3gpp-umi-av'"}},
+        RuleCase{{"channel.carrier_ghz=3.5"},
+                 {"channel.carrier_ghz = 3.5 applies only to channel.model = 'al-hourani', "
+                  "'3gpp-uma-av' or '3gpp-umi-av', not channel.model = 'paper'"}},
+        RuleCase{{"channel.los=power-mean"},
+                 {"channel.los = 'power-mean' applies only to channel.model = 'al-hourani', "
+                  "'3gpp-uma-av' or '3gpp-umi-av', not channel.model = 'paper'"}},
+        RuleCase{{"channel.model=al-hourani", "channel.pathloss_exponent=2.5"},
+                 {"channel.pathloss_exponent = 2.5 applies only to channel.model = 'paper', not "
+                  "channel.model = 'al-hourani'"}},
+        RuleCase{{"channel.model=3gpp-uma-av", "channel.near_field_loss_db=-40"},
+                 {"channel.near_field_loss_db = -40.0 applies only to channel.model = 'paper', "
+                  "not channel.model = '3gpp-uma-av'"}},
+        RuleCase{{"channel.antenna=isotropic", "channel.beamwidth_deg=45"},
+                 {"channel.beamwidth_deg = 45.0 applies only to channel.antenna = 'cone', not "
+                  "channel.antenna = 'isotropic'"}},
+        RuleCase{{"channel.antenna=isotropic", "channel.gain_slope_db=10"},
+                 {"channel.gain_slope_db = 10.0 applies only to channel.antenna = 'cone'"}},
+        RuleCase{{"channel.antenna=isotropic", "channel.gain_floor_db=25"},
+                 {"channel.gain_floor_db = 25.0 applies only to channel.antenna = 'cone'"}},
         RuleCase{{"fixed_wing.c2=0"}, {"fixed_wing.c2 = 0.0: must be > 0"}},
         RuleCase{{"hover.rotors=0"}, {"hover.rotors = 0: must be in [1, 64]"}},
         RuleCase{{"hover.rotor_radius_m=-0.25"}, {"hover.rotor_radius_m = -0.25"}},
@@ -677,11 +829,19 @@ TEST(ConfigJsonTest, EveryKeyIsChangedByTheTestFixture) {
   std::set<std::string> changed;
   for (const std::string& o : EveryKeyChanged()) changed.insert(o.substr(0, o.find('=')));
   const std::vector<std::string> keys = ConfigKeys();
-  EXPECT_EQ(changed, std::set<std::string>(keys.begin(), keys.end()));
+  std::set<std::string> model_keys;
+  for (const std::string& o : EveryChannelModelKeyChanged()) {
+    model_keys.insert(o.substr(0, o.find('=')));
+  }
+  std::set<std::string> all = changed;
+  all.insert(model_keys.begin(), model_keys.end());
+  EXPECT_EQ(all, std::set<std::string>(keys.begin(), keys.end()));
   const Config c = LoadConfig(std::nullopt, EveryKeyChanged());
+  const Config m = LoadConfig(std::nullopt, EveryChannelModelKeyChanged());
   const Config defaults;
   for (const std::string& key : keys) {
-    EXPECT_NE(GetConfigValue(c, key), GetConfigValue(defaults, key)) << key;
+    const Config& which = changed.count(key) != 0 ? c : m;
+    EXPECT_NE(GetConfigValue(which, key), GetConfigValue(defaults, key)) << key;
   }
 }
 
@@ -714,6 +874,15 @@ TEST(ConfigJsonTest, RoundTripsEveryKey) {
   EXPECT_EQ(back.sweep.seed, 18446744073709551615u);
   EXPECT_EQ(back.sweep.learners, (std::vector<std::string>{"ddqn", "improved", "my file.toml"}));
   ExpectSameConfig(Config{}, ConfigFromJson(ConfigToJson(Config{})));
+  const Config m = LoadConfig(std::nullopt, EveryChannelModelKeyChanged());
+  const Config m_back = ConfigFromJson(nlohmann::json::parse(ConfigToJson(m).dump()));
+  ExpectSameConfig(m, m_back);
+  EXPECT_EQ(ConfigToJson(m)["channel"]["model"], "al-hourani");
+  EXPECT_EQ(m_back.channel.model, ChannelModel::kAlHourani);
+  EXPECT_EQ(m_back.channel.environment, AlHouraniEnvironment::kDenseUrban);
+  EXPECT_EQ(m_back.channel.antenna, AntennaPattern::kIsotropic);
+  EXPECT_EQ(m_back.channel.carrier_ghz, 3.5);
+  EXPECT_EQ(m_back.channel.los, LosMode::kPowerMean);
   // Fleet sizes also read as a spec, and any order; the same checks as TOML and --set.
   using nlohmann::json;
   EXPECT_EQ(ConfigFromJson(json{{"sweep", {{"uavs", "2:6:2"}}}}).sweep.uavs,
@@ -775,6 +944,14 @@ TEST(ConfigTomlTest, RoundTripsEveryKey) {
 
   const std::string defaults_path = WriteFile("defaults.toml", ConfigToToml(Config{}));
   ExpectSameConfig(Config{}, LoadConfig(defaults_path, {}));
+
+  const Config m = LoadConfig(std::nullopt, EveryChannelModelKeyChanged());
+  const std::string toml = ConfigToToml(m);
+  EXPECT_THAT(toml, HasSubstr("\nmodel = \"al-hourani\"\n"));
+  EXPECT_THAT(toml, HasSubstr("\nenvironment = \"dense-urban\"\n"));
+  EXPECT_THAT(toml, HasSubstr("\ncarrier_ghz = 3.5\n"));
+  EXPECT_THAT(toml, HasSubstr("\nlos = \"power-mean\"\n"));
+  ExpectSameConfig(m, LoadConfig(WriteFile("model_roundtrip.toml", toml), {}));
 }
 
 TEST(ConfigTomlTest, IsCommentedAndEditable) {
