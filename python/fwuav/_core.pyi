@@ -188,13 +188,13 @@ def observation_layout(config: Config) -> tuple[list[str], numpy.typing.NDArray[
     """
 def preset_names() -> list[str]:
     ...
-def world_names() -> list[str]:
-    ...
 def state_names(uavs: typing.SupportsInt | typing.SupportsIndex) -> list[str]:
     """
     The names of Session.state()'s entries: uav_<i>.<feature> per UAV, then t
     """
 def strategies() -> list[str]:
+    ...
+def world_names() -> list[str]:
     ...
 MAX_EPISODES: int = 100000000
 MAX_STEPS: int = 10000000
