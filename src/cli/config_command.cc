@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli/common_options.h"
 #include "config/config.h"
 
 namespace fwuav {
@@ -12,6 +13,7 @@ CLI::App* AddConfigCommand(CLI::App& app, ConfigOptions& o) {
       "Print the configuration a run would use, as an editable TOML file. Its [sweep] section "
       "is read by `fwuav sweep` only (train, simulate and evaluate skip a file's [sweep] table)");
   cmd->add_option("--config", o.config_path, "TOML configuration file")->check(CLI::ExistingFile);
+  cmd->add_option("--world", o.world, WorldHelp());
   cmd->add_option("--set", o.overrides, "Override one parameter, KEY=VALUE (repeatable)");
   cmd->add_flag("--list", o.list,
                 "List every parameter with its type, default and unit (the sweep's too)");
@@ -23,7 +25,7 @@ int RunConfigCommand(const ConfigOptions& o) {
     std::cout << ConfigReference();
     return 0;
   }
-  std::cout << ConfigToToml(LoadConfig(o.config_path, o.overrides));
+  std::cout << ConfigToToml(LoadConfig(o.config_path, o.overrides, {}, o.world));
   return 0;
 }
 

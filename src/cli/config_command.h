@@ -13,6 +13,7 @@ namespace fwuav {
 struct ConfigOptions {
   std::optional<std::string> config_path;
   std::vector<std::string> overrides;
+  std::optional<std::string> world;  // --world NAME, laid over the file and under --set
   bool list = false;
 };
 

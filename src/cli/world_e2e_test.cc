@@ -143,6 +143,21 @@ TEST_F(WorldE2eTest, ChannelKeysThatDoNotApplyAreBadInput) {
                  Out("e"));
 }
 
+TEST_F(WorldE2eTest, ConfigPrintsTheWorldsChannel) {
+  const RunResult r = Run("config --world urban-power");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("\nmodel = \"al-hourani\"\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nenvironment = \"urban\"\n"));
+  EXPECT_THAT(r.out, HasSubstr("\nlos = \"power-mean\"\n"));
+  const RunResult paper = Run("config --world paper");
+  ASSERT_EQ(paper.status, 0) << paper.err;
+  EXPECT_EQ(paper.out, Run("config").out);
+  const RunResult bad = Run("config --world urban --set channel.near_field_loss_db=-30");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.err, HasSubstr("channel.near_field_loss_db = -30.0 applies only to "
+                                 "channel.model = 'paper', not channel.model = 'al-hourani'"));
+}
+
 TEST_F(WorldE2eTest, SetGoesOverTheWorld) {
   ASSERT_EQ(
       Run(std::string(kSim) + "--world hotspots --set trial.cluster_sigma_m=50 --out " + Out("s"))
