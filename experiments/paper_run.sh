@@ -29,18 +29,9 @@ data=$repo/docs/data/paper
 commit=$(cat "$data/COMMIT")
 wt=${FWUAV_PAPER_WORKTREE:-$(dirname "$repo")/paper-run}
 out=$wt/runs/paper
-small=(config.json episodes.csv training.csv steps.csv timing.json)
 
-copy_finished() {  # FROM TO: the sweep's files and every job folder that has episodes.csv
-  local from=$1 to=$2 f d
-  mkdir -p "$to"
-  for f in config.json sweep.csv; do [ -f "$from/$f" ] && cp -p "$from/$f" "$to/$f"; done
-  for d in "$from"/u[0-9]*; do
-    [ -f "$d/episodes.csv" ] || continue
-    mkdir -p "$to/${d##*/}"
-    for f in "${small[@]}"; do [ -f "$d/$f" ] && cp -p "$d/$f" "$to/${d##*/}/$f"; done
-  done
-  return 0
+copy_finished() {  # FROM TO: the sweep's files and every finished job's small outputs
+  bash "$repo/experiments/sweep_sync.sh" "$1" "$2"
 }
 
 case ${1:-} in

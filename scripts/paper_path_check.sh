@@ -43,11 +43,11 @@ print("paper path: run ok:", len(rows), "sweep.csv rows, minibatch", job["ddqn"]
       "| top-level sweep keys:", sorted(top.get("sweep", {})))
 EOF
 
-# 2. Resume from the small files only.
+# 2. Resume from the small files only, as experiments/sweep_sync.sh copies them into docs/data/.
 small=$work/small
-mkdir -p "$small"
-(cd "$work/run" && find . -name checkpoint.safetensors -prune -o -type f \
-  \( -name '*.csv' -o -name '*.json' \) -exec cp --parents {} "$small" \;)
+bash experiments/sweep_sync.sh "$work/run" "$small" 2>"$work/sync.log"
+grep -q "2 finished jobs copied from .* (sweep complete)" "$work/sync.log"
+test ! -e "$small/u02/checkpoint.safetensors"
 "$bin" sweep "${shrink[@]}" --out "$small" >"$work/resume.log" 2>&1
 grep -q "U=2 seed 0: already done" "$work/resume.log"
 grep -q "U=6 seed 0: already done" "$work/resume.log"

@@ -188,3 +188,117 @@ def test_fig2_sentence_matches_the_orbits() -> None:
         "three of the six UAVs end at 20–25 m, one climbs to the 300 m ceiling and two stay at "
         "105 and 165 m"
     ) in doc("docs/results-paper.md")
+
+
+def test_results_sections_are_the_committed_data(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every generated section of docs/results.md (experiments/quick_doc.py: §1's report, §2's
+    training blocks, §3's tables, §5's) equals what the drivers write from docs/data/ now."""
+    monkeypatch.chdir(REPO)  # the sections name their sources relative to the checkout
+    parts = driver("quick_doc").sections(os.path.join("docs", "data"), os.path.join(REPO, "docs"))
+    for name, body in parts.items():
+        assert generated("docs/results.md", name) == body + "\n", name
+
+
+def test_readme_python_learner_table() -> None:
+    """README's "Learning from Python" table: experiments/python_dqn_summary.py of the committed
+    JSON lines of examples/python/independent_dqn.py."""
+    data = os.path.join(REPO, "docs", "data", "python-dqn")
+    assert generated("README.md", "python-dqn") == driver("python_dqn_summary").summary(data)
+
+
+DECIMAL = re.compile(r"(?<![\w.])[+-]?\d+\.\d+(?![\w.])")
+
+
+def numbers(text: str) -> set[str]:
+    """The decimal numbers of a text, signs dropped ("+0.034" and "0.034" are one)."""
+    return {m.lstrip("+-") for m in DECIMAL.findall(text)}
+
+
+def generated_blocks(path: str) -> str:
+    with open(os.path.join(REPO, path), encoding="utf-8") as f:
+        text = f.read()
+    return "\n".join(
+        m.group(1)
+        for m in re.finditer(r"<!-- generated: [\w-]+ -->\n(.*?)<!-- end generated", text, re.S)
+    )
+
+
+# (document, paragraph openings, allowed): paragraphs of prose over generated sections, each of
+# whose decimal numbers must appear in one of the document's generated sections, or in
+# `allowed` (numbers of the paper or of the configuration, not of the data). A paragraph's
+# opening is matched exactly, so one that disappears fails too.
+READINGS = [
+    (
+        "docs/results.md",
+        (
+            "**In short.**",
+            "**Reading.** The paper's ε decay",
+            "No variant finds orbits more than",
+            "**Headline.** ddqn-improved reaches",
+            "**Reading.** The **difference reward carries the gain**",
+            "With independent learners ddqn-improved",
+        ),
+        {"0.001"},  # the oracle-strength threshold (test_oracle_strength_table_and_its_reading)
+    ),
+]
+
+
+@pytest.mark.parametrize("path, openings, allowed", READINGS)
+def test_readings_quote_generated_numbers(
+    path: str, openings: tuple[str, ...], allowed: set[str]
+) -> None:
+    """A number in a reading of a results document is one its generated tables show: a change
+    of the data that moves a number fails here until the prose is rewritten."""
+    tables = numbers(generated_blocks(path))
+    with open(os.path.join(REPO, path), encoding="utf-8") as f:
+        paragraphs = re.split(r"\n\s*\n", f.read())
+    for opening in openings:
+        found = [p for p in paragraphs if p.lstrip().startswith(opening)]
+        assert len(found) == 1, opening
+        missing = numbers(found[0]) - tables - allowed
+        assert not missing, (opening, sorted(missing))
+
+
+def test_results_section_1_says_which_edition_it_shows() -> None:
+    """Until the quick sweep's files are complete under docs/data/quick/ (its sweep.csv is the
+    last file the sweep writes), docs/results.md §1 says it shows the 2026-12-17 edition; once
+    they are, §1 is generated from them (test_report_of_the_committed_data_is_current takes
+    docs/results.md then) and says so no more."""
+    complete = os.path.isfile(os.path.join(REPO, "docs", "data", "quick", "sweep.csv"))
+    old = "**This section is the 2026-12-17 edition's**" in doc("docs/results.md")
+    assert old != complete
+
+
+def test_readme_paper_run_cost() -> None:
+    """README's cost of the paper-protocol run: the training seconds per UAV and episode at
+    U = 4..12 and the hours of the whole run, from docs/data/paper/uNN/timing.json."""
+    import json
+
+    per_uav, total = {}, 0.0
+    for u in range(2, 21, 2):
+        with open(os.path.join(REPO, "docs", "data", "paper", "u%02d" % u, "timing.json")) as f:
+            t = json.load(f)
+        per_uav[u] = t["train_s_per_episode"] / u
+        total += t["train_s"] + t["eval_s"]
+    mid = [per_uav[u] for u in range(4, 13, 2)]
+    text = "%.2f–%.2f s per UAV and episode at U = 4..12" % (min(mid), max(mid))
+    assert text == "0.30–0.33 s per UAV and episode at U = 4..12"
+    readme = doc("README.md")
+    assert text in readme
+    assert "took %.1f h of training and evaluation in all" % (total / 3600) in readme
+
+
+def test_readme_oracle_cost() -> None:
+    """README's oracle cost per trial: the default search's wall seconds per job in
+    docs/data/oracle-strength/times.txt over the job's trials (10, 4 at U = 20)."""
+    times = driver("oracle_strength_summary").read_times(
+        os.path.join(REPO, "docs", "data", "oracle-strength", "times.txt")
+    )
+    per_trial = {u: times[("default", u)] / (4 if u == 20 else 10) for u in (2, 10, 20)}
+    text = "Costs one core %.1f s per trial at U = 2, %.1f s at U = 10 and %.0f s at U = 20" % (
+        per_trial[2],
+        per_trial[10],
+        per_trial[20],
+    )
+    assert text == "Costs one core 0.5 s per trial at U = 2, 9.6 s at U = 10 and 50 s at U = 20"
+    assert text in doc("README.md")
