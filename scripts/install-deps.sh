@@ -7,7 +7,7 @@ set -euo pipefail
 pkgs=(
   build-essential cmake ninja-build pkg-config
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libeigen3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev librandom123-dev
   libopenblas-dev libopenmpi-dev openmpi-bin
   python3-dev clang-format clang-tidy
   clang libclang-rt-14-dev libomp-14-dev

@@ -19,7 +19,9 @@ namespace {
 // candidate of UAV i costs T * N link evaluations instead of T * N * U.
 class StaticScorer {
  public:
-  StaticScorer(const WorldParams& world, const Trial& trial) : world_(world), trial_(trial) {
+  StaticScorer(const WorldParams& world, const Trial& trial)
+      : world_(world), trial_(trial), channel_(world.channel) {
+    channel_.channel_seed = trial.channel_seed;  // the environment's draws (los = sampled)
     steps_ = world.flight.steps;
     n_ = static_cast<std::size_t>(trial.users());
     s_.resize(n_);
@@ -64,7 +66,7 @@ class StaticScorer {
     for (int t = 0; t < steps_; ++t) {
       const double x = trial_.center_x_m[i] + r * std::cos(phase);
       const double y = trial_.center_y_m[i] + r * std::sin(phase);
-      ReceivedPowersW(world_.channel, trial_.user_x_m, trial_.user_y_m, x, y, h, s_);
+      ReceivedPowersW(channel_, trial_.user_x_m, trial_.user_y_m, x, y, h, s_);
       f(t);
       phase = std::fmod(phase + dphi, 2.0 * std::numbers::pi);
     }
@@ -72,6 +74,7 @@ class StaticScorer {
 
   const WorldParams& world_;
   const Trial& trial_;
+  ChannelParams channel_;
   int steps_;
   std::size_t n_;
   std::vector<double> s_, total_, best_;
@@ -109,7 +112,7 @@ bool SameTrial(const Trial& a, const Trial& b) {
   return a.area_m == b.area_m && a.user_x_m == b.user_x_m && a.user_y_m == b.user_y_m &&
          a.center_x_m == b.center_x_m && a.center_y_m == b.center_y_m &&
          a.phase_rad == b.phase_rad && a.radius_m == b.radius_m && a.height_m == b.height_m &&
-         a.mobility_seed == b.mobility_seed;
+         a.mobility_seed == b.mobility_seed && a.channel_seed == b.channel_seed;
 }
 
 }  // namespace

@@ -117,9 +117,9 @@ TEST_F(WorldE2eTest, UrbanChangesTheChannelOnTheSameTrials) {
 
 TEST_F(WorldE2eTest, ChannelKeysThatDoNotApplyAreBadInput) {
   ExpectBadInput(
-      Run(std::string(kSim) + "--world urban --set channel.los=sampled --out " + Out("a")),
-      {"channel.los = 'sampled' is not implemented yet (use 'db-mean' or "
-       "'power-mean')"},
+      Run(std::string(kSim) + "--world urban --set channel.decorrelation_m=20 --out " + Out("a")),
+      {"channel.decorrelation_m = 20.0 applies only to channel.los = 'sampled', not "
+       "channel.los = 'db-mean'"},
       Out("a"));
   ExpectBadInput(
       Run(std::string(kSim) + "--world urban --set channel.pathloss_exponent=3 --out " + Out("b")),
@@ -171,7 +171,7 @@ TEST_F(WorldE2eTest, SetGoesOverTheWorld) {
 TEST_F(WorldE2eTest, BadWorldsAndHotspotKeysAreBadInput) {
   ExpectBadInput(Run(std::string(kSim) + "--world mars --out " + Out("a")),
                  {"--world = 'mars': unknown world; expected one of dense-urban, hotspots, paper, "
-                  "urban, urban-hotspots, urban-power"},
+                  "uma-av-sampled, urban, urban-hotspots, urban-power"},
                  Out("a"));
   std::ofstream(dir_ / "bad.toml") << "[trial]\nusers = \"thomas\"\n[flight]\nsteps = 9\n";
   ExpectBadInput(Run(std::string(kSim) + "--world " + Out("bad.toml") + " --out " + Out("b")),
@@ -186,7 +186,7 @@ TEST_F(WorldE2eTest, BadWorldsAndHotspotKeysAreBadInput) {
                  {"trial.cluster_density_per_km2 = 0.0: must be in (0, 10000]"}, Out("d"));
   ExpectBadInput(Run("sweep --world mars --uavs 2 --out " + Out("e")),
                  {"--world = 'mars': unknown world; expected one of dense-urban, hotspots, paper, "
-                  "urban, urban-hotspots, urban-power"},
+                  "uma-av-sampled, urban, urban-hotspots, urban-power"},
                  Out("e"));
 }
 
@@ -229,3 +229,22 @@ TEST_F(WorldE2eTest, SweepRecordsItsWorldInEveryConfig) {
 }
 
 }  // namespace
+
+// channel.los = sampled: the draws are keyed on geometry and the trial's channel seed, so the
+// numbers do not depend on the thread count (the oracle scores on the same realisation).
+TEST_F(WorldE2eTest, SampledWorldIsTheSameOnOneAndTwoThreads) {
+  const std::string sim =
+      "simulate --strategy all --oracle-trials 1 --uavs 3 --episodes 2 "
+      "--steps 5 --world uma-av-sampled --seed 4 ";
+  ASSERT_EQ(Run(sim + "--threads 1 --out " + Out("one")).status, 0);
+  ASSERT_EQ(Run(sim + "--threads 2 --out " + Out("two")).status, 0);
+  ASSERT_EQ(Run("simulate --strategy all --oracle-trials 1 --uavs 3 --episodes 2 "
+                "--steps 5 --world urban --seed 4 --threads 1 --out " +
+                Out("db"))
+                .status,
+            0);
+  const std::string one = Slurp(dir_ / "one" / "episodes.csv");
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(one, Slurp(dir_ / "two" / "episodes.csv"));
+  EXPECT_NE(one, Slurp(dir_ / "db" / "episodes.csv"));
+}

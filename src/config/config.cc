@@ -457,8 +457,6 @@ void ValidateConfig(const Config& config) {
   // keys are with PPP users.
   const ChannelParams& ch = config.channel;
   const ChannelParams channel_defaults;
-  Require(ch.los != LosMode::kSampled,
-          Show(config, "channel.los") + " is not implemented yet (use 'db-mean' or 'power-mean')");
   const auto refuse_changed = [&](std::initializer_list<std::pair<const char*, bool>> keys,
                                   const std::string& applies_to, const char* selector) {
     for (const auto& [key, changed] : keys) {
@@ -476,6 +474,11 @@ void ValidateConfig(const Config& config) {
           ch.near_field_loss_db != channel_defaults.near_field_loss_db},
          {"channel.pathloss_exponent", ch.pathloss_exponent != channel_defaults.pathloss_exponent}},
         "channel.model = 'paper'", "channel.model");
+  }
+  if (ch.los != LosMode::kSampled) {
+    refuse_changed(
+        {{"channel.decorrelation_m", ch.decorrelation_m != channel_defaults.decorrelation_m}},
+        "channel.los = 'sampled'", "channel.los");
   }
   if (ch.model != ChannelModel::kAlHourani) {
     refuse_changed({{"channel.environment", ch.environment != channel_defaults.environment}},

@@ -73,7 +73,7 @@ Config LoadConfigText(std::string_view toml_text, const std::string& origin,
                       const std::optional<std::string>& world = std::nullopt);
 
 // The named worlds, configs/worlds/<name>.toml compiled in (sorted: "dense-urban", "hotspots",
-// "paper", "urban", "urban-hotspots", "urban-power"), and the text
+// "paper", "uma-av-sampled", "urban", "urban-hotspots", "urban-power"), and the text
 // of one (nullopt for an unknown name). A world holds only [channel] and [trial] tables.
 std::vector<std::string> WorldNames();
 std::optional<std::string_view> WorldText(std::string_view name);

@@ -360,11 +360,15 @@ Registry BuildRegistry() {
            Between(0.5, 100))
       .AddEnum("los", &ChannelParams::los,
                "LoS/NLoS of the §11 models: db-mean (P PL_LoS + (1 - P) PL_NLoS in dB), "
-               "power-mean (the mean received power) or sampled (not implemented yet); not with "
-               "model = paper [-]",
+               "power-mean (the mean received power) or sampled (a LoS state and, 3GPP, "
+               "shadowing drawn per link and UAV cell); not with model = paper [-]",
                {{"db-mean", LosMode::kDbMean},
                 {"power-mean", LosMode::kPowerMean},
-                {"sampled", LosMode::kSampled}});
+                {"sampled", LosMode::kSampled}})
+      .Add("decorrelation_m", &ChannelParams::decorrelation_m,
+           "los = sampled only: horizontal side of the cell of the UAV's position on which a "
+           "link's draws are keyed (the height side is 10 m) [m]",
+           Between(1, 10000));
 
   SectionBuilder<FixedWingParams>(r, "fixed_wing", &Config::fixed_wing,
                                   "Fixed-wing propulsion energy, Zeng & Zhang 2017 (model.md §4)")

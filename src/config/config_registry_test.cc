@@ -23,8 +23,8 @@ TEST(ConfigRegistryTest, KeysAreUniqueAndWellFormed) {
   }
   EXPECT_EQ(Sections().size(), 9u);
   // 75 + trial.users, cluster_density/sigma, sweep.world; + channel.model, environment, antenna,
-  // carrier_ghz, los.
-  EXPECT_EQ(Entries().size(), 84u);
+  // carrier_ghz, los, decorrelation_m.
+  EXPECT_EQ(Entries().size(), 85u);
 }
 
 TEST(ConfigRegistryTest, EveryDefaultSatisfiesItsRule) {

@@ -137,8 +137,9 @@ const std::vector<std::string>& EveryKeyChanged() {
 // different from the default for each, all together valid.
 const std::vector<std::string>& EveryChannelModelKeyChanged() {
   static const std::vector<std::string> overrides = {
-      "channel.model=al-hourani", "channel.environment=dense-urban", "channel.antenna=isotropic",
-      "channel.carrier_ghz=3.5",  "channel.los=power-mean",
+      "channel.model=al-hourani",  "channel.environment=dense-urban",
+      "channel.antenna=isotropic", "channel.carrier_ghz=3.5",
+      "channel.los=sampled",       "channel.decorrelation_m=20",
   };
   return overrides;
 }
@@ -272,8 +273,9 @@ TEST(ConfigTest, ChannelModelKeysDefaultToThePapersWorld) {
 // Named worlds.
 
 TEST(WorldTest, TheBuiltInWorldsAreHotspotsAndPaper) {
-  EXPECT_EQ(WorldNames(), (std::vector<std::string>{"dense-urban", "hotspots", "paper", "urban",
-                                                    "urban-hotspots", "urban-power"}));
+  EXPECT_EQ(WorldNames(),
+            (std::vector<std::string>{"dense-urban", "hotspots", "paper", "uma-av-sampled", "urban",
+                                      "urban-hotspots", "urban-power"}));
   EXPECT_TRUE(IsWorld("paper"));
   EXPECT_TRUE(IsWorld("my.toml"));
   EXPECT_FALSE(IsWorld("mars"));
@@ -365,11 +367,11 @@ TEST(WorldTest, BadWorldsAreOneLineErrors) {
   const std::string unknown = ErrorOf([] { LoadConfig(std::nullopt, {}, {}, "mars"); });
   EXPECT_EQ(unknown,
             "config: --world = 'mars': unknown world; expected one of dense-urban, hotspots, "
-            "paper, urban, urban-hotspots, urban-power "
+            "paper, uma-av-sampled, urban, urban-hotspots, urban-power "
             "(configs/worlds/NAME.toml) or a FILE.toml");
   EXPECT_THAT(SetError({"sweep.world=mars"}),
               HasSubstr("sweep.world = 'mars': unknown world; expected one of dense-urban, "
-                        "hotspots, paper, urban, urban-hotspots, urban-power"));
+                        "hotspots, paper, uma-av-sampled, urban, urban-hotspots, urban-power"));
   const std::string bad =
       WriteFile("bad_world.toml", "[trial]\nusers = \"thomas\"\n[ddqn]\nbatch_size = 8\n");
   const std::string message = ErrorOf([&] { LoadConfig(std::nullopt, {}, {}, bad); });
@@ -728,10 +730,15 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{{"channel.los=dbmean"},
                  {"channel.los = 'dbmean': must be one of db-mean, power-mean, sampled (did you "
                   "mean 'db-mean'?)"}},
-        RuleCase{{"channel.model=al-hourani", "channel.los=sampled"},
-                 {"channel.los = 'sampled' is not implemented yet (use 'db-mean' or "
-                  "'power-mean')"}},
-        RuleCase{{"channel.los=sampled"}, {"channel.los = 'sampled' is not implemented yet"}},
+        RuleCase{{"channel.los=sampled"},
+                 {"channel.los = 'sampled' applies only to channel.model = 'al-hourani', "
+                  "'3gpp-uma-av' or '3gpp-umi-av', not channel.model = 'paper'"}},
+        RuleCase{{"channel.model=3gpp-uma-av", "channel.decorrelation_m=20"},
+                 {"channel.decorrelation_m = 20.0 applies only to channel.los = 'sampled', not "
+                  "channel.los = 'db-mean'"}},
+        RuleCase{
+            {"channel.model=3gpp-uma-av", "channel.los=sampled", "channel.decorrelation_m=0.5"},
+            {"channel.decorrelation_m = 0.5"}},
         RuleCase{{"channel.environment=suburban"},
                  {"channel.environment = 'suburban' applies only to channel.model = "
                   "'al-hourani', not channel.model = 'paper'"}},
@@ -882,7 +889,7 @@ TEST(ConfigJsonTest, RoundTripsEveryKey) {
   EXPECT_EQ(m_back.channel.environment, AlHouraniEnvironment::kDenseUrban);
   EXPECT_EQ(m_back.channel.antenna, AntennaPattern::kIsotropic);
   EXPECT_EQ(m_back.channel.carrier_ghz, 3.5);
-  EXPECT_EQ(m_back.channel.los, LosMode::kPowerMean);
+  EXPECT_EQ(m_back.channel.los, LosMode::kSampled);
   // Fleet sizes also read as a spec, and any order; the same checks as TOML and --set.
   using nlohmann::json;
   EXPECT_EQ(ConfigFromJson(json{{"sweep", {{"uavs", "2:6:2"}}}}).sweep.uavs,
@@ -950,7 +957,7 @@ TEST(ConfigTomlTest, RoundTripsEveryKey) {
   EXPECT_THAT(toml, HasSubstr("\nmodel = \"al-hourani\"\n"));
   EXPECT_THAT(toml, HasSubstr("\nenvironment = \"dense-urban\"\n"));
   EXPECT_THAT(toml, HasSubstr("\ncarrier_ghz = 3.5\n"));
-  EXPECT_THAT(toml, HasSubstr("\nlos = \"power-mean\"\n"));
+  EXPECT_THAT(toml, HasSubstr("\nlos = \"sampled\"\n"));
   ExpectSameConfig(m, LoadConfig(WriteFile("model_roundtrip.toml", toml), {}));
 }
 

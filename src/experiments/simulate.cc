@@ -38,6 +38,7 @@ Trial EpisodeTrial(const Config& config, int uavs, std::uint64_t seed, int episo
   Rng rng(EpisodeSeed(seed, episode));
   Trial trial = DrawTrial(uavs, config.trial, config.flight, rng);
   trial.mobility_seed = DeriveSeed(seed, RngStream::kMobility, static_cast<std::uint64_t>(episode));
+  trial.channel_seed = DeriveSeed(seed, RngStream::kChannel, static_cast<std::uint64_t>(episode));
   return trial;
 }
 

@@ -1,6 +1,13 @@
 # model: pure physics (model.md §3-§4), no state, units in names.
-fwuav_layer(model SOURCES air_to_ground.cc antenna.cc channel.cc channel_kernel.cc energy.cc
-            LINK fwuav_util)
+fwuav_layer(model SOURCES air_to_ground.cc antenna.cc channel.cc channel_draws.cc
+            channel_kernel.cc energy.cc LINK fwuav_util)
+# Random123's Philox (Debian's librandom123-dev, header-only) for channel.los = sampled.
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h)
+if(NOT RANDOM123_INCLUDE_DIR)
+  message(FATAL_ERROR "Random123/philox.h not found: install librandom123-dev "
+                      "(scripts/install-deps.sh) or set RANDOM123_INCLUDE_DIR")
+endif()
+target_include_directories(fwuav_model SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 # The channel kernel's vector math has a fixed operation sequence (simd_math.h): no fused
 # multiply-add may be formed from it, so that every build type gives the same bits. (The whole
 # project builds with -ffp-contract=off; the kernel's correctness depends on it, so it says so.)
@@ -14,3 +21,4 @@ set_source_files_properties(channel_kernel_test.cc PROPERTIES COMPILE_OPTIONS "-
 fwuav_test(model_channel_models_test channel_models_test.cc LIBS fwuav_model)
 set_source_files_properties(channel_models_test.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 fwuav_test(model_air_to_ground_test air_to_ground_test.cc LIBS fwuav_model)
+fwuav_test(model_channel_draws_test channel_draws_test.cc LIBS fwuav_model)

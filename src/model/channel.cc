@@ -5,6 +5,7 @@
 
 #include "model/air_to_ground.h"
 #include "model/antenna.h"
+#include "model/channel_draws.h"
 #include "util/errors.h"
 
 namespace fwuav {
@@ -27,11 +28,13 @@ void ValidateChannelParams(const ChannelParams& params) {
       [[fallthrough]];
     case ChannelModel::kUmaAv:
     case ChannelModel::kUmiAv:
-      if (params.los == LosMode::kSampled) {
-        throw InputError(
-            "channel.los = sampled is not implemented yet (use db-mean or power-mean)");
+      if (params.los == LosMode::kSampled &&
+          !(params.decorrelation_m > 0.0 && std::isfinite(params.decorrelation_m))) {
+        throw InputError("channel.decorrelation_m must be positive and finite, not " +
+                         std::to_string(params.decorrelation_m));
       }
-      if (params.los != LosMode::kDbMean && params.los != LosMode::kPowerMean) {
+      if (params.los != LosMode::kDbMean && params.los != LosMode::kPowerMean &&
+          params.los != LosMode::kSampled) {
         throw InputError("channel.los: unknown LoS mode " +
                          std::to_string(static_cast<int>(params.los)));
       }
@@ -61,6 +64,38 @@ double ReceivedPowerW(double horizontal_distance_m, double height_m, const Chann
            std::pow(d * d + h * h, -params.pathloss_exponent / 2.0);
   }
   ValidateChannelParams(params);
+  if (params.los == LosMode::kSampled) {
+    throw InputError("channel.los = sampled: a link's power needs its key (SampledReceivedPowerW)");
+  }
+  const LinkLossDb link = ModelLinkLossDb(d, h, params);
+  const double loss_db =
+      params.los == LosMode::kPowerMean ? PowerMeanLossDb(link) : DbMeanLossDb(link);
+  return params.tx_power_w * gain * LinearFromDb(-loss_db);
+}
+
+double SampledReceivedPowerW(const ChannelParams& params, std::uint32_t user, double user_x_m,
+                             double user_y_m, double uav_x_m, double uav_y_m, double uav_height_m) {
+  ValidateChannelParams(params);
+  if (params.model == ChannelModel::kPaper || params.los != LosMode::kSampled) {
+    throw InputError("SampledReceivedPowerW: needs a §11 model with channel.los = sampled");
+  }
+  const double dx = user_x_m - uav_x_m, dy = user_y_m - uav_y_m;
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double h = uav_height_m;
+  const double gain = params.antenna == AntennaPattern::kIsotropic
+                          ? 1.0
+                          : LinearFromDb(AntennaGainDb(OffVerticalAngleDeg(d, h), params));
+  const LinkLossDb link = ModelLinkLossDb(d, h, params);
+  const LinkDraws draws =
+      DrawLink(params.channel_seed, user, CellOf(uav_x_m, uav_y_m, h, params.decorrelation_m),
+               params.model != ChannelModel::kAlHourani);
+  const bool los = draws.u_los < link.p_los;
+  const double loss_db = los ? link.los_db + link.sigma_los_db * draws.normal
+                             : link.nlos_db + link.sigma_nlos_db * draws.normal;
+  return params.tx_power_w * gain * LinearFromDb(-loss_db);
+}
+
+LinkLossDb ModelLinkLossDb(double d, double h, const ChannelParams& params) {
   LinkLossDb link;
   switch (params.model) {
     case ChannelModel::kAlHourani:
@@ -73,9 +108,7 @@ double ReceivedPowerW(double horizontal_distance_m, double height_m, const Chann
       link = UmiAvLossDb(d, h, params.carrier_ghz);
       break;
   }
-  const double loss_db =
-      params.los == LosMode::kPowerMean ? PowerMeanLossDb(link) : DbMeanLossDb(link);
-  return params.tx_power_w * gain * LinearFromDb(-loss_db);
+  return link;
 }
 
 double Sinr(double serving_w, double interference_w, const ChannelParams& params) {

@@ -16,11 +16,24 @@ namespace fwuav {
 // with c and mu converted from dB to linear, mu = 1 for AntennaPattern::kIsotropic, and PL the
 // model's path loss (air_to_ground.h) at f_c = params.carrier_ghz, combined over the LoS state
 // by DbMeanLossDb or PowerMeanLossDb (params.los). Throws InputError where
-// ValidateChannelParams does.
+// ValidateChannelParams does, and for LosMode::kSampled (a link's power then needs its key:
+// SampledReceivedPowerW).
 double ReceivedPowerW(double horizontal_distance_m, double height_m, const ChannelParams& params);
 
-// Throws InputError for selections the channel does not implement (LosMode::kSampled with a §11
-// model), an enumerator out of range, or a carrier frequency that is not positive and finite.
+// LosMode::kSampled (a §11 model): the scalar reference of user `user` at (user_x, user_y) from a
+// UAV at (uav_x, uav_y, h): S = p mu 10^(-PL/10), PL = PL_LoS + sigma_LoS z if u_los < P_LoS,
+// else PL_NLoS + sigma_NLoS z, with (u_los, z) = DrawLink(params.channel_seed, user, the UAV's
+// cell) (channel_draws.h; z = 0 for Al-Hourani). Throws InputError for any other selection.
+double SampledReceivedPowerW(const ChannelParams& params, std::uint32_t user, double user_x_m,
+                             double user_y_m, double uav_x_m, double uav_y_m, double uav_height_m);
+
+struct LinkLossDb;
+// The §11 model's LinkLossDb at horizontal distance d and height h (params.model != kPaper).
+LinkLossDb ModelLinkLossDb(double horizontal_distance_m, double height_m,
+                           const ChannelParams& params);
+
+// Throws InputError for an enumerator out of range, a carrier frequency that is not positive and
+// finite, or (LosMode::kSampled) a decorrelation distance that is not.
 // Every entry point below calls it (once per call, not per link).
 void ValidateChannelParams(const ChannelParams& params);
 

@@ -54,6 +54,7 @@
 #include "model/air_to_ground.h"
 #include "model/antenna.h"
 #include "model/channel.h"
+#include "model/channel_draws.h"
 #include "model/simd_math.h"
 
 namespace fwuav {
@@ -368,6 +369,91 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowers(const ModelConstants& c,
   }
 }
 
+// LosMode::kSampled: one UAV's per-step terms of the draws, its cell and (3GPP) the shadowing's
+// standard deviations, from the scalar functions of air_to_ground.h (so the same doubles as the
+// reference SampledReceivedPowerW).
+struct SampleTerms {
+  ChannelCell cell;
+  double sigma_los_db = 0.0, sigma_nlos_db = 0.0;
+  SampleTerms() = default;
+  SampleTerms(const ChannelParams& p, double x_m, double y_m, double height_m)
+      : cell(CellOf(x_m, y_m, height_m, p.decorrelation_m)) {
+    if (p.model == ChannelModel::kAlHourani) return;
+    // The sigmas depend on the height only.
+    const LinkLossDb link = p.model == ChannelModel::kUmaAv ? UmaAvLossDb(1.0, height_m, 2.0)
+                                                            : UmiAvLossDb(1.0, height_m, 2.0);
+    sigma_los_db = link.sigma_los_db;
+    sigma_nlos_db = link.sigma_nlos_db;
+  }
+};
+
+// Received powers [W] of the users j0.. of a group (d2 as in ModelPowers) with each link's LoS
+// state and shadowing drawn (DrawLink, channel_draws.h): P_LoS and the two gains are the
+// vectorised ones of ModelPowers; the decision u < P and the shadowing, per lane in double.
+template <ChannelModel M, AntennaPattern A, std::size_t K>
+FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& c,
+                                                          const UavTerms& u, const SampleTerms& st,
+                                                          std::uint64_t seed, std::size_t j0,
+                                                          const simd::Pack<simd::F64N, K>& d2) {
+  using Q = simd::Pack<simd::F64N, K>;
+  const Q r2 = d2 + u.h2;  // d3D^2
+  Q base = simd::Splat<simd::F64N, K>(c.log2_p), g_los, g_nlos, p_los;
+  if constexpr (M == ChannelModel::kAlHourani) {
+    const Q theta = simd::Atan(simd::Sqrt(d2) * u.inv_h);  // off the vertical [rad]
+    if constexpr (A == AntennaPattern::kCone) {
+      const Q x = theta * c.rad_to_scaled;
+      base = c.log2_p -
+             simd::Min(x * x * c.slope_db, simd::Splat<simd::F64N, K>(c.floor_db)) * kLog2PerDb;
+    }
+    const Q elevation_deg = 90.0 - theta * kDegPerRad;
+    p_los = 1.0 / (simd::Exp2(c.ah_c0 - elevation_deg * c.ah_b) + 1.0);
+    // Relative to the free-space 1 / d3D^2 (divided below).
+    g_nlos = simd::Splat<simd::F64N, K>(c.ah_g_nlos0);
+    g_los = g_nlos + c.ah_dlos;
+  } else {
+    const Q l = simd::Log2Finish(simd::Log2Start(r2));  // log2 d3D^2
+    if constexpr (A == AntennaPattern::kCone) {
+      base = simd::Splat<simd::F64N, K>(c.floor_base);
+      if (simd::AnyLess(d2, u.cone_d2)) base = ConeBase<K>(c, u, d2);
+    }
+    if constexpr (M == ChannelModel::kUmaAv) {
+      g_los = l * u.b_los + c.a_los;
+      g_nlos = l * u.b_nlos + c.a_nlos;
+    } else {
+      g_los = simd::Min(c.a_fs - l, l * u.b_los + c.a_los);
+      g_nlos = simd::Min(g_los, l * u.b_nlos + c.a_nlos);
+    }
+    if (u.all_los) {
+      p_los = simd::Splat<simd::F64N, K>(1.0);
+    } else {
+      const Q d = simd::Sqrt(d2);
+      const Q q = u.d1 / simd::Max(d, simd::Splat<simd::F64N, K>(u.d1));
+      p_los = q + simd::Exp2(d * u.neg_rate) * (1.0 - q);
+    }
+  }
+  constexpr std::size_t kN = Q::kLanes;
+  constexpr bool kShadowing = M != ChannelModel::kAlHourani;
+  alignas(64) double p[kN], gl[kN], gn[kN], g[kN];
+  simd::Store(p, p_los);
+  simd::Store(gl, g_los);
+  simd::Store(gn, g_nlos);
+  for (std::size_t lane = 0; lane < kN; ++lane) {
+    const LinkDraws draws =
+        DrawLink(seed, static_cast<std::uint32_t>(j0 + lane), st.cell, kShadowing);
+    const bool los = draws.u_los < p[lane];
+    g[lane] = los ? gl[lane] : gn[lane];
+    if constexpr (kShadowing) {
+      g[lane] -= (los ? st.sigma_los_db : st.sigma_nlos_db) * draws.normal * kLog2PerDb;
+    }
+  }
+  const Q e = simd::Exp2(base + simd::Load<simd::F64N, K>(g));
+  if constexpr (M == ChannelModel::kAlHourani) {
+    return e / r2;
+  } else {
+    return e;
+  }
+}
+
 // Calls f.template operator()<M, L, A>() for the selection of `p` (one switch per call).
 template <typename F>
 void DispatchModel(const ChannelParams& p, F&& f) {
@@ -376,6 +462,9 @@ void DispatchModel(const ChannelParams& p, F&& f) {
     if (p.los == LosMode::kDbMean) {
       cone ? f.template operator()<M, LosMode::kDbMean, AntennaPattern::kCone>()
            : f.template operator()<M, LosMode::kDbMean, AntennaPattern::kIsotropic>();
+    } else if (p.los == LosMode::kSampled) {
+      cone ? f.template operator()<M, LosMode::kSampled, AntennaPattern::kCone>()
+           : f.template operator()<M, LosMode::kSampled, AntennaPattern::kIsotropic>();
     } else {
       cone ? f.template operator()<M, LosMode::kPowerMean, AntennaPattern::kCone>()
            : f.template operator()<M, LosMode::kPowerMean, AntennaPattern::kIsotropic>();
@@ -446,18 +535,27 @@ FWUAV_SIMD_INLINE void StoreUsersK(E* out, const simd::Pack<V, K>& v, std::size_
 constexpr std::size_t kModelGroup = 4;
 
 template <ChannelModel M, LosMode L, AntennaPattern A>
-void ModelReceivedPowersW(const ModelConstants& c, std::span<const double> user_x_m,
-                          std::span<const double> user_y_m, double uav_x_m, double uav_y_m,
-                          double uav_height_m, std::span<double> out_w) {
+void ModelReceivedPowersW(const ModelConstants& c, const ChannelParams& params,
+                          std::span<const double> user_x_m, std::span<const double> user_y_m,
+                          double uav_x_m, double uav_y_m, double uav_height_m,
+                          std::span<double> out_w) {
   constexpr std::size_t K = kModelGroup;
   using Q = simd::Pack<simd::F64N, K>;
   const UavTerms u(M, c, uav_height_m);
+  SampleTerms st;
+  if constexpr (L == LosMode::kSampled) st = SampleTerms(params, uav_x_m, uav_y_m, uav_height_m);
   const std::size_t n = user_x_m.size();
   for (std::size_t j = 0; j < n; j += Q::kLanes) {
     const std::size_t lanes = std::min(Q::kLanes, n - j);
     const Q dx = LoadUsersK<K>(user_x_m, j, lanes, kPadM) - uav_x_m;
     const Q dy = LoadUsersK<K>(user_y_m, j, lanes, kPadM) - uav_y_m;
-    StoreUsersK(&out_w[j], ModelPowers<M, L, A, K>(c, u, dx * dx + dy * dy), lanes);
+    if constexpr (L == LosMode::kSampled) {
+      StoreUsersK(&out_w[j],
+                  SampledPowers<M, A, K>(c, u, st, params.channel_seed, j, dx * dx + dy * dy),
+                  lanes);
+    } else {
+      StoreUsersK(&out_w[j], ModelPowers<M, L, A, K>(c, u, dx * dx + dy * dy), lanes);
+    }
   }
 }
 
@@ -479,6 +577,13 @@ __attribute__((noinline)) void ModelChannelStep(
   thread_local std::vector<UavTerms> terms;
   if (terms.size() < u) terms.resize(u);
   for (std::size_t i = 0; i < u; ++i) terms[i] = UavTerms(M, c, uav_height_m[i]);
+  thread_local std::vector<SampleTerms> samples;
+  if constexpr (L == LosMode::kSampled) {
+    if (samples.size() < u) samples.resize(u);
+    for (std::size_t i = 0; i < u; ++i) {
+      samples[i] = SampleTerms(params, uav_x_m[i], uav_y_m[i], uav_height_m[i]);
+    }
+  }
   const double noise = params.noise_power_w;
   const double bits_per_log2 = timestep_s * params.bandwidth_hz;
   for (std::size_t j = 0; j < n; j += Q::kLanes) {
@@ -489,7 +594,13 @@ __attribute__((noinline)) void ModelChannelStep(
     QI serving = simd::Splat<simd::I64N, K>(0);
     for (std::size_t i = 0; i < u; ++i) {
       const Q dx = x - uav_x_m[i], dy = y - uav_y_m[i];
-      const Q s = ModelPowers<M, L, A, K>(c, terms[i], dx * dx + dy * dy);
+      Q s;
+      if constexpr (L == LosMode::kSampled) {
+        s = SampledPowers<M, A, K>(c, terms[i], samples[i], params.channel_seed, j,
+                                   dx * dx + dy * dy);
+      } else {
+        s = ModelPowers<M, L, A, K>(c, terms[i], dx * dx + dy * dy);
+      }
       total = total + s;
       const QI stronger = s > best;  // ties: the lower index stays
       best = simd::Select(stronger, s, best);
@@ -534,7 +645,7 @@ void ReceivedPowersW(const ChannelParams& params, std::span<const double> user_x
   const KernelConstants& constants = ConstantsFor(params);
   if (params.model != ChannelModel::kPaper) {
     DispatchModel(params, [&]<ChannelModel M, LosMode L, AntennaPattern A>() {
-      ModelReceivedPowersW<M, L, A>(*constants.model, user_x_m, user_y_m, uav_x_m, uav_y_m,
+      ModelReceivedPowersW<M, L, A>(*constants.model, params, user_x_m, user_y_m, uav_x_m, uav_y_m,
                                     uav_height_m, out_w);
     });
     return;

@@ -151,16 +151,20 @@ TEST(ChannelModelsTest, ScalarReferenceGivesTheCheckValues) {
               1e-6);
 }
 
-TEST(ChannelModelsTest, SampledLosModeIsRejected) {
+TEST(ChannelModelsTest, SampledLosModeNeedsItsKeyAndACell) {
   ChannelParams p;
   p.los = LosMode::kSampled;
   EXPECT_NO_THROW(ValidateChannelParams(p));  // the paper model ignores `los`
   for (ChannelModel m : {ChannelModel::kAlHourani, ChannelModel::kUmaAv, ChannelModel::kUmiAv}) {
     p.model = m;
-    EXPECT_THROW(ValidateChannelParams(p), InputError);
+    EXPECT_NO_THROW(ValidateChannelParams(p));
+    // The scalar reference without the link's key cannot sample (SampledReceivedPowerW can).
     EXPECT_THROW(ReceivedPowerW(10.0, 100.0, p), InputError);
+    p.decorrelation_m = 0.0;
+    EXPECT_THROW(ValidateChannelParams(p), InputError);
     std::vector<double> x{0.0}, y{0.0}, out(1);
     EXPECT_THROW(ReceivedPowersW(p, x, y, 0.0, 0.0, 100.0, out), InputError);
+    p.decorrelation_m = 50.0;
   }
   p.los = LosMode::kDbMean;
   p.carrier_ghz = 0.0;

@@ -21,16 +21,17 @@ enum class AlHouraniEnvironment : std::int32_t { kSuburban, kUrban, kDenseUrban,
 enum class AntennaPattern : std::int32_t { kCone, kIsotropic };
 
 // How the §11 models combine their LoS and NLoS path losses: the dB average P PL_LoS +
-// (1 - P) PL_NLoS, or the received power averaged. `kSampled` (a Bernoulli LoS state and
-// shadowing per link) is declared for the configuration but not implemented: every entry point
-// of the channel rejects it (ValidateChannelParams in channel.h). The paper model ignores `los`.
+// (1 - P) PL_NLoS, the received power averaged, or `kSampled`: a Bernoulli LoS state and (3GPP)
+// shadowing per link, drawn from the link's geometry key (channel_draws.h, model.md §11). The
+// paper model ignores `los`.
 enum class LosMode : std::int32_t { kDbMean, kPowerMean, kSampled };
 
 // Radio channel of model.md §3 (all links line-of-sight, shared band) and the §11 models.
 //
 // No padding: the channel kernel keeps per-thread constants for the last parameters seen and
 // compares them bytewise (channel_kernel.cc), so every byte of the struct is a member's value
-// (nine doubles, then four 32-bit enums: 88 bytes, a multiple of the alignment).
+// (ten doubles, one 64-bit seed, then four 32-bit enums: 104 bytes, a multiple of the
+// alignment).
 struct ChannelParams {
   double tx_power_w = 1.0;            // UAV transmit power p [W]
   double near_field_loss_db = -38.4;  // near-field path loss c [dB] (paper model only)
@@ -41,12 +42,17 @@ struct ChannelParams {
   double gain_slope_db = 12.0;        // 12 in mu_dB = -min(floor, 12 (theta/eta)^2) [dB]
   double gain_floor_db = 20.0;        // maximum attenuation of the antenna pattern [dB]
   double carrier_ghz = 2.0;           // f_c of the §11 models [GHz]; never the paper's c
+  double decorrelation_m = 50.0;      // los = kSampled: horizontal side of a draw's cell [m]
+  // los = kSampled: the trial's key of the channel draws (Trial::channel_seed; the Environment
+  // and the oracle copy it in per trial; not a configuration key). Ignored otherwise.
+  std::uint64_t channel_seed = 0;
   ChannelModel model = ChannelModel::kPaper;
   AlHouraniEnvironment environment = AlHouraniEnvironment::kUrban;  // kAlHourani only
   AntennaPattern antenna = AntennaPattern::kCone;
   LosMode los = LosMode::kDbMean;  // the §11 models only
 };
-static_assert(sizeof(ChannelParams) == 9 * sizeof(double) + 4 * sizeof(std::int32_t),
+static_assert(sizeof(ChannelParams) ==
+                  10 * sizeof(double) + sizeof(std::uint64_t) + 4 * sizeof(std::int32_t),
               "ChannelParams is compared bytewise: it must have no padding");
 
 }  // namespace fwuav

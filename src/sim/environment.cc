@@ -53,6 +53,7 @@ void Environment::Reset(const Trial& trial, const EpisodeStart& start) {
   }
 
   trial_ = trial;
+  params_.channel.channel_seed = trial.channel_seed;  // the key of channel.los = sampled
   airframe_ = start.airframe;
   user_x_m_ = trial.user_x_m;
   user_y_m_ = trial.user_y_m;

@@ -9,6 +9,7 @@
 
 #include "sim/limits.h"
 #include "util/files.h"
+#include "util/rng.h"
 
 namespace fwuav {
 
@@ -86,7 +87,7 @@ class Parser {
   Trial Parse(const json& root, const TrialParams& trial_params) const {
     constexpr double kInf = std::numeric_limits<double>::max();
     if (!root.is_object()) Fail("(top level)", "expected a JSON object");
-    OnlyKeys(root, "(top level)", {"area_m", "users", "uavs"});
+    OnlyKeys(root, "(top level)", {"area_m", "users", "uavs", "channel_seed"});
     for (const char* key : {"area_m", "users", "uavs"}) {
       if (!root.contains(key)) Fail(key, "missing");
     }
@@ -135,6 +136,17 @@ class Parser {
                                : flight_.initial_height_m);
     }
     t.neighbours = NearestNeighbours(t.center_x_m, t.center_y_m, trial_params.neighbours);
+    // The key of channel.los = sampled (model.md §11): optional, an integer in [0, 2^64); by
+    // default the one of run seed 0's episode 0.
+    t.channel_seed = DeriveSeed(0, RngStream::kChannel, 0);
+    if (root.contains("channel_seed")) {
+      const json& seed = root["channel_seed"];
+      if (!seed.is_number_unsigned() &&
+          !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0)) {
+        Fail("channel_seed", "expected an integer in [0, 2^64), got " + Show(seed));
+      }
+      t.channel_seed = seed.get<std::uint64_t>();
+    }
     return t;
   }
 

@@ -22,6 +22,7 @@ struct Trial {
   std::vector<double> height_m;              // initial height per UAV
   std::vector<std::vector<int>> neighbours;  // U_i: nearest center-points, closest first
   std::uint64_t mobility_seed = 0;           // seeds user movement when users are mobile
+  std::uint64_t channel_seed = 0;  // keys the channel draws of channel.los = sampled (§11)
 
   int uavs() const { return static_cast<int>(center_x_m.size()); }
   int users() const { return static_cast<int>(user_x_m.size()); }

@@ -23,6 +23,7 @@ enum class RngStream : std::uint64_t {
   kDecisionOrder = 4,
   kMobility = 5,
   kOracle = 6,
+  kChannel = 7,  // the channel draws' key (Trial::channel_seed) of episode `index`
 };
 
 // SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
