@@ -56,14 +56,17 @@ void BM_EnvStep(benchmark::State& state) {
 BENCHMARK(BM_EnvStep)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(100);
 
 // BM_EnvStep with the channel model of model.md §11 selected: model 0 = paper, 1 = al-hourani
-// (urban), 2 = 3gpp-uma-av, 3 = 3gpp-umi-av; los 0 = db-mean, 1 = power-mean (the paper model
-// ignores it); the default cone antenna. Model 0 is BM_EnvStep itself, for side-by-side ratios.
+// (urban), 2 = 3gpp-uma-av, 3 = 3gpp-umi-av; los 0 = db-mean, 1 = power-mean, 2 = sampled (the
+// paper model ignores it); the default cone antenna. Model 0 is BM_EnvStep itself, for
+// side-by-side ratios.
 void BM_EnvStepModel(benchmark::State& state) {
   const int uavs = static_cast<int>(state.range(2));
   Config config;
   config.flight.steps = 1 << 30;  // never done
   config.channel.model = static_cast<ChannelModel>(state.range(0));
-  config.channel.los = state.range(1) == 0 ? LosMode::kDbMean : LosMode::kPowerMean;
+  config.channel.los = state.range(1) == 0   ? LosMode::kDbMean
+                       : state.range(1) == 1 ? LosMode::kPowerMean
+                                             : LosMode::kSampled;
   const Trial trial = EpisodeTrial(config, uavs, 1, 0);
   Environment env(WorldOf(config));
   env.Reset(trial);
@@ -86,7 +89,10 @@ BENCHMARK(BM_EnvStepModel)
     ->Args({2, 0, 20})
     ->Args({2, 1, 20})
     ->Args({3, 0, 20})
-    ->Args({3, 1, 20});
+    ->Args({3, 1, 20})
+    ->Args({1, 2, 20})
+    ->Args({2, 2, 20})
+    ->Args({3, 2, 20});
 
 void BM_Episode(benchmark::State& state) {
   const int uavs = static_cast<int>(state.range(0));
