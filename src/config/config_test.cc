@@ -327,6 +327,27 @@ TEST(WorldTest, TheUrbanWorldsSetOnlyTheAlHouraniChannelAndTheirUsers) {
               HasSubstr("channel.los = 'power-mean' applies only to channel.model = 'al-hourani'"));
 }
 
+TEST(WorldTest, UmaAvSampledSetsOnlyTheModelAndTheSampledLosAndSaysItIsAStressTest) {
+  const nlohmann::json defaults = ConfigToJson(Config{});
+  const Config c = LoadConfig(std::nullopt, {}, {}, "uma-av-sampled");
+  EXPECT_EQ(c.channel.model, ChannelModel::kUmaAv);
+  EXPECT_EQ(c.channel.los, LosMode::kSampled);
+  EXPECT_EQ(c.channel.decorrelation_m, 50.0);
+  nlohmann::json j = ConfigToJson(c);
+  for (const char* key : {"model", "los"}) j["channel"][key] = defaults["channel"][key];
+  EXPECT_EQ(j, defaults);
+  const std::string text(*WorldText("uma-av-sampled"));
+  EXPECT_THAT(text, HasSubstr("STRESS TEST"));
+  EXPECT_THAT(text, HasSubstr("reciprocity"));
+  // The cell size may be set with it; sampled still needs a §11 model.
+  EXPECT_EQ(LoadConfig(std::nullopt, {"channel.decorrelation_m=20"}, {}, "uma-av-sampled")
+                .channel.decorrelation_m,
+            20.0);
+  EXPECT_THAT(
+      ErrorOf([] { LoadConfig(std::nullopt, {"channel.model=paper"}, {}, "uma-av-sampled"); }),
+      HasSubstr("channel.los = 'sampled' applies only to channel.model = 'al-hourani'"));
+}
+
 TEST(WorldTest, TheWorldGoesOverThePresetAndUnderSet) {
   const std::string quick(*PresetText("quick"));
   const Config c = LoadConfigText(quick, "configs/quick.toml", {}, {"sweep"}, "hotspots");

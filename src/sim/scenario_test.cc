@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "util/rng.h"
+
 namespace fwuav {
 namespace {
 
@@ -58,6 +60,19 @@ TEST(ScenarioTest, RejectsBadInputWithThePathAndValue) {
   EXPECT_THAT(ErrorOf(R"({"area_m": -3, "users": [[1, 1]], "uavs": [{"center": [1, 1]}]})"),
               HasSubstr("area_m"));
   EXPECT_THAT(ErrorOf(R"([1, 2])"), HasSubstr("expected a JSON object"));
+}
+
+// channel_seed (the key of channel.los = sampled, model.md §11): optional, any uint64.
+TEST(ScenarioTest, ChannelSeedIsOptionalAndAnyUint64) {
+  const std::string rest = R"("area_m": 10, "users": [[1, 1]], "uavs": [{"center": [1, 1]}])";
+  EXPECT_EQ(Parse("{" + rest + "}").channel_seed, DeriveSeed(0, RngStream::kChannel, 0));
+  EXPECT_EQ(Parse(R"({"channel_seed": 0, )" + rest + "}").channel_seed, 0u);
+  EXPECT_EQ(Parse(R"({"channel_seed": 18446744073709551615, )" + rest + "}").channel_seed,
+            ~std::uint64_t{0});
+  EXPECT_THAT(ErrorOf(R"({"channel_seed": -1, )" + rest + "}"),
+              HasSubstr("channel_seed: expected an integer in [0, 2^64), got -1"));
+  EXPECT_THAT(ErrorOf(R"({"channel_seed": 1.5, )" + rest + "}"), HasSubstr("channel_seed"));
+  EXPECT_THAT(ErrorOf(R"({"channel_seed": "7", )" + rest + "}"), HasSubstr("channel_seed"));
 }
 
 TEST(ScenarioTest, UnreadableFileIsAScenarioError) {
