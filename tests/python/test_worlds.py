@@ -22,6 +22,7 @@ def test_world_names_are_compiled_in() -> None:
         "dense-urban",
         "hotspots",
         "paper",
+        "uma-av-sampled",
         "urban",
         "urban-hotspots",
         "urban-power",
@@ -59,8 +60,8 @@ def test_paper_world_is_the_default_and_overrides_go_over_the_world() -> None:
 def test_bad_worlds_are_value_errors(tmp_path: Path) -> None:
     with pytest.raises(
         ValueError,
-        match="unknown world; expected one of dense-urban, hotspots, paper, urban, "
-        "urban-hotspots, urban-power",
+        match="unknown world; expected one of dense-urban, hotspots, paper, uma-av-sampled, "
+        "urban, urban-hotspots, urban-power",
     ):
         fwuav.parallel_env(uavs=2, steps=3, world="mars")
     bad = tmp_path / "bad.toml"
@@ -121,8 +122,13 @@ def test_urban_reaches_the_channel_on_the_same_trial() -> None:
 
 
 def test_channel_keys_that_do_not_apply_are_value_errors() -> None:
-    with pytest.raises(ValueError, match="channel.los = 'sampled' is not implemented yet"):
-        fwuav.parallel_env(uavs=2, steps=3, world="urban", overrides={"channel.los": "sampled"})
+    with pytest.raises(
+        ValueError,
+        match="channel.decorrelation_m = 20.0 applies only to channel.los = 'sampled'",
+    ):
+        fwuav.parallel_env(
+            uavs=2, steps=3, world="urban", overrides={"channel.decorrelation_m": 20.0}
+        )
     with pytest.raises(
         ValueError,
         match="channel.pathloss_exponent = 3.0 applies only to channel.model = 'paper'",
