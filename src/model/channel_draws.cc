@@ -47,21 +47,38 @@ std::array<std::uint32_t, 4> DrawCounter(std::uint32_t user, const ChannelCell& 
           (static_cast<std::uint32_t>(cell.h) << 8) | static_cast<std::uint32_t>(purpose)};
 }
 
-LinkDraws DrawLink(std::uint64_t channel_seed, std::uint32_t user, const ChannelCell& cell,
-                   bool shadowing) {
+void DrawLinks(std::uint64_t channel_seed, std::uint32_t first_user, std::size_t count,
+               const ChannelCell& cell, bool shadowing, double* u_los, double* normal) {
   const std::array<std::uint32_t, 2> key = {static_cast<std::uint32_t>(channel_seed),
                                             static_cast<std::uint32_t>(channel_seed >> 32)};
-  LinkDraws d;
-  const std::array<std::uint32_t, 4> l =
-      Philox4x32x10(DrawCounter(user, cell, DrawPurpose::kLos), key);
-  d.u_los = UniformOf(l[0], l[1]);
-  if (shadowing) {
-    const std::array<std::uint32_t, 4> s =
-        Philox4x32x10(DrawCounter(user, cell, DrawPurpose::kShadowing), key);
-    const double u1 = 1.0 - UniformOf(s[0], s[1]);
-    const double u2 = UniformOf(s[2], s[3]);
-    d.normal = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t user = first_user + static_cast<std::uint32_t>(k);
+    const std::array<std::uint32_t, 4> l =
+        Philox4x32x10(DrawCounter(user, cell, DrawPurpose::kLos), key);
+    u_los[k] = UniformOf(l[0], l[1]);
   }
+  if (!shadowing) return;
+  constexpr std::size_t kChunk = 64;
+  double u1[kChunk], u2[kChunk];
+  for (std::size_t k0 = 0; k0 < count; k0 += kChunk) {
+    const std::size_t m = std::min(kChunk, count - k0);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t user = first_user + static_cast<std::uint32_t>(k0 + k);
+      const std::array<std::uint32_t, 4> s =
+          Philox4x32x10(DrawCounter(user, cell, DrawPurpose::kShadowing), key);
+      u1[k] = 1.0 - UniformOf(s[0], s[1]);
+      u2[k] = UniformOf(s[2], s[3]);
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      normal[k0 + k] = std::sqrt(-2.0 * std::log(u1[k])) * std::cos(2.0 * std::numbers::pi * u2[k]);
+    }
+  }
+}
+
+LinkDraws DrawLink(std::uint64_t channel_seed, std::uint32_t user, const ChannelCell& cell,
+                   bool shadowing) {
+  LinkDraws d;
+  DrawLinks(channel_seed, user, 1, cell, shadowing, &d.u_los, &d.normal);
   return d;
 }
 

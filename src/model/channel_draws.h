@@ -14,6 +14,7 @@
 // Cells are clamped to their ranges (a UAV 2e9 m away shares the last cell).
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace fwuav {
@@ -48,6 +49,12 @@ struct LinkDraws {
 };
 LinkDraws DrawLink(std::uint64_t channel_seed, std::uint32_t user, const ChannelCell& cell,
                    bool shadowing);
+
+// DrawLink for users first_user .. first_user + count - 1 from one cell, into u_los[k] and
+// normal[k] (normal untouched unless `shadowing`): the same doubles as DrawLink per user, in
+// loops the processor can overlap (the channel kernel's lanes).
+void DrawLinks(std::uint64_t channel_seed, std::uint32_t first_user, std::size_t count,
+               const ChannelCell& cell, bool shadowing, double* u_los, double* normal);
 
 }  // namespace fwuav
 

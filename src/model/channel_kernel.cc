@@ -437,13 +437,13 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& 
   simd::Store(p, p_los);
   simd::Store(gl, g_los);
   simd::Store(gn, g_nlos);
+  double u_los[kN], z[kN];
+  DrawLinks(seed, static_cast<std::uint32_t>(j0), kN, st.cell, kShadowing, u_los, z);
   for (std::size_t lane = 0; lane < kN; ++lane) {
-    const LinkDraws draws =
-        DrawLink(seed, static_cast<std::uint32_t>(j0 + lane), st.cell, kShadowing);
-    const bool los = draws.u_los < p[lane];
+    const bool los = u_los[lane] < p[lane];
     g[lane] = los ? gl[lane] : gn[lane];
     if constexpr (kShadowing) {
-      g[lane] -= (los ? st.sigma_los_db : st.sigma_nlos_db) * draws.normal * kLog2PerDb;
+      g[lane] -= (los ? st.sigma_los_db : st.sigma_nlos_db) * z[lane] * kLog2PerDb;
     }
   }
   const Q e = simd::Exp2(base + simd::Load<simd::F64N, K>(g));
