@@ -73,6 +73,42 @@ TEST(EnvironmentTest, MeasuresWithTheSelectedChannelModel) {
   }
 }
 
+// channel.los = sampled: the environment keys the draws with the trial's channel_seed, so each
+// UAV's bits are the scalar reference's (SampledReceivedPowerW with that seed); another seed is
+// another realisation.
+TEST(EnvironmentTest, SampledChannelUsesTheTrialsSeed) {
+  for (ChannelModel model :
+       {ChannelModel::kAlHourani, ChannelModel::kUmaAv, ChannelModel::kUmiAv}) {
+    WorldParams world;
+    world.channel.model = model;
+    world.channel.los = LosMode::kSampled;
+    Environment env(world);
+    Trial trial = TwoUavTrial();
+    trial.channel_seed = 12345;
+    env.Reset(trial);
+    EXPECT_EQ(env.params().channel.channel_seed, 12345u);
+    ChannelParams keyed = world.channel;
+    keyed.channel_seed = trial.channel_seed;
+    double expected[2] = {0.0, 0.0};
+    for (int j = 0; j < 2; ++j) {
+      double s[2];
+      for (int i = 0; i < 2; ++i) {
+        s[i] =
+            SampledReceivedPowerW(keyed, static_cast<std::uint32_t>(j), env.user_x_m()[j],
+                                  env.user_y_m()[j], env.x_m()[i], env.y_m()[i], env.height_m()[i]);
+      }
+      const int own = s[1] > s[0] ? 1 : 0;
+      EXPECT_EQ(env.serving_uav()[j], own) << static_cast<int>(model);
+      expected[own] +=
+          ThroughputBits(Sinr(s[own], s[1 - own], keyed), world.flight.timestep_s, keyed);
+    }
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(env.throughput_bits()[i], expected[i], 1e-12 * expected[i])
+          << static_cast<int>(model) << " " << i;
+    }
+  }
+}
+
 TEST(EnvironmentTest, StepAppliesActionsThenMovesAlongTheOrbit) {
   // A takes radius +10 m: r = 60, v*(60) = 17.82231 m/s, phase += 17.82231 * 2 / 60 = 0.594077,
   //   position (500 + 60 cos 0.594077, 500 + 60 sin 0.594077) = (549.7199, 533.5846),
