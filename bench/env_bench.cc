@@ -34,14 +34,13 @@ void LinkCounters(benchmark::State& state, double links) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_EnvStep(benchmark::State& state) {
-  const int uavs = static_cast<int>(state.range(0));
-  Config config;
+// Environment steps of `config`'s world on its first trial of `uavs` UAVs, radius alternating
+// up and down so that positions change every step.
+void RunEnvSteps(benchmark::State& state, Config config, int uavs) {
   config.flight.steps = 1 << 30;  // never done
   const Trial trial = EpisodeTrial(config, uavs, 1, 0);
   Environment env(WorldOf(config));
   env.Reset(trial);
-  // Alternate radius up/down so that positions change every step.
   std::vector<int> up(uavs, 1), down(uavs, 2);
   bool flip = false;
   for (auto _ : state) {
@@ -52,6 +51,10 @@ void BM_EnvStep(benchmark::State& state) {
   const double links = static_cast<double>(uavs) * trial.users();
   state.counters["users"] = trial.users();
   LinkCounters(state, links);
+}
+
+void BM_EnvStep(benchmark::State& state) {
+  RunEnvSteps(state, Config{}, static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_EnvStep)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(100);
 
@@ -60,26 +63,12 @@ BENCHMARK(BM_EnvStep)->ArgName("uavs")->Arg(2)->Arg(10)->Arg(20)->Arg(50)->Arg(1
 // paper model ignores it); the default cone antenna. Model 0 is BM_EnvStep itself, for
 // side-by-side ratios.
 void BM_EnvStepModel(benchmark::State& state) {
-  const int uavs = static_cast<int>(state.range(2));
   Config config;
-  config.flight.steps = 1 << 30;  // never done
   config.channel.model = static_cast<ChannelModel>(state.range(0));
   config.channel.los = state.range(1) == 0   ? LosMode::kDbMean
                        : state.range(1) == 1 ? LosMode::kPowerMean
                                              : LosMode::kSampled;
-  const Trial trial = EpisodeTrial(config, uavs, 1, 0);
-  Environment env(WorldOf(config));
-  env.Reset(trial);
-  std::vector<int> up(uavs, 1), down(uavs, 2);
-  bool flip = false;
-  for (auto _ : state) {
-    env.Step(flip ? down : up);
-    flip = !flip;
-    benchmark::DoNotOptimize(env.total_throughput_bits());
-  }
-  const double links = static_cast<double>(uavs) * trial.users();
-  state.counters["users"] = trial.users();
-  LinkCounters(state, links);
+  RunEnvSteps(state, config, static_cast<int>(state.range(2)));
 }
 BENCHMARK(BM_EnvStepModel)
     ->ArgNames({"model", "los", "uavs"})
