@@ -205,29 +205,8 @@ TEST(ChannelKernelTest, StepMatchesScalarReferenceForEveryPattern) {
 TEST(ChannelKernelTest, CandidateBitsMatchScalarReference) {
   const ChannelParams p;
   std::mt19937_64 rng(13);
-  std::uniform_real_distribution<double> pos(0.0, 3000.0), height(20.0, 300.0);
   for (int n : {1, 7, 8, 9, 100, 333}) {
-    const int u = 5;
-    std::vector<double> ux(n), uy(n), vx(u), vy(u), vh(u);
-    for (int j = 0; j < n; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
-    for (int i = 0; i < u; ++i) vx[i] = pos(rng), vy[i] = pos(rng), vh[i] = height(rng);
-    std::vector<double> total(n, 0.0), best(n, 0.0), s(n);
-    for (int i = 1; i < u; ++i) {
-      ReceivedPowersW(p, ux, uy, vx[i], vy[i], vh[i], s);
-      for (int j = 0; j < n; ++j) total[j] += s[j], best[j] = std::max(best[j], s[j]);
-    }
-    ReceivedPowersW(p, ux, uy, vx[0], vy[0], vh[0], s);
-    const double got = StepBitsWithCandidate(p, 2.0, s, total, best);
-    double expected = 0.0;
-    for (int j = 0; j < n; ++j) {
-      double ref_best = 0.0, ref_total = 0.0;
-      for (int i = 0; i < u; ++i) {
-        const double si = ReceivedPowerW(std::hypot(ux[j] - vx[i], uy[j] - vy[i]), vh[i], p);
-        ref_total += si;
-        ref_best = std::max(ref_best, si);
-      }
-      expected += ThroughputBits(Sinr(ref_best, ref_total - ref_best, p), 2.0, p);
-    }
+    const auto [got, expected] = testing::CandidateBits(p, rng, n);
     EXPECT_NEAR(got / expected, 1.0, kRateBound) << "users " << n;
   }
 }

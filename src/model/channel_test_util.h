@@ -123,6 +123,38 @@ inline EpisodePair RunEpisodePair(const ChannelParams& channel, std::mt19937_64&
   return result;
 }
 
+// One step's bits of UAV 0 joining UAVs 1..4 (StepBitsWithCandidate over ReceivedPowersW, as the
+// oracle scores a candidate) and by the scalar reference, for n users and 5 UAVs drawn uniformly
+// in a 3 km square (heights 20-300 m) from `rng`.
+struct CandidatePair {
+  double got, expected;
+};
+
+inline CandidatePair CandidateBits(const ChannelParams& p, std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> pos(0.0, 3000.0), height(20.0, 300.0);
+  const int u = 5;
+  std::vector<double> ux(n), uy(n), vx(u), vy(u), vh(u);
+  for (int j = 0; j < n; ++j) ux[j] = pos(rng), uy[j] = pos(rng);
+  for (int i = 0; i < u; ++i) vx[i] = pos(rng), vy[i] = pos(rng), vh[i] = height(rng);
+  std::vector<double> total(n, 0.0), best(n, 0.0), s(n);
+  for (int i = 1; i < u; ++i) {
+    ReceivedPowersW(p, ux, uy, vx[i], vy[i], vh[i], s);
+    for (int j = 0; j < n; ++j) total[j] += s[j], best[j] = std::max(best[j], s[j]);
+  }
+  ReceivedPowersW(p, ux, uy, vx[0], vy[0], vh[0], s);
+  CandidatePair r{StepBitsWithCandidate(p, 2.0, s, total, best), 0.0};
+  for (int j = 0; j < n; ++j) {
+    double ref_best = 0.0, ref_total = 0.0;
+    for (int i = 0; i < u; ++i) {
+      const double si = ReceivedPowerW(std::hypot(ux[j] - vx[i], uy[j] - vy[i]), vh[i], p);
+      ref_total += si;
+      ref_best = std::max(ref_best, si);
+    }
+    r.expected += ThroughputBits(Sinr(ref_best, ref_total - ref_best, p), 2.0, p);
+  }
+  return r;
+}
+
 }  // namespace fwuav::testing
 
 #endif  // FWUAV_MODEL_CHANNEL_TEST_UTIL_H_
