@@ -98,6 +98,7 @@ def test_oracle_strength_table_and_its_reading() -> None:
 # (document, data folder, figure folder): the documents whose report sections are generated.
 GENERATED_DOCS = [
     ("docs/results-paper.md", "docs/data/paper", "docs/figures-paper"),
+    ("docs/results.md", "docs/data/quick", "docs/figures"),
 ]
 
 
@@ -232,6 +233,8 @@ READINGS = [
         "docs/results.md",
         (
             "**In short.**",
+            "**Headline.** Graded on paired per-trial differences",
+            "**Reading.** On these 3 trials per U the ddqn reaches",
             "**Reading.** The paper's ε decay",
             "No variant finds orbits more than",
             "**Headline.** ddqn-improved reaches",
@@ -302,3 +305,17 @@ def test_readme_oracle_cost() -> None:
     )
     assert text == "Costs one core 0.5 s per trial at U = 2, 9.6 s at U = 10 and 50 s at U = 20"
     assert text in doc("README.md")
+
+
+def test_readme_quick_sweep_cost() -> None:
+    """README's cost of the quick sweep: the training and evaluation seconds of its jobs, summed
+    from docs/data/quick/**/timing.json (the "all" row of docs/results.md §1's cost table)."""
+    timings = driver("paper_summary").timings(os.path.join(REPO, "docs", "data", "quick"))
+    train = sum(t["train_s"] for _, _, t in timings)
+    evaluate = sum(t["eval_s"] for _, _, t in timings)
+    text = "%d jobs took %.0f s of training and %.0f s of evaluation" % (
+        len(timings),
+        train,
+        evaluate,
+    )
+    assert text in doc("README.md"), text
