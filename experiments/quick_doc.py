@@ -3,13 +3,13 @@
 
 Usage: quick_doc.py DOC DATA_DIR
 
-DATA_DIR (docs/data) holds the small files of five runs, each in the layout its command wrote:
-quick/ (the quick sweep, §1; run `fwuav report DATA_DIR/quick --out docs/figures` first: it
-writes quick/report.md), paper/ (the paper-protocol sweep, whose U = 10 training curve is
-§2), beyond/ (experiments/beyond_paper.sh,
-§3), oracle-strength/ (experiments/oracle_strength.sh, §3) and improved/eval/
-(experiments/improved_eval.sh, §5). This script writes into DOC,
-between the markers ``<!-- generated: NAME -->`` ... ``<!-- end generated: NAME -->`` (as
+DATA_DIR (docs/data) holds the small files of the runs below, each in the layout its command
+wrote: quick/ (the quick sweep, §1; run `fwuav report DATA_DIR/quick --out docs/figures` first:
+it writes quick/report.md), paper/ (the paper-protocol sweep, whose U = 10 training curve is
+§2), beyond/ (experiments/beyond_paper.sh, §3), oracle-strength/ (experiments/
+oracle_strength.sh, §3), energy-saving-radius/ (§4) and improved/eval/
+(experiments/improved_eval.sh, §5). This script writes into DOC, between the markers
+``<!-- generated: NAME -->`` ... ``<!-- end generated: NAME -->`` (as
 experiments/paper_doc.py does for docs/results-paper.md):
 
 - figures, sweep-table, claims: quick/report.md's sections; cost: the quick sweep's jobs'
@@ -28,8 +28,8 @@ experiments/paper_doc.py does for docs/results-paper.md):
   the quick sweep's logged evaluation episode (Fig. 7's data).
 
 A run not committed in full (no quick/sweep.csv, no beyond/summary.md) leaves its sections as DOC
-has them. Everything outside the markers is DOC's own prose. DOC is
-replaced atomically; exit status 2 with a one-line message on bad input, DOC untouched then.
+has them. Everything outside the markers is DOC's own prose. DOC is replaced atomically; exit
+status 2 with a one-line message on bad input, DOC untouched then.
 """
 
 import os
