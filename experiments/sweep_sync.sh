@@ -6,11 +6,16 @@
 # (not checkpoints, locks or logs). Rerun it as jobs finish; a resumed sweep skips the jobs
 # whose files are copied back (`fwuav sweep` counts a job with episodes.csv as done).
 #   experiments/sweep_sync.sh FROM TO      e.g. runs/quick docs/data/quick
+# Environment: SWEEP_SYNC_SKIP, space-separated file names of that list not to copy (e.g.
+# steps.csv: experiments/worlds.sh keeps what it needs of it in a smaller file).
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: sweep_sync.sh FROM TO" >&2; exit 2; }
 from=$1 to=$2
 [ -f "$from/config.json" ] || { echo "sweep_sync: $from: not a sweep folder (no config.json)" >&2; exit 2; }
-small=(config.json episodes.csv training.csv steps.csv timing.json)
+small=()
+for f in config.json episodes.csv training.csv steps.csv timing.json; do
+  [[ " ${SWEEP_SYNC_SKIP:-} " == *" $f "* ]] || small+=("$f")
+done
 mkdir -p "$to"
 for f in config.json sweep.csv; do
   if [ -f "$from/$f" ]; then cp -p "$from/$f" "$to/$f"; fi

@@ -41,64 +41,74 @@ EpisodeStart RandomStart(int uavs, const FlightParams& f, Rng& rng) {
 }
 
 // (1) The fast D_i against a brute force: a copy of the environment at t stepped with UAV i's
-// action replaced by keep, every other action unchanged, and LocalEeBitsPerJ of both.
+// action replaced by keep, every other action unchanged, and LocalEeBitsPerJ of both. In the
+// paper's world and in two sampled worlds (channel.los = sampled): there the counterfactual must
+// see the environment's own draws (keyed on the trial's channel_seed and the UAV's cell), or the
+// fast path and the brute force would disagree by the shadowing's dB.
 TEST(DifferenceRewardTest, MatchesTheBruteForceCounterfactual) {
   double worst_d = 0.0, worst_ee = 0.0, worst_at = 0.0, smallest = 1.0;
   int compared = 0;
-  for (int uavs : {2, 7, 12}) {
-    for (int trial_index = 0; trial_index < 3; ++trial_index) {
-      const bool mobile = trial_index == 2;
-      const WorldParams w = World(8, mobile);
-      Rng rng(DeriveSeed(100 + static_cast<std::uint64_t>(uavs), RngStream::kTrial,
-                         static_cast<std::uint64_t>(trial_index)));
-      Trial trial = DrawTrial(uavs, TrialParams{}, w.flight, rng);
-      trial.mobility_seed = 17;
-      Environment env(w);
-      env.Reset(trial, RandomStart(uavs, w.flight, rng));
-      std::vector<double> first(static_cast<std::size_t>(uavs));
-      for (int i = 0; i < uavs; ++i) first[i] = LocalEeBitsPerJ(env, i);
-      DifferenceReward dr;
-      std::vector<double> d(static_cast<std::size_t>(uavs));
-      std::vector<int> actions(static_cast<std::size_t>(uavs));
-      while (!env.done()) {
-        const Environment before_env = env;
-        FleetState before;
-        before.Capture(env);
-        for (int& a : actions) a = static_cast<int>(UniformIndex(rng, kNumActions));
-        env.Step(actions);
-        dr.Compute(env, before, first, d);
-        for (int i = 0; i < uavs; ++i) {
-          Environment cf = before_env;
-          std::vector<int> keep = actions;
-          keep[i] = kKeep;
-          cf.Step(keep);
-          const double actual = LocalEeBitsPerJ(env, i);
-          const double counterfactual = LocalEeBitsPerJ(cf, i);
-          const double reference = (actual - counterfactual) / first[i];
-          const LocalEePair pair = dr.LocalEe(env, before, i);
-          // Both EEloc terms of the fast path within 1e-9 relative of the brute force's.
-          EXPECT_NEAR(pair.actual, actual, 1e-9 * actual);
-          EXPECT_NEAR(pair.counterfactual, counterfactual, 1e-9 * counterfactual);
-          // D_i within 1e-9 relative (with a floor of 1e-9 of EEloc / EEloc^1 for D ~ 0).
-          EXPECT_NEAR(d[i], reference, 1e-9 * std::max(std::abs(reference), actual / first[i]))
-              << "U=" << uavs << " trial " << trial_index << " t=" << env.t() << " uav " << i
-              << " action " << actions[i];
-          if (actions[i] == kKeep) {
-            EXPECT_EQ(d[i], 0.0);
+  const ChannelModel models[] = {ChannelModel::kPaper, ChannelModel::kAlHourani,
+                                 ChannelModel::kUmaAv};
+  for (ChannelModel model : models) {
+    for (int uavs : {2, 7, 12}) {
+      for (int trial_index = 0; trial_index < 3; ++trial_index) {
+        const bool mobile = trial_index == 2;
+        WorldParams w = World(8, mobile);
+        w.channel.model = model;
+        if (model != ChannelModel::kPaper) w.channel.los = LosMode::kSampled;
+        Rng rng(DeriveSeed(100 + static_cast<std::uint64_t>(uavs), RngStream::kTrial,
+                           static_cast<std::uint64_t>(trial_index)));
+        Trial trial = DrawTrial(uavs, TrialParams{}, w.flight, rng);
+        trial.mobility_seed = 17;
+        trial.channel_seed = 901 + static_cast<std::uint64_t>(trial_index);
+        Environment env(w);
+        env.Reset(trial, RandomStart(uavs, w.flight, rng));
+        std::vector<double> first(static_cast<std::size_t>(uavs));
+        for (int i = 0; i < uavs; ++i) first[i] = LocalEeBitsPerJ(env, i);
+        DifferenceReward dr;
+        std::vector<double> d(static_cast<std::size_t>(uavs));
+        std::vector<int> actions(static_cast<std::size_t>(uavs));
+        while (!env.done()) {
+          const Environment before_env = env;
+          FleetState before;
+          before.Capture(env);
+          for (int& a : actions) a = static_cast<int>(UniformIndex(rng, kNumActions));
+          env.Step(actions);
+          dr.Compute(env, before, first, d);
+          for (int i = 0; i < uavs; ++i) {
+            Environment cf = before_env;
+            std::vector<int> keep = actions;
+            keep[i] = kKeep;
+            cf.Step(keep);
+            const double actual = LocalEeBitsPerJ(env, i);
+            const double counterfactual = LocalEeBitsPerJ(cf, i);
+            const double reference = (actual - counterfactual) / first[i];
+            const LocalEePair pair = dr.LocalEe(env, before, i);
+            // Both EEloc terms of the fast path within 1e-9 relative of the brute force's.
+            EXPECT_NEAR(pair.actual, actual, 1e-9 * actual);
+            EXPECT_NEAR(pair.counterfactual, counterfactual, 1e-9 * counterfactual);
+            // D_i within 1e-9 relative (with a floor of 1e-9 of EEloc / EEloc^1 for D ~ 0).
+            EXPECT_NEAR(d[i], reference, 1e-9 * std::max(std::abs(reference), actual / first[i]))
+                << "model " << static_cast<int>(model) << " U=" << uavs << " trial " << trial_index
+                << " t=" << env.t() << " uav " << i << " action " << actions[i];
+            if (actions[i] == kKeep) {
+              EXPECT_EQ(d[i], 0.0);
+            }
+            if (reference != 0.0) {
+              const double rel = std::abs(d[i] - reference) / std::abs(reference);
+              if (rel > worst_d) worst_d = rel, worst_at = reference;
+              smallest = std::min(smallest, std::abs(reference));
+              ++compared;
+            }
+            worst_ee =
+                std::max(worst_ee, std::abs(pair.counterfactual - counterfactual) / counterfactual);
           }
-          if (reference != 0.0) {
-            const double rel = std::abs(d[i] - reference) / std::abs(reference);
-            if (rel > worst_d) worst_d = rel, worst_at = reference;
-            smallest = std::min(smallest, std::abs(reference));
-            ++compared;
-          }
-          worst_ee =
-              std::max(worst_ee, std::abs(pair.counterfactual - counterfactual) / counterfactual);
         }
       }
     }
   }
-  EXPECT_GT(compared, 100);
+  EXPECT_GT(compared, 300);  // 3 worlds
   std::printf(
       "compared %d non-zero D_i (smallest |D| %.3g): max relative error of D %.3g (at D = %.3g), "
       "of EEloc_cf %.3g\n",

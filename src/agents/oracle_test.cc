@@ -35,29 +35,37 @@ EpisodeStart Fly(Environment& env, Policy& p, const Trial& t, double& ee) {
   return s;
 }
 
+// In the paper's world and in two sampled worlds (channel.los = sampled), where the oracle is
+// clairvoyant only if its scorer sees the environment's draws (the trial's channel_seed).
 TEST(OracleTest, OneUavChoiceMatchesExhaustiveSearchOnTheRealEnvironment) {
-  WorldParams w;
-  w.flight.steps = 6;
-  Rng rng(DeriveSeed(4, RngStream::kTrial, 0));
-  TrialParams tp;
-  const Trial trial = DrawTrial(1, tp, w.flight, rng);
-  OraclePolicy oracle(w);
-  Environment env(w);
-  double oracle_ee = 0.0;
-  const EpisodeStart chosen = Fly(env, oracle, trial, oracle_ee);
-  // Exhaustive search over the whole action grid, each candidate flown in the Environment.
-  double best = -1.0, best_r = 0.0, best_h = 0.0;
-  for (double r : oracle.RadiusGrid(trial)) {
-    for (double h : oracle.HeightGrid(trial, 0)) {
-      env.Reset(trial, {Airframe::kFixedWing, {r}, {h}});
-      const int keep[1] = {0};
-      while (!env.done()) env.Step(keep);
-      if (env.ee_bits_per_j() > best) best = env.ee_bits_per_j(), best_r = r, best_h = h;
+  for (ChannelModel model :
+       {ChannelModel::kPaper, ChannelModel::kAlHourani, ChannelModel::kUmaAv}) {
+    WorldParams w;
+    w.flight.steps = 6;
+    w.channel.model = model;
+    if (model != ChannelModel::kPaper) w.channel.los = LosMode::kSampled;
+    Rng rng(DeriveSeed(4, RngStream::kTrial, 0));
+    TrialParams tp;
+    Trial trial = DrawTrial(1, tp, w.flight, rng);
+    trial.channel_seed = 77;
+    OraclePolicy oracle(w);
+    Environment env(w);
+    double oracle_ee = 0.0;
+    const EpisodeStart chosen = Fly(env, oracle, trial, oracle_ee);
+    // Exhaustive search over the whole action grid, each candidate flown in the Environment.
+    double best = -1.0, best_r = 0.0, best_h = 0.0;
+    for (double r : oracle.RadiusGrid(trial)) {
+      for (double h : oracle.HeightGrid(trial, 0)) {
+        env.Reset(trial, {Airframe::kFixedWing, {r}, {h}});
+        const int keep[1] = {0};
+        while (!env.done()) env.Step(keep);
+        if (env.ee_bits_per_j() > best) best = env.ee_bits_per_j(), best_r = r, best_h = h;
+      }
     }
+    EXPECT_EQ(chosen.radius_m[0], best_r) << static_cast<int>(model);
+    EXPECT_EQ(chosen.height_m[0], best_h) << static_cast<int>(model);
+    EXPECT_NEAR(oracle_ee / best, 1.0, 1e-9) << static_cast<int>(model);
   }
-  EXPECT_EQ(chosen.radius_m[0], best_r);
-  EXPECT_EQ(chosen.height_m[0], best_h);
-  EXPECT_NEAR(oracle_ee / best, 1.0, 1e-9);
 }
 
 TEST(OracleTest, BeatsEveryHeuristicOnTheSameTrials) {
