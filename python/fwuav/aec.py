@@ -27,7 +27,8 @@ class FwuavAECEnv(_common.SessionViews, AECEnv):
     scalar in 0..4 (as the parallel env's). All actions apply together when the last UAV of
     the order has acted; then every agent's ``rewards`` entry is its local reward
     (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 (with ``ddqn.reward = "difference"`` the
-    counterfactual difference reward instead) and ``infos`` holds the new measurement
+    counterfactual difference reward instead, with ``"team"`` the fleet's (EE^{t+1} - EE^t) /
+    EE^1 for every agent) and ``infos`` holds the new measurement
     (throughput_bits, energy_j, x_m, y_m, radius_m, height_m, users_served, t). After T - 1
     such cycles (T measurements) every agent is truncated; each then takes ``step(None)``.
 

@@ -20,10 +20,11 @@ enum class Communication {
   kPrevious,  // the neighbours' actions of the previous timestep (-1 at t = 1): simultaneous moves
 };
 
-// What an agent is rewarded (config names "local-change", "difference").
+// What an agent is rewarded (config names "local-change", "difference", "team").
 enum class Reward {
   kLocalChange,  // the paper's (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1 (model.md §7)
   kDifference,   // counterfactual: its own action at t vs keep, at t+1 (agents/difference_reward.h)
+  kTeam,         // one team objective: (EE^{t+1} - EE^t) / EE^1 of the whole fleet, every agent
 };
 
 // How many updates a shared learner takes (config names "one", "per-agent"); needs

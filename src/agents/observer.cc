@@ -65,6 +65,18 @@ void Observer::Measure(const Environment& env) {
     if (!first) difference_.Compute(env, before_, first_local_ee_, reward_);
     before_.Capture(env);
   }
+  if (reward_kind_ == Reward::kTeam) {
+    double bits = 0.0, joules = 0.0;
+    for (int i = 0; i < uavs_; ++i) {
+      bits += env.throughput_bits()[i];
+      joules += env.energy_j()[i];
+    }
+    fleet_ee_ = joules > 0.0 ? bits / joules : 0.0;
+    if (first) first_fleet_ee_ = fleet_ee_;
+    const double team =
+        !first && first_fleet_ee_ > 0.0 ? (fleet_ee_ - previous_fleet_ee_) / first_fleet_ee_ : 0.0;
+    std::fill(reward_.begin(), reward_.end(), team);
+  }
 }
 
 void Observer::BeginDecisions() {
@@ -121,6 +133,7 @@ void Observer::EndDecisions() {
     previous_ee_[i] = ee_[i];
     previous_local_ee_[i] = local_ee_[i];
   }
+  previous_fleet_ee_ = fleet_ee_;
 }
 
 }  // namespace fwuav

@@ -42,7 +42,9 @@ class Observer {
   // Reads EE_i^t and EEloc_i^t of the environment's current timestep and computes the rewards of
   // the decisions that led to it: rho_i^t = (EEloc_i^t - EEloc_i^{t-1}) / EEloc_i^1 (0 at t = 1).
   // With Reward::kDifference, rho_i^t = D_i of difference_reward.h instead (0 at t = 1), from the
-  // fleet state kept at the previous Measure: call it once per timestep.
+  // fleet state kept at the previous Measure: call it once per timestep. With Reward::kTeam,
+  // every agent's rho^t = (EEfleet^t - EEfleet^{t-1}) / EEfleet^1, EEfleet^t = sum_i R_i^t /
+  // sum_i E_i^t: the local-change reward with the whole fleet as every UAV's neighbourhood.
   void Measure(const Environment& env);
 
   // Draws this timestep's decision order (a Fisher-Yates permutation with the order generator,
@@ -83,6 +85,7 @@ class Observer {
   std::vector<char> observed_;
   std::vector<double> ee_, previous_ee_, local_ee_, previous_local_ee_, first_local_ee_;
   std::vector<double> ee_change_, reward_;
+  double fleet_ee_ = 0.0, previous_fleet_ee_ = 0.0, first_fleet_ee_ = 0.0;  // Reward::kTeam
   std::vector<StateStack> stacks_;
   std::vector<float> features_;
   FleetState before_;  // Reward::kDifference: the fleet at the previous measurement

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "sim/scenario.h"
+#include "sim/trial.h"
+#include "util/rng.h"
 
 namespace fwuav {
 namespace {
@@ -130,6 +133,61 @@ TEST(ObserverTest, RandomOrderIsASeededPermutation) {
     if (std::find(seen.begin(), seen.end(), order) == seen.end()) seen.push_back(order);
   }
   EXPECT_GT(seen.size(), 3u);
+}
+
+// ddqn.reward = team: every agent gets (EEfleet^t - EEfleet^{t-1}) / EEfleet^1 (0 at t = 1),
+// EEfleet^t = sum_i R_i^t / sum_i E_i^t, recomputed here from the environment's per-UAV bits and
+// joules. With 3 UAVs every UAV's neighbourhood is the whole fleet (six nearest neighbours), so
+// the paper's local-change reward must be the same number (up to the order of the sums); with 10
+// UAVs on random trials a neighbourhood is 7 of them and the two rewards differ.
+TEST(ObserverTest, TeamRewardIsTheFleetEeChangeForEveryAgent) {
+  auto fly = [](Environment& env, int uavs, auto&& check) {
+    Observer team(uavs, 1, Communication::kChosen, DecisionOrder::kFixed, Reward::kTeam);
+    Observer local(uavs, 1, Communication::kChosen, DecisionOrder::kFixed, Reward::kLocalChange);
+    team.Start(3);
+    local.Start(3);
+    double first = 0.0, previous = 0.0;
+    std::vector<int> actions(static_cast<std::size_t>(uavs));
+    for (int step = 0;; ++step) {
+      team.Measure(env);
+      local.Measure(env);
+      double bits = 0.0, joules = 0.0;
+      for (int i = 0; i < uavs; ++i) bits += env.throughput_bits()[i], joules += env.energy_j()[i];
+      const double ee = bits / joules;
+      if (env.t() == 1) first = ee;
+      const double expected = env.t() == 1 ? 0.0 : (ee - previous) / first;
+      previous = ee;
+      for (int i = 0; i < uavs; ++i) {
+        ASSERT_EQ(team.rewards()[i], team.rewards()[0]);
+        EXPECT_NEAR(team.rewards()[i], expected, 1e-12 * std::max(1.0, std::abs(expected)));
+      }
+      check(team.rewards(), local.rewards(), env.t());
+      if (env.done()) break;
+      for (int i = 0; i < uavs; ++i) actions[i] = (step + i) % kNumActions;  // all five, mixed
+      team.BeginDecisions();
+      local.BeginDecisions();
+      team.EndDecisions();
+      local.EndDecisions();
+      env.Step(actions);
+    }
+  };
+  World w(12);
+  int nonzero = 0;
+  fly(w.env, 3, [&](auto team, auto local, int) {
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(team[i], local[i], 1e-12);
+    nonzero += team[0] != 0.0;
+  });
+  EXPECT_GT(nonzero, 5);
+  WorldParams params;
+  params.flight.steps = 12;
+  Environment env(params);
+  Rng rng(DeriveSeed(21, RngStream::kTrial, 0));
+  env.Reset(DrawTrial(10, TrialParams{}, params.flight, rng));
+  double largest_gap = 0.0;
+  fly(env, 10, [&](auto team, auto local, int) {
+    for (int i = 0; i < 10; ++i) largest_gap = std::max(largest_gap, std::abs(team[i] - local[i]));
+  });
+  EXPECT_GT(largest_gap, 1e-4);
 }
 
 }  // namespace

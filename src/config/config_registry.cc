@@ -436,10 +436,13 @@ Registry BuildRegistry() {
       .Add("shared_parameters", &DdqnParams::shared_parameters,
            "one network shared by all agents [-]", Any())
       .AddEnum("reward", &DdqnParams::reward,
-               "agent reward: local-change (the paper's (EEloc^{t+1} - EEloc^t) / EEloc^1) or "
+               "agent reward: local-change (the paper's (EEloc^{t+1} - EEloc^t) / EEloc^1), "
                "difference (EEloc^{t+1} minus EEloc^{t+1} had the agent kept its orbit, / "
-               "EEloc^1) [-]",
-               {{"local-change", Reward::kLocalChange}, {"difference", Reward::kDifference}})
+               "EEloc^1) or team (the fleet's (EE^{t+1} - EE^t) / EE^1, the same for every "
+               "agent) [-]",
+               {{"local-change", Reward::kLocalChange},
+                {"difference", Reward::kDifference},
+                {"team", Reward::kTeam}})
       .AddEnum("shared_updates", &DdqnParams::shared_updates,
                "gradient steps per timestep of the shared network: one, or per-agent (U steps, "
                "U x replay_capacity and warmup_transitions) [-]",

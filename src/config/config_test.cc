@@ -569,8 +569,10 @@ TEST(ConfigTest, RewardParsesAndDefaultsToTheLocalChange) {
   const Config c = ApplyOverrides({}, {"ddqn.reward=difference"});
   EXPECT_EQ(c.ddqn.reward, Reward::kDifference);
   EXPECT_EQ(ConfigToJson(c)["ddqn"]["reward"], "difference");
+  EXPECT_EQ(ApplyOverrides({}, {"ddqn.reward=team"}).ddqn.reward, Reward::kTeam);
+  EXPECT_EQ(GetConfigValue(ApplyOverrides({}, {"ddqn.reward=team"}), "ddqn.reward"), "team");
   EXPECT_EQ(SetError({"ddqn.reward=global"}),
-            "config: ddqn.reward = 'global': must be one of local-change, difference");
+            "config: ddqn.reward = 'global': must be one of local-change, difference, team");
 }
 
 TEST(ConfigTest, CommunicationAcceptsTheOldBoolsAsAliases) {

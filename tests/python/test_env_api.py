@@ -327,3 +327,31 @@ def test_rgb_array_frame_has_legend_units_heights_and_ee() -> None:
     assert ax.get_title().startswith("t = 2/6")
     assert ax.texts[0].get_text() == f"uav_0\nh = {env._session.world()['height_m'][0]:.0f} m"
     assert env.render().shape == frame.shape
+
+
+def test_team_reward_is_the_fleets_ee_change_for_every_agent() -> None:
+    """ddqn.reward = "team": every agent's reward is (EE^{t+1} - EE^t) / EE^1 of the fleet,
+    EE^t = sum of the agents' throughput_bits / sum of their energy_j (the infos), at U = 10,
+    where it differs from the local-change reward (neighbourhoods of 7 UAVs)."""
+    team = fwuav.parallel_env(uavs=10, overrides={"ddqn.reward": "team"}, **KW)
+    local = fwuav.parallel_env(uavs=10, **KW)
+    _, infos = team.reset(seed=5)
+    local.reset(seed=5)
+
+    def fleet_ee(inf: dict) -> float:
+        bits = sum(inf[a]["throughput_bits"] for a in team.possible_agents)
+        return bits / sum(inf[a]["energy_j"] for a in team.possible_agents)
+
+    first = previous = fleet_ee(infos)
+    gap = 0.0
+    for t in range(5):
+        actions = {a: (t + i) % 5 for i, a in enumerate(team.possible_agents)}
+        _, rewards, _, _, infos = team.step(actions)
+        _, local_rewards, _, _, _ = local.step(actions)
+        ee = fleet_ee(infos)
+        expected = (ee - previous) / first
+        previous = ee
+        assert len(set(rewards.values())) == 1
+        assert rewards["uav_0"] == pytest.approx(expected, rel=1e-9, abs=1e-15)
+        gap = max(gap, max(abs(rewards[a] - local_rewards[a]) for a in team.possible_agents))
+    assert gap > 1e-4
