@@ -319,3 +319,44 @@ def test_readme_quick_sweep_cost() -> None:
         evaluate,
     )
     assert text in doc("README.md"), text
+
+
+def test_readme_channel_model_speeds() -> None:
+    """README's channel-model table (between its ``checked: channel-model-speeds`` markers) is
+    docs/data/bench/channel-models-zen3.txt's BM_EnvStepModel medians: links/s in millions and
+    the ratio to the paper model (model 0) of the same run; and the paper kernel's old/new
+    figures of the sentence below it are that file's BM_EnvStep rows."""
+    import re
+
+    path = os.path.join(REPO, "docs", "data", "bench", "channel-models-zen3.txt")
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    rate = {
+        (int(m), int(los)): float(v)
+        for m, los, v in re.findall(
+            r"^BM_EnvStepModel/model:(\d)/los:(\d)/uavs:20_median .*links_per_s=([\d.]+)M/s",
+            text,
+            re.M,
+        )
+    }
+    assert len(rate) == 10
+    models = {0: "paper", 1: "al-hourani (urban)", 2: "3gpp-uma-av", 3: "3gpp-umi-av"}
+    modes = {0: "db-mean", 1: "power-mean", 2: "sampled"}
+    rows = []
+    for (m, los), v in rate.items():
+        mode = "(every link LoS)" if m == 0 else modes[los]
+        rows.append("| %s | %s | %.1f M | %.2f |" % (models[m], mode, v, v / rate[(0, 0)]))
+    with open(os.path.join(REPO, "README.md"), encoding="utf-8") as f:
+        raw = f.read()
+    block = raw.split("<!-- checked: channel-model-speeds -->\n")[1].split("\n<!-- end")[0]
+    assert block.splitlines()[2:] == rows
+    readme = doc("README.md")
+    old = [float(v) for v in re.findall(r"^OLD .*links_per_s=([\d.]+)M/s", text, re.M)]
+    new = [float(v) for v in re.findall(r"^NEW .*links_per_s=([\d.]+)M/s", text, re.M)]
+    sentence = "%s M against %s M links/s (%.2f–%.2f×)" % (
+        " / ".join("%.1f" % v for v in old),
+        " / ".join("%.1f" % v for v in new),
+        min(n / o for o, n in zip(old, new, strict=True)),
+        max(n / o for o, n in zip(old, new, strict=True)),
+    )
+    assert sentence in readme, sentence
