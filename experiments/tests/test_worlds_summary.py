@@ -31,31 +31,13 @@ def write_episodes(folder: str, rows: list[tuple[int, str, float, float]], seed:
 def world(tmp_path_factory: pytest.TempPathFactory) -> str:
     root = str(tmp_path_factory.mktemp("worlds"))
     w = os.path.join(root, "urban")
-    # The sweep: each seed's own two trials (evaluation seeds 11 and 12).
-    write_episodes(
-        os.path.join(w, "u02", "seed0"),
-        [
-            (0, "ddqn", 1, 1.5),
-            (0, "energy-saving", 1, 1.2),
-            (0, "min-radius", 1, 1.0),
-            (1, "ddqn", 1, 1.7),
-            (1, "energy-saving", 1, 1.2),
-            (1, "min-radius", 1, 1.0),
-        ],
-        11,
-    )
-    write_episodes(
-        os.path.join(w, "u02", "seed1"),
-        [
-            (0, "ddqn", 1, 1.4),
-            (0, "energy-saving", 1, 1.2),
-            (0, "min-radius", 1, 1.0),
-            (1, "ddqn", 1, 1.6),
-            (1, "energy-saving", 1, 1.2),
-            (1, "min-radius", 1, 1.0),
-        ],
-        12,
-    )
+    # The sweep: each seed's own two trials (evaluation seeds 11 and 12); ddqn's normalised EE
+    # per trial, energy-saving 1.2 and min-radius 1.0 on every trial.
+    for k, ddqn in enumerate(((1.5, 1.7), (1.4, 1.6))):
+        rows = []
+        for e, value in enumerate(ddqn):
+            rows += [(e, "ddqn", 1, value), (e, "energy-saving", 1, 1.2), (e, "min-radius", 1, 1.0)]
+        write_episodes(os.path.join(w, "u02", "seed%d" % k), rows, 11 + k)
     # The shared trials (seed 2323): the reference run and each seed's ddqn.
     o = os.path.join(w, "oracle", "u02")
     write_episodes(
