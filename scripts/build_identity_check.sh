@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The same configuration and seed give the same bytes in every build type: runs a small
-# simulate (every heuristic, a random trial), a simulate of a scenario file, and a short
-# train + greedy evaluation with each given binary, and compares episodes.csv, steps.csv and
-# training.csv byte for byte against the first binary's.
+# simulate (every heuristic, a random trial), a simulate of a scenario file, a short train +
+# greedy evaluation, and simulates in the worlds beyond the paper (model.md §11) with each given
+# binary, and compares episodes.csv, steps.csv and training.csv byte for byte against the first
+# binary's.
 #   scripts/build_identity_check.sh BIN_A BIN_B [BIN_C ...]
 # Identity holds per CPU (-march=native); config.json records the CPU model and flags.
 set -euo pipefail
@@ -31,9 +32,22 @@ run() {  # run BIN DIR
     --set ddqn.batch_size=32 --set ddqn.warmup_transitions=32 --out "$dir/train"
   quiet "$bin" evaluate --checkpoint "$dir/train" --episodes 2 --seed 9 --log-steps \
     --out "$dir/eval"
+  # The channel models and users beyond the paper (model.md §11): Al-Hourani with hotspot users,
+  # 3GPP UMa-AV with sampled LoS and shadowing (also flown by the trained fleet), UMi-AV's
+  # power-mean law with the isotropic antenna.
+  quiet "$bin" simulate --strategy all --uavs 4 --episodes 2 --steps 20 --seed 7 --threads 2 \
+    --world urban-hotspots --out "$dir/urban-hotspots"
+  quiet "$bin" simulate --strategy all --uavs 4 --episodes 2 --steps 20 --seed 7 --threads 2 \
+    --world uma-av-sampled --out "$dir/uma-av-sampled"
+  quiet "$bin" simulate --strategy all --uavs 4 --episodes 2 --steps 20 --seed 7 --threads 2 \
+    --set channel.model=3gpp-umi-av --set channel.los=power-mean --set channel.antenna=isotropic \
+    --out "$dir/umi"
+  quiet "$bin" evaluate --checkpoint "$dir/train" --episodes 2 --seed 9 --world uma-av-sampled \
+    --out "$dir/eval-sampled"
 }
 files=(sim/episodes.csv scenario/episodes.csv scenario/steps.csv train/training.csv
-       eval/episodes.csv eval/steps.csv)
+       eval/episodes.csv eval/steps.csv urban-hotspots/episodes.csv uma-av-sampled/episodes.csv
+       umi/episodes.csv eval-sampled/episodes.csv)
 i=0
 for bin in "$@"; do
   run "$bin" "$work/$i"
