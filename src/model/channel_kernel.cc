@@ -12,7 +12,7 @@
 //
 // Precision. Geometry (d^2 + h^2) and every sum (total and strongest power per user, SINR, the
 // rate's log2, the oracle's sum of rates) are in double; the logarithm and exponential of the
-// per-link power are in single precision, 16 lanes per register, with the exponent y split so
+// per-link power are in single precision (16 lanes per 64 bytes), with the exponent y split so
 // that its large part stays exact: r^2 = 2^k z (k exact), c' = c_hi + c_lo and alpha/2 = a_hi +
 // a_lo with c_hi, a_hi multiples of 2^-12, so that c_hi - k a_hi is exact in float and its
 // rounding n1 and remainder too; only the remainder g = y - n1, |g| <= 1.5, carries float
@@ -61,24 +61,35 @@ namespace fwuav {
 
 namespace {
 
-// Users per group: four vectors of eight doubles (two of sixteen floats), so that independent
-// chains interleave.
-constexpr std::size_t kGroup = 4;
-using P = simd::Pack<simd::F64, kGroup>;
-using PI = simd::Pack<simd::I64, kGroup>;
-using I32 = std::int32_t __attribute__((vector_size(32)));
+// Users per group: 32, as four 64-byte vectors of eight doubles (two of sixteen floats), so that
+// independent chains interleave, held in this machine's native registers (simd::F64N: four
+// registers with AVX-512, eight with AVX2, sixteen with SSE2). The lanes and every per-lane
+// operation are the same whatever the width, so is every result: GCC lowers 64-byte vectors
+// without AVX-512 through the stack and scalar conversions, which made this kernel ~2x slower
+// on AVX2 than the native width (README.md, "Performance").
+constexpr std::size_t kGroup = 4;  // [64-byte vectors]
+constexpr std::size_t kGroupVectors = kGroup * 64 / simd::kNativeBytes;
+using V = simd::F64N;
+using P = simd::Pack<V, kGroupVectors>;
+using PI = simd::Pack<simd::I64N, kGroupVectors>;
+using F32V = simd::F32Of<V>;   // floats in a native register
+using I32V = simd::I32WOf<V>;  // 32-bit integers in a native register
+using U32V = simd::U32WOf<V>;
+using I32 = simd::I32Of<V>;  // 32-bit integers of V's lane count (the serving index)
 constexpr std::size_t kLanes = P::kLanes;
+static_assert(kLanes == 32);
 
 // Padding coordinate of the lanes of a tail: far from every UAV (out of every cone) and finite.
 constexpr double kPadM = 1e6;
 
 FWUAV_SIMD_INLINE P LoadUsers(std::span<const double> v, std::size_t j, std::size_t lanes,
                               double pad) {
-  return lanes == kLanes ? simd::Load<simd::F64, kGroup>(&v[j])
-                         : simd::LoadPartial<kGroup>(&v[j], lanes, pad);
+  return lanes == kLanes ? simd::Load<V, kGroupVectors>(&v[j])
+                         : simd::LoadPartial<kGroupVectors, V>(&v[j], lanes, pad);
 }
-template <typename V, typename E>
-FWUAV_SIMD_INLINE void StoreUsers(E* out, const simd::Pack<V, kGroup>& v, std::size_t lanes) {
+template <typename W, typename E>
+FWUAV_SIMD_INLINE void StoreUsers(E* out, const simd::Pack<W, kGroupVectors>& v,
+                                  std::size_t lanes) {
   if (lanes == kLanes) {
     simd::Store(out, v);
   } else {
@@ -86,7 +97,7 @@ FWUAV_SIMD_INLINE void StoreUsers(E* out, const simd::Pack<V, kGroup>& v, std::s
   }
 }
 
-using PF = simd::Pack<simd::F32, kGroup / 2>;
+using PF = simd::Pack<F32V, kGroupVectors / 2>;
 
 // x = hi + lo with hi a multiple of 2^-12 (so that hi plus k * hi' below is exact in float).
 FWUAV_SIMD_INLINE double HighPart(double x) { return std::nearbyint(x * 4096.0) / 4096.0; }
@@ -130,18 +141,15 @@ struct LinkConstants {
     PF t1;  // n1 + 1.5 * 2^23 (n1 = round of the large part of y)
   };
   FWUAV_SIMD_INLINE Exponent Stage1(const P& d2, double h, double h2, double cone_d2) const {
-    PF c_hi = simd::Splat<simd::F32, kGroup / 2>(floor_c_hi);
-    PF c_lo = simd::Splat<simd::F32, kGroup / 2>(floor_c_lo);
+    PF c_hi = simd::Splat<F32V, kGroupVectors / 2>(floor_c_hi);
+    PF c_lo = simd::Splat<F32V, kGroupVectors / 2>(floor_c_lo);
     if (simd::AnyLess(d2, cone_d2)) ConeGain(d2, h, cone_d2, c_hi, c_lo);
-    using simd::F32;
-    using simd::I32;
-    using simd::U32;
-    const PF r2 = simd::ToFloat(d2 + h2);
+    const PF r2 = simd::Narrow(d2 + h2);
     // r2 = 2^k z, z in [sqrt(1/2), sqrt(2)); ln z = 2 atanh(s), s = (z - 1)/(z + 1).
-    const simd::Pack<U32, kGroup / 2> ix = simd::BitCast<U32>(r2);
-    const simd::Pack<U32, kGroup / 2> tmp = ix - 0x3f3504f3u;
-    const PF k = simd::ToFloat(simd::BitCast<I32>(tmp) >> 23);
-    const PF z = simd::BitCast<F32>(ix - (tmp & 0xff800000u));
+    const simd::Pack<U32V, kGroupVectors / 2> ix = simd::BitCast<U32V>(r2);
+    const simd::Pack<U32V, kGroupVectors / 2> tmp = ix - 0x3f3504f3u;
+    const PF k = simd::IntToFloat(simd::BitCast<I32V>(tmp) >> 23);
+    const PF z = simd::BitCast<F32V>(ix - (tmp & 0xff800000u));
     const PF s = (z - 1.0f) / (z + 1.0f);
     const PF w = s * s;
     const PF w2 = w * w;
@@ -156,8 +164,6 @@ struct LinkConstants {
   }
   // 2^y = 2^(n1 + n2) 2^f, n2 = round(g), |f| <= 1/2, by Taylor to degree 7 in f ln 2.
   FWUAV_SIMD_INLINE P Stage2(const Exponent& e) const {
-    using simd::F32;
-    using simd::I32;
     constexpr std::int32_t kShifterBits = 0x4b400000;
     const PF t2 = e.g + kShifterF;
     const PF f = e.g - (t2 - kShifterF);
@@ -167,13 +173,13 @@ struct LinkConstants {
     const PF e2 = f * 0x1.5d87fep-10f + 0x1.3b2ab6p-7f;
     const PF e3 = f * 0x1.ffcbfcp-17f + 0x1.430912p-13f;
     const PF q = (e3 * f2 + e2) * (f2 * f2) + (e1 * f2 + e0);
-    simd::Pack<I32, kGroup / 2> n =
-        (simd::BitCast<I32>(e.t1) - kShifterBits) + (simd::BitCast<I32>(t2) - kShifterBits);
-    for (std::size_t v = 0; v < kGroup / 2; ++v) {
+    simd::Pack<I32V, kGroupVectors / 2> n =
+        (simd::BitCast<I32V>(e.t1) - kShifterBits) + (simd::BitCast<I32V>(t2) - kShifterBits);
+    for (std::size_t v = 0; v < kGroupVectors / 2; ++v) {
       n.v[v] = n.v[v] < -126 ? -126 : n.v[v];
       n.v[v] = n.v[v] > 127 ? 127 : n.v[v];
     }
-    return simd::ToDouble(q * simd::BitCast<F32>((n + 127) << 23));
+    return simd::Widen(q * simd::BitCast<F32V>((n + 127) << 23));
   }
   static constexpr float kShifterF = 0x1.8p23f;
 
@@ -182,10 +188,10 @@ struct LinkConstants {
   __attribute__((noinline)) void ConeGain(const P& d2, double h, double cone_d2, PF& c_hi,
                                           PF& c_lo) const {
     const P x = simd::Atan(simd::Sqrt(d2) / h) * rad_to_scaled;
-    const P attenuation = simd::Min(x * x * slope_db, simd::Splat<simd::F64, kGroup>(floor_db));
+    const P attenuation = simd::Min(x * x * slope_db, simd::Splat<V, kGroupVectors>(floor_db));
     // Out of the cone, the floor: the same hi and lo as the common path's.
     const P c = simd::Select(d2 < cone_d2, log2_pc - attenuation * log2_per_db,
-                             simd::Splat<simd::F64, kGroup>(floor_c));
+                             simd::Splat<V, kGroupVectors>(floor_c));
     double lanes[kLanes];
     simd::Store(lanes, c);
     double hi[kLanes], lo[kLanes];
@@ -193,8 +199,8 @@ struct LinkConstants {
       hi[l] = HighPart(lanes[l]);
       lo[l] = lanes[l] - hi[l];
     }
-    c_hi = simd::ToFloat(simd::Load<simd::F64, kGroup>(hi));
-    c_lo = simd::ToFloat(simd::Load<simd::F64, kGroup>(lo));
+    c_hi = simd::Narrow(simd::Load<V, kGroupVectors>(hi));
+    c_lo = simd::Narrow(simd::Load<V, kGroupVectors>(lo));
   }
 
   double log2_pc, log2_per_db, rad_to_scaled, slope_db, floor_db, cone_tan2, floor_c;
@@ -621,7 +627,7 @@ __attribute__((noinline)) void ModelChannelStep(
 }
 
 // log2(1 + serving / (interference + noise)) per lane, first stage (see simd::Log2Start).
-FWUAV_SIMD_INLINE simd::Log2Split<kGroup> RateStart(const P& serving_w, const P& interference_w,
+FWUAV_SIMD_INLINE simd::Log2Split<kGroupVectors, V> RateStart(const P& serving_w, const P& interference_w,
                                                     double noise_w) {
   return simd::Log2Start(serving_w / (interference_w + noise_w) + 1.0);
 }
@@ -696,8 +702,8 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
     const std::size_t lanes = std::min(kLanes, n - j);
     const P x = LoadUsers(user_x_m, j, lanes, kPadM);
     const P y = LoadUsers(user_y_m, j, lanes, kPadM);
-    P best = simd::Splat<simd::F64, kGroup>(-1.0), total = simd::Splat<simd::F64, kGroup>(0.0);
-    PI serving = simd::Splat<simd::I64, kGroup>(0);
+    P best = simd::Splat<V, kGroupVectors>(-1.0), total = simd::Splat<V, kGroupVectors>(0.0);
+    PI serving = simd::Splat<simd::I64N, kGroupVectors>(0);
     auto stage1 = [&](std::size_t i) FWUAV_SIMD_LAMBDA_INLINE {
       const double h = uav_height_m[i], h2 = h * h;
       const P dx = x - uav_x_m[i], dy = y - uav_y_m[i];
@@ -712,15 +718,16 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
       total = total + s;
       const PI stronger = s > best;  // ties: the lower index stays
       best = simd::Select(stronger, s, best);
-      serving = simd::Select(stronger, simd::Splat<simd::I64, kGroup>(static_cast<std::int64_t>(i)),
+      serving = simd::Select(stronger,
+                             simd::Splat<simd::I64N, kGroupVectors>(static_cast<std::int64_t>(i)),
                              serving);
     }
     StoreUsers(&workspace.best_w[j], best, lanes);
     StoreUsers(&workspace.total_w[j], total, lanes);
     StoreUsers(&workspace.bits[j],
                simd::Log2Finish(RateStart(best, total - best, noise)) * bits_per_log2, lanes);
-    simd::Pack<I32, kGroup> serving32;
-    for (std::size_t v = 0; v < kGroup; ++v) {
+    simd::Pack<I32, kGroupVectors> serving32;
+    for (std::size_t v = 0; v < kGroupVectors; ++v) {
       serving32.v[v] = __builtin_convertvector(serving.v[v], I32);
     }
     StoreUsers(&workspace.serving[j], serving32, lanes);
@@ -733,7 +740,7 @@ double StepBitsWithCandidate(const ChannelParams& params, double timestep_s,
                              std::span<const double> best_others_w) {
   const double noise = params.noise_power_w;
   const std::size_t n = s_w.size();
-  P sum = simd::Splat<simd::F64, kGroup>(0.0);
+  P sum = simd::Splat<V, kGroupVectors>(0.0);
   auto start = [&](std::size_t j) FWUAV_SIMD_LAMBDA_INLINE {
     const std::size_t lanes = std::min(kLanes, n - j);
     // Padded lanes: s = total = best = 0 gives log2(1 + 0) = 0 exactly.
@@ -745,9 +752,9 @@ double StepBitsWithCandidate(const ChannelParams& params, double timestep_s,
   };
   if (n > 0) {
     // Group j's polynomial runs beside group j + 1's divisions.
-    simd::Log2Split<kGroup> split = start(0);
+    simd::Log2Split<kGroupVectors, V> split = start(0);
     for (std::size_t j = 0; j < n; j += kLanes) {
-      const simd::Log2Split<kGroup> next = j + kLanes < n ? start(j + kLanes) : split;
+      const simd::Log2Split<kGroupVectors, V> next = j + kLanes < n ? start(j + kLanes) : split;
       sum = sum + simd::Log2Finish(split);
       split = next;
     }

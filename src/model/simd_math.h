@@ -1,6 +1,6 @@
 // Fixed-sequence vector math for the channel kernel (channel_kernel.cc).
 //
-// A Pack<T, K> is K GCC vector-extension registers of 64 bytes (8 doubles or 16 floats); each
+// A Pack<T, K> is K GCC vector-extension registers of type T (16, 32 or 64 bytes); each
 // operator applies one IEEE-754 operation to every lane, in an order fixed by this source and
 // not by the optimiser. Compiled without -ffast-math and with -ffp-contract=off (no fused
 // multiply-add), the results are bit-identical at -O0, -O3 and under the sanitizers; the
@@ -14,11 +14,11 @@
 //   Atan(t), finite t:            relative error <= 4e-16 (Cephes's rational approximation)
 //   Exp2(x), |x| <= 1022:          relative error <= 4u = 4.4e-16 (Taylor to degree 13)
 //
-// Every function is a template over the register type V as well as K: the paper's kernel uses
-// the 64-byte F64 (8 doubles) everywhere; the §11 kernels use F64N, this machine's native
-// register (64 bytes with AVX-512, 32 with AVX, 16 otherwise), because GCC lowers operations on
-// 64-byte vectors without AVX-512 through shuffles and the stack. The lane width changes no
-// per-lane operation, so it changes no result.
+// Every function is a template over the register type V as well as K: the kernels use F64N, this
+// machine's native register (64 bytes with AVX-512, 32 with AVX, 16 otherwise), with as many
+// registers as their lanes need, because GCC lowers operations on 64-byte vectors without
+// AVX-512 through shuffles, the stack and scalar conversions (the paper's kernel ran 4x slower
+// that way on AVX2). The lane width changes no per-lane operation, so it changes no result.
 #ifndef FWUAV_MODEL_SIMD_MATH_H_
 #define FWUAV_MODEL_SIMD_MATH_H_
 
@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 // 64-byte vector arguments change the calling convention where AVX-512 is not enabled; every
 // function here is inlined, so no such call exists.
@@ -61,6 +62,10 @@ struct VectorTypes<64> {
   using I64 = std::int64_t __attribute__((vector_size(64)));
   using U64 = std::uint64_t __attribute__((vector_size(64)));
   using I32 = std::int32_t __attribute__((vector_size(32)));
+  using F32 = float __attribute__((vector_size(64)));     // twice the lanes
+  using I32W = std::int32_t __attribute__((vector_size(64)));
+  using U32W = std::uint32_t __attribute__((vector_size(64)));
+  using F32H = float __attribute__((vector_size(32)));  // the same lanes
 };
 template <>
 struct VectorTypes<32> {
@@ -68,6 +73,10 @@ struct VectorTypes<32> {
   using I64 = std::int64_t __attribute__((vector_size(32)));
   using U64 = std::uint64_t __attribute__((vector_size(32)));
   using I32 = std::int32_t __attribute__((vector_size(16)));
+  using F32 = float __attribute__((vector_size(32)));     // twice the lanes
+  using I32W = std::int32_t __attribute__((vector_size(32)));
+  using U32W = std::uint32_t __attribute__((vector_size(32)));
+  using F32H = float __attribute__((vector_size(16)));  // the same lanes
 };
 template <>
 struct VectorTypes<16> {
@@ -75,6 +84,10 @@ struct VectorTypes<16> {
   using I64 = std::int64_t __attribute__((vector_size(16)));
   using U64 = std::uint64_t __attribute__((vector_size(16)));
   using I32 = std::int32_t __attribute__((vector_size(8)));
+  using F32 = float __attribute__((vector_size(16)));     // twice the lanes
+  using I32W = std::int32_t __attribute__((vector_size(16)));
+  using U32W = std::uint32_t __attribute__((vector_size(16)));
+  using F32H = float __attribute__((vector_size(8)));  // the same lanes
 };
 template <typename V>
 using I64Of = typename VectorTypes<sizeof(V)>::I64;
@@ -82,6 +95,17 @@ template <typename V>
 using U64Of = typename VectorTypes<sizeof(V)>::U64;
 template <typename V>
 using I32Of = typename VectorTypes<sizeof(V)>::I32;
+// Floats (and 32-bit integers) filling a register of V's size, and floats of V's lane count.
+template <typename V>
+using F32Of = typename VectorTypes<sizeof(V)>::F32;
+template <typename V>
+using I32WOf = typename VectorTypes<sizeof(V)>::I32W;
+template <typename V>
+using U32WOf = typename VectorTypes<sizeof(V)>::U32W;
+template <typename V>
+using F32HOf = typename VectorTypes<sizeof(V)>::F32H;
+template <typename V>
+using F64Of = typename VectorTypes<sizeof(V)>::F64;
 
 // This machine's native register of doubles.
 #if defined(__AVX512F__)
@@ -229,6 +253,61 @@ FWUAV_SIMD_INLINE Pack<F64, 2 * K> ToDouble(const Pack<F32, K>& a) {
     r.v[2 * k + 1] = __builtin_convertvector(hi, F64);
 #endif
   }
+  return r;
+}
+
+// The same conversions for registers of any width (lanes in order; 64 bytes: the functions
+// above). Narrow: doubles to floats, 2K registers into K of the same size; Widen: back (exact);
+// IntToFloat: 32-bit integers to floats (exact below 2^24). One IEEE operation per lane, so the
+// width changes no value.
+template <std::size_t kOffset, std::size_t... I>
+constexpr std::index_sequence<(kOffset + I)...> OffsetSequence(std::index_sequence<I...>) {
+  return {};
+}
+template <typename H, std::size_t... I>
+FWUAV_SIMD_INLINE auto Concat(H lo, H hi, std::index_sequence<I...>) {
+  return __builtin_shufflevector(lo, hi, I...);
+}
+template <typename W, std::size_t... I>
+FWUAV_SIMD_INLINE auto Part(W w, std::index_sequence<I...>) {
+  return __builtin_shufflevector(w, w, I...);
+}
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<F32Of<V>, K / 2> Narrow(const Pack<V, K>& a) {
+  if constexpr (sizeof(V) == 64) {
+    return ToFloat(a);
+  } else {
+    static_assert(K % 2 == 0);
+    constexpr std::size_t kHalf = sizeof(V) / 8;  // floats per converted register
+    Pack<F32Of<V>, K / 2> r;
+    for (std::size_t k = 0; k < K / 2; ++k) {
+      const F32HOf<V> lo = __builtin_convertvector(a.v[2 * k], F32HOf<V>);
+      const F32HOf<V> hi = __builtin_convertvector(a.v[2 * k + 1], F32HOf<V>);
+      r.v[k] = Concat(lo, hi, std::make_index_sequence<2 * kHalf>{});
+    }
+    return r;
+  }
+}
+template <typename W, std::size_t K>
+FWUAV_SIMD_INLINE Pack<F64Of<W>, 2 * K> Widen(const Pack<W, K>& a) {
+  if constexpr (sizeof(W) == 64) {
+    return ToDouble(a);
+  } else {
+    constexpr std::size_t kHalf = sizeof(W) / 8;  // doubles per register
+    Pack<F64Of<W>, 2 * K> r;
+    for (std::size_t k = 0; k < K; ++k) {
+      const F32HOf<W> lo = Part(a.v[k], std::make_index_sequence<kHalf>{});
+      const F32HOf<W> hi = Part(a.v[k], OffsetSequence<kHalf>(std::make_index_sequence<kHalf>{}));
+      r.v[2 * k] = __builtin_convertvector(lo, F64Of<W>);
+      r.v[2 * k + 1] = __builtin_convertvector(hi, F64Of<W>);
+    }
+    return r;
+  }
+}
+template <typename VI, std::size_t K>
+FWUAV_SIMD_INLINE Pack<F32Of<VI>, K> IntToFloat(const Pack<VI, K>& a) {
+  Pack<F32Of<VI>, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = __builtin_convertvector(a.v[k], F32Of<VI>);
   return r;
 }
 
