@@ -360,3 +360,21 @@ def test_readme_channel_model_speeds() -> None:
         max(n / o for o, n in zip(old, new, strict=True)),
     )
     assert sentence in readme, sentence
+    # The ranges of the ratios against the targets, and the oracle's CPU seconds.
+    mean = [v / rate[(0, 0)] for (m, los), v in rate.items() if m > 0 and los < 2]
+    sampled = [v / rate[(0, 0)] for (m, los), v in rate.items() if los == 2]
+    ranges = "they run at %.2f–%.2f and %.2f–%.2f" % (
+        min(mean),
+        max(mean),
+        min(sampled),
+        max(sampled),
+    )
+    assert ranges in readme, ranges
+    oracle = re.findall(r"^ORACLE (\w+) user_s ([\d.]+)", text, re.M)
+    slow = [float(t) for c, t in oracle if c == "2918e88"]
+    fast = [float(t) for c, t in oracle if c != "2918e88"]
+    cpu = "took %.1f and %.1f s of CPU with 2918e88 and %.1f and %.1f s with 303385f" % (
+        *slow,
+        *fast,
+    )
+    assert cpu in readme, cpu

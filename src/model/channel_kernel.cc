@@ -211,8 +211,7 @@ struct LinkConstants {
 //
 // Every per-link quantity in double precision, with the fixed-sequence functions of simd_math.h
 // (Log2, Atan, Exp2, Sqrt) on the machine's native register (simd::F64N: 4 doubles with AVX2, 8
-// with AVX-512; GCC lowers the 64-byte registers of the paper's kernel badly without AVX-512,
-// and the lane width changes no result). One template instance per (model, LoS mode, antenna),
+// with AVX-512, as the paper's kernel; the lane width changes no result). One template instance per (model, LoS mode, antenna),
 // chosen by one switch per call (DispatchModel): no branch on the model inside the loops.
 //
 // In log2 units (k = log2(10)/10 per dB, l = log2 d3D^2 = log2(d^2 + h^2)), a path loss
