@@ -200,6 +200,41 @@ def test_results_sections_are_the_committed_data(monkeypatch: pytest.MonkeyPatch
         assert generated("docs/results.md", name) == body + "\n", name
 
 
+def test_worlds_sections_are_the_committed_data(tmp_path: str) -> None:
+    """Every generated section of docs/results-worlds.md (experiments/worlds_summary.py: the
+    claims per world, the answer, the cost, each world's tables) equals what the driver writes
+    from docs/data/worlds/ now (a world not committed yet: "Not yet run"), and each committed
+    world's report.md is `fwuav report`'s of its data (checked by running it on a copy)."""
+    data = os.path.join(REPO, "docs", "data", "worlds")
+    ws = driver("worlds_summary")
+    parts = ws.sections(data)
+    for name, body in parts.items():
+        assert generated("docs/results-worlds.md", name) == body + "\n", name
+    for world in ws.WORLDS:
+        rel = os.path.join("docs", "data", "worlds", world)
+        if not ws.finished(os.path.join(REPO, rel)):
+            continue
+        copy = os.path.join(tmp_path, rel)
+        shutil.copytree(os.path.join(REPO, rel), copy)
+        rc = subprocess.run(  # the command of docs/results-worlds.md, from a checkout-like folder
+            [
+                sys.executable,
+                "-m",
+                "fwuav.report",
+                rel,
+                "--out",
+                "docs/figures-worlds/" + world,
+                "--report",
+            ],
+            capture_output=True,
+            text=True,
+            cwd=tmp_path,
+        )
+        assert rc.returncode == 0, rc.stderr
+        with open(os.path.join(REPO, rel, "report.md"), encoding="utf-8") as f:
+            assert open(os.path.join(copy, "report.md"), encoding="utf-8").read() == f.read()
+
+
 def test_readme_python_learner_table() -> None:
     """README's "Learning from Python" table: experiments/python_dqn_summary.py of the committed
     JSON lines of examples/python/independent_dqn.py."""
