@@ -13,8 +13,8 @@
 #          --strategy ddqn): its share of oracle-transit per trial, the CI over the 3 seeds
 # then:  .venv/bin/python experiments/worlds_summary.py docs/data/worlds > (docs/results-worlds.md
 #        sections; see that document for the commands)
-# Environment: WORLDS ("urban uma-av-sampled hotspots urban-hotspots urban-power dense-urban
-# paper"), UAVS ("2,6,10,20"), SEEDS (3), TRIALS (10), ORACLE_SEED (2323), THREADS (2), FWUAV_BIN,
+# Environment: WORLDS ("paper urban hotspots urban-hotspots urban-power dense-urban
+# uma-av-sampled": the reference first, the costliest last), UAVS ("2,6,10,20"), SEEDS (3), TRIALS (10), ORACLE_SEED (2323), THREADS (2), FWUAV_BIN,
 # SWEEP_EXTRA / SIM_EXTRA (more options for the sweep / the reference simulate: a smoke test's
 # smaller budget). The oracle runs at U = 6 also write steps.csv (the orbits of orbits.csv).
 # Resumable: the sweep resumes itself; an oracle job whose episodes.csv exists is skipped. Each
@@ -28,7 +28,7 @@ seeds=${SEEDS:-3}
 trials=${TRIALS:-10}
 oracle_seed=${ORACLE_SEED:-2323}
 threads=${THREADS:-2}
-all_worlds="urban uma-av-sampled hotspots urban-hotspots urban-power dense-urban paper"
+all_worlds="paper urban hotspots urban-hotspots urban-power dense-urban uma-av-sampled"
 log() { printf '%s worlds: %s\n' "$(date +%T)" "$*" >&2; }
 
 if [ "${2:-}" = sync ]; then
