@@ -11,12 +11,12 @@
 #          trials (seed ORACLE_SEED): both oracles and every heuristic
 #   oracle/uNN/LEARNER-seedK: each trained checkpoint greedy on the same trials (fwuav simulate
 #          --strategy ddqn): its share of oracle-transit per trial, the CI over the 3 seeds
-# then:  .venv/bin/python experiments/worlds_summary.py docs/data/worlds > (docs/results-worlds.md
-#        sections; see that document for the commands)
+# then:  .venv/bin/python experiments/worlds_summary.py docs/results-worlds.md docs/data/worlds
+#        (after sync and fwuav report per world; the commands are in that document)
 # Environment: WORLDS ("paper urban hotspots urban-hotspots urban-power dense-urban
-# uma-av-sampled": the reference first, the costliest last), UAVS ("2,6,10,20"), SEEDS (3), TRIALS (10), ORACLE_SEED (2323), THREADS (2), FWUAV_BIN,
-# SWEEP_EXTRA / SIM_EXTRA (more options for the sweep / the reference simulate: a smoke test's
-# smaller budget). The oracle runs at U = 6 also write steps.csv (the orbits of orbits.csv).
+# uma-av-sampled": the reference first, the costliest last), UAVS ("2,6,10,20"), SEEDS (3),
+# TRIALS (10), ORACLE_SEED (2323), THREADS (2), FWUAV_BIN, SWEEP_EXTRA / SIM_EXTRA (more
+# options for the sweep / the reference simulate: a smoke test's smaller budget). The oracle runs at U = 6 also write steps.csv (the orbits of orbits.csv).
 # Resumable: the sweep resumes itself; an oracle job whose episodes.csv exists is skipped. Each
 # step appends "WORLD STEP wall_s X" to OUT/W/times.txt.
 set -euo pipefail
