@@ -16,7 +16,8 @@
 # Environment: WORLDS ("paper urban hotspots urban-hotspots urban-power dense-urban
 # uma-av-sampled": the reference first, the costliest last), UAVS ("2,6,10,20"), SEEDS (3),
 # TRIALS (10), ORACLE_SEED (2323), THREADS (2), FWUAV_BIN, SWEEP_EXTRA / SIM_EXTRA (more
-# options for the sweep / the reference simulate: a smoke test's smaller budget). The oracle runs at U = 6 also write steps.csv (the orbits of orbits.csv).
+# options for the sweep / the reference simulate: a smoke test's smaller budget). The oracle
+# runs at U = 6 also write steps.csv (the orbits of orbits.csv).
 # Resumable: the sweep resumes itself; an oracle job whose episodes.csv exists is skipped. Each
 # step appends "WORLD STEP wall_s X" to OUT/W/times.txt.
 set -euo pipefail
