@@ -3,8 +3,9 @@
 # requirements/marl-constraints.txt (torch 2.13.0 CPU, TorchRL, BenchMARL, Stable-Baselines3,
 # SuperSuit), installs the fwuav wheel into it, prints the versions, runs
 # tests/python/test_integrations_*.py (the TorchRL env against parallel_env, check_env_specs,
-# rollouts; BenchMARL's MAPPO, IPPO and QMIX on tiny experiments; the SB3 truncation wrapper)
-# and examples/python/sb3_ppo.py --smoke.
+# rollouts; BenchMARL's MAPPO, IPPO and QMIX on tiny experiments; the SB3 truncation wrapper),
+# examples/python/sb3_ppo.py --smoke and experiments/marl.py --smoke (issue 22's driver: every
+# algorithm, the heuristics, the oracles and a C++ control at U = 2 on tiny budgets).
 #   scripts/marl_smoke.sh [WHEEL]   WHEEL defaults to the newest build/dist/fwuav-*.whl
 #   FWUAV_MARL_VENV=DIR             the venv (default .venv-marl, ignored by git)
 # The venv is rebuilt only when marl-constraints.txt changed (a stamp in the venv); the wheel
@@ -57,4 +58,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$py" examples/python/sb3_ppo.py --smoke --out "$tmp/sb3-ppo"
 test -s "$tmp/sb3-ppo/episodes.csv"
+stage "experiments/marl.py --smoke"
+"$py" experiments/marl.py --smoke --out "$tmp/marl"
+test -s "$tmp/marl/u02/mappo/seed0/episodes.csv" && test -s "$tmp/marl/u02/sb3-ppo/seed0/training.csv"
 stage "done"
