@@ -32,6 +32,9 @@ Steps (default: all four, in this order; each skips what is already done):
   (argmax / the distribution's mode) through ``fwuav.evaluate`` on the evaluation trials
   (OUT/uNN/ALGO/seedK/episodes.csv, strategy name ALGO) and the shared trials
   (OUT/oracle/uNN/ALGO-seedK/episodes.csv).
+- ``sync`` (only when named): the small files of every finished job (config.json,
+  episodes.csv, training.csv, timing.json; no weights or logs) copied to ``--dest`` (default
+  docs/data/marl) in the same layout, to be committed; rerun it as jobs finish.
 
 A job's folder holds, beside its episodes.csv: config.json (fwuav.evaluate's: every fwuav
 parameter and the evaluation seed; under ``run.marl`` every setting of the learner, the reward,
@@ -130,6 +133,8 @@ DEFAULT_REWARD = {
 CPP_CHECKPOINTS = ("ddqn", "ddqn-improved")  # flown from --cpp-sweep's checkpoints
 CONTROL = "ddqn-previous"  # trained here: ddqn.communication = previous
 STEPS = ("heuristics", "reference", "cpp", "python")
+SYNC = "sync"  # not a default step: copies the finished jobs' small files to --dest
+SMALL_FILES = ("config.json", "episodes.csv", "training.csv", "timing.json", "train-timing.json")
 
 UAVS = (2, 6, 10, 20)
 SEEDS = 3
@@ -309,6 +314,7 @@ class Plan:
     torch_threads: int
     fwuav_bin: str
     tag: str | None
+    dest: str
     smoke: bool
     steps: int | None  # --steps T, passed to fwuav (None: the preset's)
     horizon: int  # T, the measurements of an episode
@@ -392,7 +398,10 @@ def parse_args(argv: Sequence[str]) -> Plan:
         description="Issue 22: MARL libraries on fwuav beside the paper's DDQN (see the module "
         "docstring).",
     )
-    p.add_argument("step", nargs="*", help="heuristics, reference, cpp, python (default: all)")
+    p.add_argument(
+        "step", nargs="*", help="heuristics, reference, cpp, python (default: all four), sync"
+    )
+    p.add_argument("--dest", default="docs/data/marl", help="sync's destination")
     p.add_argument("--out", default="runs/marl", help="output folder (runs/marl)")
     p.add_argument(
         "--algorithms", default=",".join(DEFAULT_ALGORITHMS), help="of " + ", ".join(ALGORITHMS)
@@ -419,8 +428,8 @@ def parse_args(argv: Sequence[str]) -> Plan:
 
     steps_to_run = list(a.step) or list(STEPS)
     for s in steps_to_run:
-        if s not in STEPS:
-            raise BadInput("unknown step %r (%s)" % (s, ", ".join(STEPS)))
+        if s not in STEPS + (SYNC,):
+            raise BadInput("unknown step %r (%s, %s)" % (s, ", ".join(STEPS), SYNC))
     algorithms = parse_list(a.algorithms, "--algorithms")
     for algo in algorithms:
         if algo not in ALGORITHMS:
@@ -468,6 +477,7 @@ def parse_args(argv: Sequence[str]) -> Plan:
         torch_threads=parse_int(a.torch_threads, "--torch-threads", 1, 256),
         fwuav_bin=a.fwuav or os.environ.get("FWUAV_BIN") or default_binary(),
         tag=a.tag,
+        dest=a.dest,
         smoke=bool(a.smoke),
         steps=steps,
         horizon=0,
@@ -489,6 +499,8 @@ def parse_args(argv: Sequence[str]) -> Plan:
             raise BadInput("%s %d: a training seed (%d + k)" % (what, seed, TRAIN_SEED_BASE))
     if not plan.algorithms:
         raise BadInput("--algorithms: none")
+    if SYNC in steps_to_run and not os.path.isdir(plan.out):
+        raise BadInput("sync: %s: no such folder" % plan.out)
     if ("cpp" in steps_to_run or "heuristics" in steps_to_run or "reference" in steps_to_run) and (
         not os.access(plan.fwuav_bin, os.X_OK)
     ):
@@ -1035,7 +1047,7 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
         "overrides": overrides,
         "threads": min(plan.threads, n),
     }
-    task = FwuavTask.FWUAV.get_task(config=task_config)
+    task = FwuavTask.FWUAV.get_task(config=task_config)  # type: ignore[attr-defined]  # an Enum member
     seed = train_seed(k)
     train_log = fwuav.TrainingLog(
         folder, name, uavs=u, seed=seed, preset=PRESET, overrides=overrides, steps=plan.horizon
@@ -1062,7 +1074,9 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
             if hasattr(layer, "eps"):
                 eps = float(layer.eps)
             totals.add_steps(first, steps, done, eps)
-            progress.update(self.experiment.total_frames)
+
+        def on_train_end(self, training_td: Any, group: str) -> None:
+            progress.update(self.experiment.total_frames)  # the batch collected and learnt
 
     torch.manual_seed(seed)
     experiment = Experiment(
@@ -1206,13 +1220,15 @@ def train_sb3(plan: Plan, u: int, k: int, folder: str, name: str) -> Any:
                 spent[1] += len(ended)
             return True
 
-        def _on_rollout_end(self) -> None:
-            progress.update(self.num_timesteps)
+        def _on_rollout_start(self) -> None:  # the last rollout collected and learnt
+            if self.num_timesteps:
+                progress.update(self.num_timesteps)
 
     model = PPO("MlpPolicy", venv, seed=seed, device="cpu", verbose=0, **args)
     start = time.time()
     model.learn(total_timesteps=budget, callback=LogEpisodes())
     wall = time.time() - start
+    progress.update(int(model.num_timesteps))
     model.save(os.path.join(folder, "sb3-ppo.zip"))
     agent_steps = int(model.num_timesteps)
     record = {
@@ -1337,6 +1353,29 @@ def step_python(plan: Plan) -> list[str]:
     return failed
 
 
+def step_sync(plan: Plan) -> None:
+    """Copies the small files (SMALL_FILES: no weights, logs or BenchMARL folders) of every
+    finished job of OUT (a folder with episodes.csv, and a C++ control's train/ below it) to
+    --dest, in the same layout: what is committed, and what marl_summary.py and fwuav report
+    read. Rerun it as jobs finish."""
+    jobs = 0
+    for root, dirs, files in os.walk(plan.out):
+        dirs[:] = sorted(d for d in dirs if not d.startswith(".") and d != "smoke-sweep")
+        rel = os.path.relpath(root, plan.out)
+        finished = "episodes.csv" in files or (
+            os.path.basename(root) == "train"
+            and os.path.isfile(os.path.join(os.path.dirname(root), "episodes.csv"))
+        )
+        if not finished or rel == ".":
+            continue
+        os.makedirs(os.path.join(plan.dest, rel), exist_ok=True)
+        for f in SMALL_FILES:
+            if f in files:
+                shutil.copy2(os.path.join(root, f), os.path.join(plan.dest, rel, f))
+        jobs += "episodes.csv" in files
+    log("sync: %d finished runs copied from %s to %s" % (jobs, plan.out, plan.dest))
+
+
 def quiet_libraries() -> None:
     """No tqdm bars, deprecation warnings or INFO lines from the libraries on stderr (called
     again after their imports: torchrl installs warning filters of its own)."""
@@ -1359,10 +1398,11 @@ def main(argv: Sequence[str]) -> int:
         sys.stderr.write("%s: error: %s\n" % (PROG, str(exc).splitlines()[0]))
         return 2
     os.makedirs(plan.out, exist_ok=True)
-    log("%s into %s: U = %s, seeds %s, budget %g x quick = %d episodes of T = %d%s"
-        % (", ".join(plan.steps_to_run), plan.out, ",".join(map(str, plan.uavs)),
-           ",".join(map(str, plan.seeds)), plan.budget_scale, plan.episodes, plan.horizon,
-           " (smoke)" if plan.smoke else ""))  # fmt: skip
+    if plan.steps_to_run != [SYNC]:
+        log("%s into %s: U = %s, seeds %s, budget %g x quick = %d episodes of T = %d%s"
+            % (", ".join(plan.steps_to_run), plan.out, ",".join(map(str, plan.uavs)),
+               ",".join(map(str, plan.seeds)), plan.budget_scale, plan.episodes, plan.horizon,
+               " (smoke)" if plan.smoke else ""))  # fmt: skip
     if plan.smoke and "cpp" in plan.steps_to_run and not plan.cpp_sweep_given:
         plan.cpp_sweep = smoke_sweep(plan)
     failed: list[str] = []
@@ -1371,9 +1411,10 @@ def main(argv: Sequence[str]) -> int:
         "reference": step_reference,
         "cpp": step_cpp,
         "python": step_python,
+        SYNC: step_sync,
     }
     start = time.time()
-    for step in STEPS:
+    for step in STEPS + (SYNC,):
         if step not in plan.steps_to_run:
             continue
         try:
