@@ -321,10 +321,14 @@ class Plan:
     argv: list[str]
 
     @property
+    def budget_suffix(self) -> str:
+        """The budget's part of a job's name: "" at the quick budget, else "-xK"."""
+        return "" if self.budget_scale == 1 else "-x" + ("%g" % self.budget_scale).replace(".", "p")
+
+    @property
     def suffix(self) -> str:
-        """The budget's and the tag's part of a job's name ("" at the quick budget)."""
-        s = "" if self.budget_scale == 1 else "-x" + ("%g" % self.budget_scale).replace(".", "p")
-        return s + ("-" + self.tag if self.tag else "")
+        """What follows a Python learner's name: the budget's part and the tag's."""
+        return self.budget_suffix + ("-" + self.tag if self.tag else "")
 
     @property
     def episodes(self) -> int:
@@ -349,6 +353,15 @@ class Plan:
         for s in self.for_algorithm(algo, "env"):
             out[s.key] = s.value
         return out
+
+
+def applies(setting: Setting, algo: str) -> bool:
+    """Whether a --set changes `algo`'s run."""
+    if setting.algorithm not in (None, algo):
+        return False
+    if setting.section == "env":
+        return True
+    return (setting.section == "sb3") == (algo == SB3)
 
 
 def uu(u: int) -> str:
@@ -815,8 +828,11 @@ def reference_matches(plan: Plan, src: str) -> bool:
         return False
     cfg = read_json(cfg_path)
     run = cfg.get("run", {})
+    flight = cfg.get("flight", {})
     return bool(
         cfg.get("seed") == plan.oracle_seed
+        and isinstance(flight, dict)
+        and flight.get("steps") == plan.horizon
         and run.get("episodes") == plan.oracle_trials
         and run.get("oracle_trials", plan.oracle_trials) >= plan.oracle_trials
     )
@@ -934,7 +950,7 @@ def cpp_train(plan: Plan, u: int, k: int, name: str, extra: list[str]) -> None:
 
 
 def step_cpp(plan: Plan) -> None:
-    sx = plan.suffix
+    sx = plan.budget_suffix  # (a --tag names Python variants only)
     for u in plan.uavs:
         for k in plan.seeds:
             if sx == "":
@@ -1323,7 +1339,7 @@ def python_job(plan: Plan, algo: str, u: int, k: int) -> None:
             "trained_env_steps": record["env_steps"],
         },
         "settings": settings,
-        "sets": [s.text for s in plan.settings if s.algorithm in (None, algo)],
+        "sets": [s.text for s in plan.settings if applies(s, algo)],
         "eval": {"seed": plan.eval_seed, "episodes": plan.eval_episodes, "greedy": True},
         "shared": {"seed": plan.oracle_seed, "episodes": plan.oracle_trials},
         "versions": versions(),

@@ -85,9 +85,17 @@ def heuristics_file(data_dir: str, u: int) -> str | None:
 
 
 def learner_order(names: list[str]) -> list[str]:
-    """The C++ learners, then the Python ones (marl.py's order), then the others (variants)."""
-    known = [n for n in EXPECTED + ("iql",) if n in names]
-    return known + sorted(n for n in names if n not in known)
+    """The C++ learners, then the Python ones (marl.py's order), each followed by its variants
+    (NAME-xK, NAME-TAG), then any other name."""
+    order = EXPECTED + ("iql",)
+
+    def key(name: str) -> tuple[int, int, str]:
+        for base in sorted(order, key=len, reverse=True):  # the longest base it extends
+            if name == base or name.startswith(base + "-"):
+                return (order.index(base), name != base, name)
+        return (len(order), 1, name)
+
+    return sorted(names, key=key)
 
 
 def reward_of(path: str) -> str:

@@ -61,4 +61,7 @@ test -s "$tmp/sb3-ppo/episodes.csv"
 stage "experiments/marl.py --smoke"
 "$py" experiments/marl.py --smoke --out "$tmp/marl"
 test -s "$tmp/marl/u02/mappo/seed0/episodes.csv" && test -s "$tmp/marl/u02/sb3-ppo/seed0/training.csv"
+cp docs/results-marl.md "$tmp/results-marl.md"  # its tables from the smoke run, in a copy
+"$py" experiments/marl_summary.py "$tmp/results-marl.md" "$tmp/marl"
+grep -q '^| mappo | team | 1 |' "$tmp/results-marl.md"
 stage "done"
