@@ -6,8 +6,14 @@ through Stable-Baselines3), at the quick preset's training budget.
 Run it with the MARL venv's interpreter (scripts/marl_smoke.sh builds .venv-marl)::
 
     .venv-marl/bin/python experiments/marl.py [STEP ...] [--out OUT] [options]
-    .venv-marl/bin/python experiments/marl.py --smoke --out /tmp/marl-smoke   # ~1 min, CI
+    .venv-marl/bin/python experiments/marl.py --smoke --out /tmp/marl-smoke   # seconds
     .venv/bin/python experiments/marl_summary.py docs/results-marl.md OUT   # the document
+
+``--algorithms`` defaults to mappo, ippo, qmix, vdn, sb3-ppo (iql on request); ``--uavs`` to
+2,6,10,20 and ``--seeds`` to 3. ``--smoke`` (scripts/marl_smoke.sh's stage): U = 2, one seed,
+T = 10, 16 training episodes (144 frames) in 2 trials side by side, 2 evaluation and 2 shared
+trials, every algorithm with tiny optimiser loops, and a ddqn trained for 4 episodes as the
+cpp step's "sweep" (OUT/smoke-sweep/); it reads nothing outside OUT.
 
 Steps (default: all four, in this order; each skips what is already done):
 
@@ -16,15 +22,16 @@ Steps (default: all four, in this order; each skips what is already done):
 - ``reference``: OUT/oracle/uNN/reference/: both oracles and the heuristics on the 10 shared
   trials of seed ORACLE_SEED (2323), copied from ``--reference-from`` (default
   runs/worlds/paper/oracle, experiments/worlds.sh's run in the paper's world: the same
-  trials) when it has them, else computed (``fwuav simulate --strategy all --oracle-trials``:
-  the slow part, minutes per trial at U = 20).
+  trials) when it has them (the same seed, T, trial count), else computed (``fwuav simulate
+  --strategy all --oracle-trials``: the slow part of the C++ steps).
 - ``cpp``: the C++ learners. ddqn and ddqn-improved: the checkpoints of ``--cpp-sweep``
   (default runs/worlds/paper: uNN/seedK/ and uNN/ddqn-improved/seedK/) flown greedy by
   ``fwuav simulate --strategy ddqn --checkpoint`` on the evaluation trials (OUT/uNN/NAME/seedK/)
   and the shared trials (OUT/oracle/uNN/NAME-seedK/); the control ddqn-previous (the paper's
   learner with ``ddqn.communication = previous``: its neighbours' actions of the last
   timestep, what the Python learners' simultaneous moves see) trained by ``fwuav train
-  --preset quick`` on the training trials of ddqn's sweep job (its train seed) into
+  --preset quick`` on the training trials of ddqn's sweep job (its train seed; without the
+  sweep, those of 1000 + k) into
   OUT/uNN/ddqn-previous/seedK/train/ and flown the same way. With ``--budget-scale K`` != 1
   no sweep checkpoint has that budget: ddqn-xK (the quick preset's ddqn) and
   ddqn-previous-xK are trained here instead.
@@ -822,7 +829,8 @@ def step_reference(plan: Plan) -> None:
 
 
 def reference_matches(plan: Plan, src: str) -> bool:
-    """`src` holds a reference run on the shared trials: seed, fleet and trial count."""
+    """`src` holds a reference run on the shared trials: its seed, T, trial count, and the
+    oracles (a trial it does not share with the learners fails marl_summary.py's pairing)."""
     cfg_path = os.path.join(src, "config.json")
     if not (os.path.isfile(cfg_path) and os.path.isfile(os.path.join(src, "episodes.csv"))):
         return False
@@ -834,7 +842,7 @@ def reference_matches(plan: Plan, src: str) -> bool:
         and isinstance(flight, dict)
         and flight.get("steps") == plan.horizon
         and run.get("episodes") == plan.oracle_trials
-        and run.get("oracle_trials", plan.oracle_trials) >= plan.oracle_trials
+        and "oracle-transit" in run.get("strategies", [])
     )
 
 
