@@ -1,0 +1,159 @@
+"""experiments/marl.py's BenchMARL training (mappo, ippo, qmix, vdn, iql): one job's
+Experiment built from marl_configs.py's configurations on fwuav's TorchRL task, its training
+episodes' totals handed to a fwuav.TrainingLog as the batches come in, its greedy policy for
+fwuav.evaluate."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import time
+from typing import Any
+
+from marl_common import BENCHMARL_CONFIGS, PRESET, Progress, train_seed
+from marl_configs import apply_settings, benchmarl_budget, benchmarl_defaults, quiet_libraries
+from marl_plan import Plan
+
+
+class EpisodeTotals:
+    """Per trial n of a batch of N trials collected side by side (episode n + j N of the
+    training seed in its j-th episode), the sums of throughput and energy over an episode's
+    measurements (its reset's, t = 1, and every step's), handed to a TrainingLog as each
+    episode ends, in episode order."""
+
+    def __init__(self, train_log: Any, n: int) -> None:
+        import numpy as np
+
+        self.log, self.n = train_log, n
+        self.bits = np.zeros(n)
+        self.joules = np.zeros(n)
+        self.count = np.zeros(n, dtype=np.int64)
+        self.epsilon = [math.nan] * n
+        self.fresh = [True] * n
+        self.seconds = 0.0  # spent in the log (its heuristics' episodes)
+        self.ended = 0
+
+    def add_steps(self, first: Any, steps: Any, done: Any, epsilon: float = math.nan) -> None:
+        """`first`, `steps`: [N, S, 2] (bits, joules) of each step's start measurement and of
+        its new one; `done`: [N, S] (the step ended the episode)."""
+        start = time.perf_counter()
+        ended: list[tuple[int, float, float, float]] = []
+        for s in range(done.shape[1]):
+            for n in range(self.n):
+                if self.fresh[n]:
+                    self.bits[n] += first[n, s, 0]
+                    self.joules[n] += first[n, s, 1]
+                    self.epsilon[n] = epsilon
+                    self.fresh[n] = False
+                self.bits[n] += steps[n, s, 0]
+                self.joules[n] += steps[n, s, 1]
+                if done[n, s]:
+                    episode = n + int(self.count[n]) * self.n
+                    ended.append((episode, self.bits[n], self.joules[n], self.epsilon[n]))
+                    self.bits[n] = self.joules[n] = 0.0
+                    self.count[n] += 1
+                    self.fresh[n] = True
+        for episode, bits, joules, eps in sorted(ended):
+            if self.log is not None:
+                self.log.add(episode, bits, joules, epsilon=eps)
+        self.ended += len(ended)
+        self.seconds += time.perf_counter() - start
+
+
+def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: str) -> Any:
+    """Trains one BenchMARL job; returns (fwuav policy, settings, train record)."""
+    import numpy as np
+    import torch
+    from benchmarl.experiment import Callback, Experiment
+
+    import fwuav
+    from fwuav.integrations.benchmarl import FwuavTask, greedy_policy
+
+    quiet_libraries()
+    sections = benchmarl_defaults(algo)
+    bench = os.path.join(folder, "benchmarl")
+    os.makedirs(bench, exist_ok=True)
+    benchmarl_budget(plan, sections["experiment"], bench)
+    apply_settings(plan, algo, sections)
+    cfg = sections["experiment"]
+    on_policy = sections["algorithm"].on_policy()
+    n = cfg.n_envs_per_worker(on_policy)
+    overrides = plan.env_overrides(algo)
+    task_config = {
+        "uavs": u,
+        "steps": plan.horizon,
+        "preset": PRESET,
+        "overrides": overrides,
+        "threads": min(plan.threads, n),
+    }
+    task = FwuavTask.FWUAV.get_task(config=task_config)  # type: ignore[attr-defined]  # an Enum member
+    seed = train_seed(k)
+    train_log = fwuav.TrainingLog(
+        folder, name, uavs=u, seed=seed, preset=PRESET, overrides=overrides, steps=plan.horizon
+    )
+    totals = EpisodeTotals(train_log, n)
+    progress = Progress("%s U = %d seed %d" % (name, u, k), cfg.get_max_n_frames(on_policy),
+                        "frames")  # fmt: skip
+
+    class LogEpisodes(Callback):  # type: ignore[misc]
+        def on_batch_collected(self, batch: Any) -> None:
+            info = ("agents", "info")
+            keys = ("throughput_bits", "energy_j")
+            first = np.stack(
+                [batch.get(info + (x,)).sum(dim=(-2, -1)).double().numpy() for x in keys], -1
+            )
+            steps = np.stack(
+                [batch.get(("next",) + info + (x,)).sum(dim=(-2, -1)).double().numpy()
+                 for x in keys], -1
+            )  # fmt: skip
+            done = batch.get(("next", "done")).reshape(batch.batch_size).numpy()
+            eps = math.nan
+            policy = self.experiment.group_policies["agents"]
+            layer = policy[-1] if hasattr(policy, "__getitem__") else policy
+            if hasattr(layer, "eps"):
+                eps = float(layer.eps)
+            totals.add_steps(first, steps, done, eps)
+
+        def on_train_end(self, training_td: Any, group: str) -> None:
+            progress.update(self.experiment.total_frames)  # the batch collected and learnt
+
+    torch.manual_seed(seed)
+    experiment = Experiment(
+        task=task,
+        algorithm_config=sections["algorithm"],
+        model_config=sections["model"],
+        critic_model_config=sections["critic_model"],
+        seed=seed,
+        config=cfg,
+        callbacks=[],
+    )
+    # Attached after construction: BenchMARL pickles its callbacks into config.pkl, and this
+    # one holds the training log (a C++ session), which does not pickle.
+    callback = LogEpisodes()
+    callback.experiment = experiment
+    experiment.callbacks.append(callback)
+    start = time.time()
+    experiment.run()
+    wall = time.time() - start
+    torch.save(experiment.policy.state_dict(), os.path.join(folder, "policy.pt"))
+    record = {
+        "train_wall_s": wall,
+        "log_s": totals.seconds,
+        "train_s": wall - totals.seconds,
+        "env_steps": int(experiment.total_frames),
+        "agent_steps": int(experiment.total_frames) * u,
+        "iterations": int(experiment.n_iters_performed),
+        "training_episodes": totals.ended,
+        "benchmarl_folder": str(experiment.folder_name),
+    }
+    settings = {
+        "library": "benchmarl",
+        "algorithm_class": BENCHMARL_CONFIGS[algo],
+        "on_policy": on_policy,
+        "task": task_config,
+        **{sec: dataclasses.asdict(obj) for sec, obj in sections.items()},
+    }
+    policy = greedy_policy(experiment)
+    experiment.close()  # its envs and loggers; the policy stays
+    return policy, settings, record
