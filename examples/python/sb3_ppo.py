@@ -181,7 +181,12 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     p.add_argument("--n-steps", type=int, default=250, help="PPO rollout per SB3 env")
     p.add_argument("--batch-size", type=int, default=250)
     p.add_argument("--n-epochs", type=int, default=10)
-    p.add_argument("--gamma", type=float, default=0.9, help="as the C++ DDQN's")
+    p.add_argument(
+        "--gamma",
+        type=float,
+        default=0.9,
+        help="PPO's discount: this example's own choice (the C++ DDQN's ddqn.discount is 0.1)",
+    )
     p.add_argument("--lr", type=float, default=3e-4)
     p.add_argument("--eval-seed", type=int, default=424242, help="held-out trials' seed")
     p.add_argument("--eval-episodes", type=int, default=20)
