@@ -46,8 +46,8 @@ class FwuavParallelEnv(_common.SessionViews, ParallelEnv):
     Rewards are the paper's local reward (EEloc_i^{t+1} - EEloc_i^t) / EEloc_i^1, or with
     ``ddqn.reward = "difference"`` the counterfactual difference reward, or with ``"team"`` the
     fleet's (EE^{t+1} - EE^t) / EE^1, the same for every agent (README, "Beyond the paper").
-    An episode has T measurements and T - 1 steps and ends by truncation for every agent. ``infos[agent]`` holds the agent's measurement of the new timestep under the
-    steps.csv names (throughput_bits, energy_j, x_m, y_m, radius_m, height_m, users_served)
+    An episode has T measurements and T - 1 steps and ends by truncation for every agent.
+    ``infos[agent]`` holds the agent's measurement of the new timestep under the steps.csv names (throughput_bits, energy_j, x_m, y_m, radius_m, height_m, users_served)
     and t; ``reset`` returns the t = 1 measurement, so summing the infos of reset and every
     step gives the episode's totals.
 
