@@ -47,9 +47,10 @@ class FwuavParallelEnv(_common.SessionViews, ParallelEnv):
     ``ddqn.reward = "difference"`` the counterfactual difference reward, or with ``"team"`` the
     fleet's (EE^{t+1} - EE^t) / EE^1, the same for every agent (README, "Beyond the paper").
     An episode has T measurements and T - 1 steps and ends by truncation for every agent.
-    ``infos[agent]`` holds the agent's measurement of the new timestep under the steps.csv names (throughput_bits, energy_j, x_m, y_m, radius_m, height_m, users_served)
-    and t; ``reset`` returns the t = 1 measurement, so summing the infos of reset and every
-    step gives the episode's totals.
+    ``infos[agent]`` holds the agent's measurement of the new timestep under the steps.csv
+    names (throughput_bits, energy_j, x_m, y_m, radius_m, height_m, users_served) and t;
+    ``reset`` returns the t = 1 measurement, so summing the infos of reset and every step gives
+    the episode's totals.
 
     Seeds: ``reset(seed=s, options={"episode": k})`` flies the trial of episode k of
     ``fwuav simulate --seed s``; ``reset()`` goes on to the next episode of the same seed
