@@ -211,8 +211,9 @@ struct LinkConstants {
 //
 // Every per-link quantity in double precision, with the fixed-sequence functions of simd_math.h
 // (Log2, Atan, Exp2, Sqrt) on the machine's native register (simd::F64N: 4 doubles with AVX2, 8
-// with AVX-512, as the paper's kernel; the lane width changes no result). One template instance per (model, LoS mode, antenna),
-// chosen by one switch per call (DispatchModel): no branch on the model inside the loops.
+// with AVX-512, as the paper's kernel; the lane width changes no result). One template instance
+// per (model, LoS mode, antenna), chosen by one switch per call (DispatchModel): no branch on the
+// model inside the loops.
 //
 // In log2 units (k = log2(10)/10 per dB, l = log2 d3D^2 = log2(d^2 + h^2)), a path loss
 // A + B log10(d3D) dB is the gain -A k - (B / 20) l, since log10 d3D = log10(2) l / 2 and
@@ -626,8 +627,9 @@ __attribute__((noinline)) void ModelChannelStep(
 }
 
 // log2(1 + serving / (interference + noise)) per lane, first stage (see simd::Log2Start).
-FWUAV_SIMD_INLINE simd::Log2Split<kGroupVectors, V> RateStart(const P& serving_w, const P& interference_w,
-                                                    double noise_w) {
+FWUAV_SIMD_INLINE simd::Log2Split<kGroupVectors, V> RateStart(const P& serving_w,
+                                                              const P& interference_w,
+                                                              double noise_w) {
   return simd::Log2Start(serving_w / (interference_w + noise_w) + 1.0);
 }
 
@@ -717,9 +719,8 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
       total = total + s;
       const PI stronger = s > best;  // ties: the lower index stays
       best = simd::Select(stronger, s, best);
-      serving = simd::Select(stronger,
-                             simd::Splat<simd::I64N, kGroupVectors>(static_cast<std::int64_t>(i)),
-                             serving);
+      serving = simd::Select(
+          stronger, simd::Splat<simd::I64N, kGroupVectors>(static_cast<std::int64_t>(i)), serving);
     }
     StoreUsers(&workspace.best_w[j], best, lanes);
     StoreUsers(&workspace.total_w[j], total, lanes);

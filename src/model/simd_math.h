@@ -62,7 +62,7 @@ struct VectorTypes<64> {
   using I64 = std::int64_t __attribute__((vector_size(64)));
   using U64 = std::uint64_t __attribute__((vector_size(64)));
   using I32 = std::int32_t __attribute__((vector_size(32)));
-  using F32 = float __attribute__((vector_size(64)));     // twice the lanes
+  using F32 = float __attribute__((vector_size(64)));  // twice the lanes
   using I32W = std::int32_t __attribute__((vector_size(64)));
   using U32W = std::uint32_t __attribute__((vector_size(64)));
   using F32H = float __attribute__((vector_size(32)));  // the same lanes
@@ -73,7 +73,7 @@ struct VectorTypes<32> {
   using I64 = std::int64_t __attribute__((vector_size(32)));
   using U64 = std::uint64_t __attribute__((vector_size(32)));
   using I32 = std::int32_t __attribute__((vector_size(16)));
-  using F32 = float __attribute__((vector_size(32)));     // twice the lanes
+  using F32 = float __attribute__((vector_size(32)));  // twice the lanes
   using I32W = std::int32_t __attribute__((vector_size(32)));
   using U32W = std::uint32_t __attribute__((vector_size(32)));
   using F32H = float __attribute__((vector_size(16)));  // the same lanes
@@ -84,7 +84,7 @@ struct VectorTypes<16> {
   using I64 = std::int64_t __attribute__((vector_size(16)));
   using U64 = std::uint64_t __attribute__((vector_size(16)));
   using I32 = std::int32_t __attribute__((vector_size(8)));
-  using F32 = float __attribute__((vector_size(16)));     // twice the lanes
+  using F32 = float __attribute__((vector_size(16)));  // twice the lanes
   using I32W = std::int32_t __attribute__((vector_size(16)));
   using U32W = std::uint32_t __attribute__((vector_size(16)));
   using F32H = float __attribute__((vector_size(8)));  // the same lanes
