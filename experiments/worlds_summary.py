@@ -303,6 +303,19 @@ def cost(data_dir: str, done: Sequence[str]) -> str:
     return "\n".join(lines)
 
 
+def progress(world_dir: str) -> str:
+    """What of an unfinished world's run is committed: its finished sweep jobs and oracle runs
+    (experiments/worlds.sh's layout; counts of episodes.csv files)."""
+    sweep = len(glob.glob(os.path.join(world_dir, "u[0-9]*", "**", "episodes.csv"), recursive=True))
+    oracle = len(glob.glob(os.path.join(world_dir, "oracle", "**", "episodes.csv"), recursive=True))
+    return (
+        "In progress: %d sweep jobs and %d oracle-trial runs committed so far (of %d and %d: "
+        "4 fleet sizes x 3 seeds x 2 learners; per fleet size the reference and the 6 "
+        "policies); the tables appear when the world's sweep is complete."
+        % (sweep, oracle, 4 * 3 * 2, 4 * 7)
+    )
+
+
 def finished(world_dir: str) -> bool:
     """A world counts once its sweep and its report are committed."""
     return all(os.path.isfile(os.path.join(world_dir, f)) for f in ("sweep.csv", "report.md"))
@@ -325,6 +338,8 @@ def sections(data_dir: str) -> dict[str, str]:
                 fig,
                 world_section(os.path.join(data_dir, w)),
             )
+        elif os.path.isdir(os.path.join(data_dir, w)):
+            parts["world-" + w] = progress(os.path.join(data_dir, w))
         else:
             parts["world-" + w] = "Not yet run (`experiments/worlds.sh runs/worlds %s`)." % w
     return parts

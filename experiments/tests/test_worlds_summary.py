@@ -102,3 +102,14 @@ def test_bad_input_is_one_line(tmp_path) -> None:  # type: ignore[no-untyped-def
     assert err.count("\n") == 1 and "nope.md: no such file" in err
     rc, out, err = run_cmd([sys.executable, WORLDS, "--orbits", str(tmp_path)])
     assert rc == 2 and out == "" and "no oracle/u06/*/steps.csv" in err
+
+
+def test_an_unfinished_world_says_what_is_committed(world: str) -> None:
+    # The fixture's world has 2 sweep jobs and 3 oracle-trial runs but no sweep.csv / report.md.
+    ws = driver("worlds_summary")
+    parts = ws.sections(os.path.dirname(world))
+    assert parts["world-urban"].startswith(
+        "In progress: 2 sweep jobs and 3 oracle-trial runs committed so far (of 24 and 28"
+    )
+    assert parts["world-paper"].startswith("Not yet run")
+    assert parts["overview"] == "No world run yet."
