@@ -22,16 +22,9 @@ from pathlib import Path
 import numpy as np
 
 import fwuav
+from fwuav.evaluation import cpu_model  # /proc/cpuinfo's model name, as the C++
 
 REPO = Path(__file__).resolve().parents[1]
-
-
-def cpu_model() -> str:
-    out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    for line in out.splitlines():
-        if line.startswith("Model name:"):
-            return line.split(":", 1)[1].strip()
-    return "unknown CPU"
 
 
 def rate(

@@ -18,8 +18,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
-import subprocess
 import time
 from collections.abc import Callable
 from typing import Any
@@ -28,18 +26,8 @@ import numpy as np
 import torch
 
 import fwuav
+from fwuav.evaluation import cpu_model  # /proc/cpuinfo's model name, as the C++
 from fwuav.integrations.torchrl import FwuavEnv
-
-
-def cpu_model() -> str:
-    try:
-        out = subprocess.run(["lscpu"], capture_output=True, text=True, check=True).stdout
-        for line in out.splitlines():
-            if line.startswith("Model name"):
-                return line.split(":", 1)[1].strip()
-    except (OSError, subprocess.CalledProcessError):
-        pass
-    return platform.processor() or "unknown"
 
 
 def timed(step: Callable[[int], Any], seconds: float, min_iters: int = 20) -> tuple[int, float]:

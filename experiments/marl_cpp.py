@@ -14,8 +14,10 @@ from collections.abc import Mapping
 from typing import Any
 
 from marl_common import CONTROL, CPP_CHECKPOINTS, PRESET, TRAIN_SEED_BASE, log, train_seed, uu
-from marl_layout import cpu_model, finish, fresh_folder, partial, read_json, write_json
+from marl_layout import finish, fresh_folder, partial, read_json, write_json
 from marl_plan import Plan
+
+from fwuav.evaluation import cpu_model
 
 
 def run_fwuav(plan: Plan, args: list[str], log_path: str) -> float:

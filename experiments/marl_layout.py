@@ -31,19 +31,6 @@ def jsonable(value: Any) -> Any:
     return repr(value)
 
 
-def cpu_model() -> str:
-    try:
-        text = subprocess.run(["lscpu"], capture_output=True, text=True, check=False).stdout
-        for line in text.splitlines():
-            if line.startswith("Model name:"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    from fwuav.evaluation import cpu_model as proc_cpu
-
-    return proc_cpu()
-
-
 def versions() -> dict[str, str]:
     out = {}
     for name in VERSIONED:

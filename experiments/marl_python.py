@@ -14,9 +14,11 @@ from typing import Any
 
 from marl_benchmarl import train_benchmarl
 from marl_common import DRIVER, PRESET, SB3, log, train_seed, uu
-from marl_layout import cpu_model, finish, fresh_folder, partial, versions, write_json
+from marl_layout import finish, fresh_folder, partial, versions, write_json
 from marl_plan import Plan, applies
 from marl_sb3 import train_sb3
+
+from fwuav.evaluation import cpu_model
 
 
 def python_job(plan: Plan, algo: str, u: int, k: int) -> None:
