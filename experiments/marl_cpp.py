@@ -40,20 +40,27 @@ def steps_args(plan: Plan) -> list[str]:
 # -- heuristics and reference --------------------------------------------------------------------
 
 
+def staged_run(plan: Plan, args: list[str], folder: str, log_path: str) -> tuple[str, float]:
+    """Runs `fwuav ARGS --out STAGING` into a fresh staging folder of `folder` (which `finish`
+    then moves into place); returns (the staging folder, its wall seconds)."""
+    staging = partial(folder)
+    fresh_folder(staging)
+    os.makedirs(folder, exist_ok=True)
+    return staging, run_fwuav(plan, [*args, "--out", staging], log_path)
+
+
 def step_heuristics(plan: Plan) -> None:
     for u in plan.uavs:
         folder = os.path.join(plan.out, uu(u), "heuristics")
         if os.path.isfile(os.path.join(folder, "episodes.csv")):
             continue
         log("heuristics at U = %d (%d trials of seed %d)" % (u, plan.eval_episodes, plan.eval_seed))
-        staging = partial(folder)
-        fresh_folder(staging)
-        os.makedirs(folder, exist_ok=True)
-        wall = run_fwuav(
+        staging, wall = staged_run(
             plan,
             ["simulate", "--strategy", "all", "--preset", PRESET, "--uavs", str(u)]
             + ["--episodes", str(plan.eval_episodes), "--seed", str(plan.eval_seed)]
-            + ["--threads", str(plan.threads), *steps_args(plan), "--out", staging],
+            + ["--threads", str(plan.threads), *steps_args(plan)],
+            folder,
             folder + ".log",
         )
         write_json(os.path.join(staging, "timing.json"), {"eval_s": wall, "cpu": cpu_model()})
@@ -78,15 +85,13 @@ def step_reference(plan: Plan) -> None:
             "reference at U = %d: both oracles on %d trials of seed %d (slow)"
             % (u, plan.oracle_trials, plan.oracle_seed)
         )
-        staging = partial(folder)
-        fresh_folder(staging)
-        os.makedirs(folder, exist_ok=True)
-        wall = run_fwuav(
+        staging, wall = staged_run(
             plan,
             ["simulate", "--preset", PRESET, "--strategy", "all", "--uavs", str(u)]
             + ["--oracle-trials", str(plan.oracle_trials), "--episodes", str(plan.oracle_trials)]
             + ["--seed", str(plan.oracle_seed), "--threads", str(plan.threads)]
-            + [*steps_args(plan), "--out", staging],
+            + steps_args(plan),
+            folder,
             folder + ".log",
         )
         write_json(os.path.join(staging, "timing.json"), {"eval_s": wall, "cpu": cpu_model()})
@@ -136,25 +141,17 @@ def cpp_evaluate(
     common += ["--threads", str(plan.threads), *steps_args(plan)]
     shared_s = 0.0
     if plan.oracle_trials and not os.path.isfile(os.path.join(shared, "episodes.csv")):
-        staging = partial(shared)
-        fresh_folder(staging)
-        os.makedirs(shared, exist_ok=True)
-        shared_s = run_fwuav(
+        staging, shared_s = staged_run(
             plan,
-            common
-            + ["--episodes", str(plan.oracle_trials), "--seed", str(plan.oracle_seed)]
-            + ["--out", staging],
+            common + ["--episodes", str(plan.oracle_trials), "--seed", str(plan.oracle_seed)],
+            shared,
             shared + ".log",
         )
         finish(staging, shared)
-    staging = partial(folder)
-    fresh_folder(staging)
-    os.makedirs(folder, exist_ok=True)
-    eval_s = run_fwuav(
+    staging, eval_s = staged_run(
         plan,
-        common
-        + ["--episodes", str(plan.eval_episodes), "--seed", str(plan.eval_seed)]
-        + ["--out", staging],
+        common + ["--episodes", str(plan.eval_episodes), "--seed", str(plan.eval_seed)],
+        folder,
         os.path.join(folder, "evaluate.log"),
     )
     timing = dict(train)
