@@ -51,6 +51,7 @@ from fwuav.strategies import (
     IMPROVED,
     LEARNED,
     ORACLE_TRANSIT,
+    is_learner,
     order_strategies,
 )
 
@@ -130,7 +131,7 @@ def oracle_shares(world_dir: str, u: int) -> dict[str, MeanCi]:
         if s == ORACLE_TRANSIT:
             continue
         per_file = table.pairs(s, ORACLE_TRANSIT, "ee_bits_per_j", require=True).get(u, {})
-        if s in LEARNERS or s not in HEURISTICS and s != "oracle":
+        if is_learner(s):
             out[s] = mean_ci95(sample_mean(ratios(p)) for p in per_file.values())
         else:
             out[s] = mean_ci95(r for p in per_file.values() for r in ratios(p))
