@@ -11,7 +11,14 @@ target_include_directories(fwuav_model SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 # The channel kernel's vector math has a fixed operation sequence (simd_math.h): no fused
 # multiply-add may be formed from it, so that every build type gives the same bits. (The whole
 # project builds with -ffp-contract=off; the kernel's correctness depends on it, so it says so.)
-set_source_files_properties(channel_kernel.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set(channel_kernel_options -ffp-contract=off)
+if(FWUAV_SANITIZE)
+  # ASan's use-after-scope poisoning of the always-inlined 8-register packs' locals took GCC 12
+  # 810 s for this one file at -O1 (104 s without it; 73 s in Release): the sanitizer build keeps
+  # every other check here (heap, global and stack-buffer overflows, UBSan) and skips that one.
+  list(APPEND channel_kernel_options -fno-sanitize-address-use-after-scope)
+endif()
+set_source_files_properties(channel_kernel.cc PROPERTIES COMPILE_OPTIONS "${channel_kernel_options}")
 
 fwuav_test(model_antenna_test antenna_test.cc LIBS fwuav_model)
 fwuav_test(model_energy_test energy_test.cc LIBS fwuav_model)
