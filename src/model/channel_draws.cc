@@ -4,7 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "model/channel_draws_philox.h"
 
 namespace fwuav {
 
@@ -26,9 +27,46 @@ std::int32_t ClampedFloor(double v, double lo, double hi) {
   return static_cast<std::int32_t>(std::min(f, hi));
 }
 
-double UniformOf(std::uint32_t lo, std::uint32_t hi) {
-  const std::uint64_t bits = (static_cast<std::uint64_t>(hi) << 32) | lo;
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
+// DrawLinks with the shadowing fixed: blocks of kBlock vectors, then the tail one vector at a
+// time (its unused lanes are computed for users beyond the count and dropped; each lane's value
+// depends on its own user only, so a user's doubles are the same in any block or position).
+template <bool kShadowing>
+void DrawLinksOf(std::uint32_t key0, std::uint32_t key1, std::uint32_t first_user,
+                 std::size_t count, const ChannelCell& cell, double* u_los, double* normal) {
+  using UV = draws::Vec<draws::kNativeBytes>::U;
+  constexpr std::size_t kLanes = sizeof(UV) / 8;
+  // 4 vectors per block (16 users with AVX2, the kernel's group): BM_DrawLinks with shadowing
+  // took 21.5 cycles per link with 4, 29.5 with 2 and 30.7 with 1 (Zen 3; the longer block
+  // interleaves more independent chains and shares the broadcast constants).
+  constexpr std::size_t kBlock = 4;
+  // The round keys of the last seed, per thread (a trial's draws share one seed; the 20 key
+  // vectors cost ~4 cycles per link of a 16-user call when made per call).
+  thread_local struct {
+    bool valid;
+    std::uint64_t seed;
+    draws::RoundKeys<UV> keys;
+  } cache;
+  const std::uint64_t seed = (std::uint64_t{key1} << 32) | key0;
+  if (!cache.valid || cache.seed != seed) {
+    cache.keys = draws::MakeRoundKeys<UV>(key0, key1);
+    cache.seed = seed;
+    cache.valid = true;
+  }
+  const draws::CellDraws<UV> c = draws::MakeCellDraws<UV>(
+      cache.keys, key0, key1, static_cast<std::uint32_t>(cell.x),
+      static_cast<std::uint32_t>(cell.y), static_cast<std::uint32_t>(cell.h) << 8);
+  std::size_t k = 0;
+  for (; k + kBlock * kLanes <= count; k += kBlock * kLanes) {
+    draws::DrawBlock<kBlock, kShadowing>(c, first_user + static_cast<std::uint32_t>(k), u_los + k,
+                                         normal + k);
+  }
+  for (; k < count; k += kLanes) {
+    double u[kLanes], z[kLanes];
+    draws::DrawBlock<1, kShadowing>(c, first_user + static_cast<std::uint32_t>(k), u, z);
+    const std::size_t m = std::min(kLanes, count - k);
+    std::copy(u, u + m, u_los + k);
+    if constexpr (kShadowing) std::copy(z, z + m, normal + k);
+  }
 }
 
 }  // namespace
@@ -49,29 +87,12 @@ std::array<std::uint32_t, 4> DrawCounter(std::uint32_t user, const ChannelCell& 
 
 void DrawLinks(std::uint64_t channel_seed, std::uint32_t first_user, std::size_t count,
                const ChannelCell& cell, bool shadowing, double* u_los, double* normal) {
-  const std::array<std::uint32_t, 2> key = {static_cast<std::uint32_t>(channel_seed),
-                                            static_cast<std::uint32_t>(channel_seed >> 32)};
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::uint32_t user = first_user + static_cast<std::uint32_t>(k);
-    const std::array<std::uint32_t, 4> l =
-        Philox4x32x10(DrawCounter(user, cell, DrawPurpose::kLos), key);
-    u_los[k] = UniformOf(l[0], l[1]);
-  }
-  if (!shadowing) return;
-  constexpr std::size_t kChunk = 64;
-  double u1[kChunk], u2[kChunk];
-  for (std::size_t k0 = 0; k0 < count; k0 += kChunk) {
-    const std::size_t m = std::min(kChunk, count - k0);
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::uint32_t user = first_user + static_cast<std::uint32_t>(k0 + k);
-      const std::array<std::uint32_t, 4> s =
-          Philox4x32x10(DrawCounter(user, cell, DrawPurpose::kShadowing), key);
-      u1[k] = 1.0 - UniformOf(s[0], s[1]);
-      u2[k] = UniformOf(s[2], s[3]);
-    }
-    for (std::size_t k = 0; k < m; ++k) {
-      normal[k0 + k] = std::sqrt(-2.0 * std::log(u1[k])) * std::cos(2.0 * std::numbers::pi * u2[k]);
-    }
+  const auto key0 = static_cast<std::uint32_t>(channel_seed);
+  const auto key1 = static_cast<std::uint32_t>(channel_seed >> 32);
+  if (shadowing) {
+    DrawLinksOf<true>(key0, key1, first_user, count, cell, u_los, normal);
+  } else {
+    DrawLinksOf<false>(key0, key1, first_user, count, cell, u_los, normal);
   }
 }
 

@@ -152,7 +152,8 @@ TEST(ChannelDrawsTest, AlHouraniSampledMeanPowerIsThePowerMeanModels) {
 
 // The kernel (ReceivedPowersW, ChannelStep) against the scalar reference SampledReceivedPowerW:
 // the same LoS decisions (the LoS and NLoS powers differ by dB, far beyond the bound) and each
-// power within the §11 kernels' 1e-12 relative.
+// power within 2e-8 relative (the §11 kernels' final Exp2Short, 7.7e-9, and Log2Short's
+// 1.03e-9 absolute in log2 d3D^2 times a slope <= 2.3; P_LoS in full double precision).
 TEST(ChannelDrawsTest, KernelMatchesScalarReference) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> pos(0.0, 3000.0), height(20.0, 300.0);
@@ -194,13 +195,13 @@ TEST(ChannelDrawsTest, KernelMatchesScalarReference) {
         std::vector<std::int32_t> served(u);
         ChannelStep(p, 2.0, x, y, ux, uy, uh, ws, bits, served);
         for (std::size_t j = 0; j < n; ++j) {
-          EXPECT_NEAR(ws.total_w[j] / total[j], 1.0, 1e-12);
-          EXPECT_NEAR(ws.best_w[j] / best[j], 1.0, 1e-12);
+          EXPECT_NEAR(ws.total_w[j] / total[j], 1.0, 2e-8);
+          EXPECT_NEAR(ws.best_w[j] / best[j], 1.0, 2e-8);
         }
       }
     }
   }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst, 2e-8);
   EXPECT_GT(los_links, 0);
   EXPECT_LT(los_links, links);
   std::printf("sampled kernel vs reference: worst relative %.3g over %d links (%d LoS)\n", worst,

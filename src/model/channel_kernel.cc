@@ -210,10 +210,10 @@ struct LinkConstants {
 // ---- The §11 models (al-hourani, 3gpp-uma-av, 3gpp-umi-av) ----
 //
 // Every per-link quantity in double precision, with the fixed-sequence functions of simd_math.h
-// (Log2, Atan, Exp2, Sqrt) on the machine's native register (simd::F64N: 4 doubles with AVX2, 8
-// with AVX-512, as the paper's kernel; the lane width changes no result). One template instance
-// per (model, LoS mode, antenna), chosen by one switch per call (DispatchModel): no branch on the
-// model inside the loops.
+// (the short series Log2Short, AtanRatioShort, Exp2Short; Sqrt) on the machine's native register
+// (simd::F64N: 4 doubles with AVX2, 8 with AVX-512, as the paper's kernel; the lane width changes
+// no result). One template instance per (model, LoS mode, antenna), chosen by one switch per call
+// (DispatchModel): no branch on the model inside the loops.
 //
 // In log2 units (k = log2(10)/10 per dB, l = log2 d3D^2 = log2(d^2 + h^2)), a path loss
 // A + B log10(d3D) dB is the gain -A k - (B / 20) l, since log10 d3D = log10(2) l / 2 and
@@ -234,11 +234,15 @@ struct LinkConstants {
 // min gives the floor exactly, so the shortcut changes no value).
 //
 // Precision: the exponent is a sum of terms of magnitude < 200 in double, each within a few
-// ulps; Log2's absolute error (1.7e-14 + 2u |l|) enters with a factor <= 46/20, Atan's relative
-// 4e-16 through theta_e (|dP/dtheta_e| <= b/4 per degree), Exp2 adds 4u. Each power is within
-// ~1e-13 relative of the exact formula and of the scalar reference ReceivedPowerW (libm, whose
-// own rounding is similar): measured at most 2.8e-14 over 24 x 300 random layouts
-// (channel_models_test.cc, which asserts 1e-12 per link and 1e-10 per episode).
+// ulps; Log2Short's absolute error (1.03e-9) enters with a factor <= 46/20, AtanRatioShort's
+// 1.8e-10 rad through theta_e (|dP/dtheta_e| <= b/4 per degree), P's Exp2Short 7.7e-9 relative
+// through the LoS/NLoS gap (<= 10.5 log2 units), the final Exp2Short 7.7e-9: each power is
+// within ~1e-7 relative of the exact formula and of the scalar reference ReceivedPowerW (libm):
+// measured at most 2.6e-8 over 24 x 300 random layouts (channel_models_test.cc asserts 2e-7 per
+// link; per episode 8.6e-10, asserted 1e-6). The full-precision series (4u) cost ~2x the
+// floating-point operations, and this loop is bound by them (Zen 3: ~44 instructions per link,
+// 2 multiply and 2 add pipes): README.md "Performance" has the links per second. The sampled
+// mode's decision u < P uses the full-precision Atan and Exp2 (below).
 
 constexpr double kLog2PerDb = std::numbers::ln10 / 10.0 / std::numbers::ln2;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
@@ -330,7 +334,8 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowers(const ModelConstants& c,
   static_assert(L == LosMode::kDbMean || L == LosMode::kPowerMean);
   const Q r2 = d2 + u.h2;  // d3D^2
   if constexpr (M == ChannelModel::kAlHourani) {
-    const Q theta = simd::Atan(simd::Sqrt(d2) * u.inv_h);  // off the vertical [rad]
+    // Off the vertical [rad]: atan(d / h), one division.
+    const Q theta = simd::AtanRatioShort(simd::Sqrt(d2), simd::Splat<simd::F64N, K>(u.h));
     Q base = simd::Splat<simd::F64N, K>(c.log2_p);
     if constexpr (A == AntennaPattern::kCone) {
       const Q x = theta * c.rad_to_scaled;
@@ -338,17 +343,23 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowers(const ModelConstants& c,
              simd::Min(x * x * c.slope_db, simd::Splat<simd::F64N, K>(c.floor_db)) * kLog2PerDb;
     }
     const Q elevation_deg = 90.0 - theta * kDegPerRad;
-    const Q p_los = 1.0 / (simd::Exp2(c.ah_c0 - elevation_deg * c.ah_b) + 1.0);
-    // The free-space term is 1 / d3D^2 exactly: a division, no logarithm.
+    // P = 1 / (e + 1), and the free-space term is 1 / d3D^2 exactly: one division gives both,
+    // inv = 1 / ((e + 1) r2), P = inv r2, 1 / r2 = inv (e + 1) (3u relative each).
+    const Q e1 = simd::Exp2Short(c.ah_c0 - elevation_deg * c.ah_b) + 1.0;
     if constexpr (L == LosMode::kDbMean) {
-      return simd::Exp2(base + (p_los * c.ah_dlos + c.ah_g_nlos0)) / r2;
-    } else if constexpr (A == AntennaPattern::kCone) {
-      return simd::Exp2(base + c.ah_g_nlos0) * (p_los * c.ah_rho_m1 + 1.0) / r2;
+      const Q inv = 1.0 / (e1 * r2);
+      return simd::Exp2Short(base + ((inv * r2) * c.ah_dlos + c.ah_g_nlos0)) * (inv * e1);
     } else {
-      return (p_los * c.ah_rho_m1 + 1.0) * c.ah_isotropic_power_mean / r2;
+      // (P rho_m1 + 1) / r2 = (rho_m1 + e + 1) / ((e + 1) r2).
+      const Q mean_over_r2 = (e1 + c.ah_rho_m1) / (e1 * r2);
+      if constexpr (A == AntennaPattern::kCone) {
+        return simd::Exp2Short(base + c.ah_g_nlos0) * mean_over_r2;
+      } else {
+        return mean_over_r2 * c.ah_isotropic_power_mean;
+      }
     }
   } else {
-    const Q l = simd::Log2Finish(simd::Log2Start(r2));  // log2 d3D^2
+    const Q l = simd::Log2Short(r2);  // log2 d3D^2
     Q base = simd::Splat<simd::F64N, K>(c.log2_p);
     if constexpr (A == AntennaPattern::kCone) {
       base = simd::Splat<simd::F64N, K>(c.floor_base);
@@ -363,14 +374,14 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowers(const ModelConstants& c,
       g_los = simd::Min(c.a_fs - l, l * u.b_los + c.a_los);
       g_nlos = simd::Min(g_los, l * u.b_nlos + c.a_nlos);
     }
-    if (u.all_los) return simd::Exp2(base + g_los);
+    if (u.all_los) return simd::Exp2Short(base + g_los);
     const Q d = simd::Sqrt(d2);
     const Q q = u.d1 / simd::Max(d, simd::Splat<simd::F64N, K>(u.d1));
-    const Q p_los = q + simd::Exp2(d * u.neg_rate) * (1.0 - q);
+    const Q p_los = q + simd::Exp2Short(d * u.neg_rate) * (1.0 - q);
     if constexpr (L == LosMode::kDbMean) {
-      return simd::Exp2(base + (p_los * g_los + (1.0 - p_los) * g_nlos));
+      return simd::Exp2Short(base + (p_los * g_los + (1.0 - p_los) * g_nlos));
     } else {
-      return simd::Exp2(base + g_los) * p_los + simd::Exp2(base + g_nlos) * (1.0 - p_los);
+      return simd::Exp2Short(base + g_los) * p_los + simd::Exp2Short(base + g_nlos) * (1.0 - p_los);
     }
   }
 }
@@ -395,7 +406,9 @@ struct SampleTerms {
 
 // Received powers [W] of the users j0.. of a group (d2 as in ModelPowers) with each link's LoS
 // state and shadowing drawn (DrawLink, channel_draws.h): P_LoS and the two gains are the
-// vectorised ones of ModelPowers; the decision u < P and the shadowing, per lane in double.
+// vectorised ones of ModelPowers, P with the full-precision Atan and Exp2 (so that it is within
+// ~1e-15 of the scalar reference's, which decides the same u < P but for a u within that of P);
+// the decision and the shadowing per lane in double; the power's Log2Short and Exp2Short.
 template <ChannelModel M, AntennaPattern A, std::size_t K>
 FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& c,
                                                           const UavTerms& u, const SampleTerms& st,
@@ -417,7 +430,7 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& 
     g_nlos = simd::Splat<simd::F64N, K>(c.ah_g_nlos0);
     g_los = g_nlos + c.ah_dlos;
   } else {
-    const Q l = simd::Log2Finish(simd::Log2Start(r2));  // log2 d3D^2
+    const Q l = simd::Log2Short(r2);  // log2 d3D^2
     if constexpr (A == AntennaPattern::kCone) {
       base = simd::Splat<simd::F64N, K>(c.floor_base);
       if (simd::AnyLess(d2, u.cone_d2)) base = ConeBase<K>(c, u, d2);
@@ -452,7 +465,7 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& 
       g[lane] -= (los ? st.sigma_los_db : st.sigma_nlos_db) * z[lane] * kLog2PerDb;
     }
   }
-  const Q e = simd::Exp2(base + simd::Load<simd::F64N, K>(g));
+  const Q e = simd::Exp2Short(base + simd::Load<simd::F64N, K>(g));
   if constexpr (M == ChannelModel::kAlHourani) {
     return e / r2;
   } else {

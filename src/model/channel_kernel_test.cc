@@ -123,6 +123,64 @@ TEST(SimdMathTest, Exp2WithinItsBound) {
   std::printf("Exp2: worst relative error %.3g (%.2f u)\n", worst, worst / 0x1p-53);
 }
 
+// The short variants of the §11 kernels, against long double at their stated bounds
+// (simd_math.h): Exp2Short 7.7e-9 relative, Log2Short 1.03e-9 + 2u |log2 x| absolute,
+// AtanRatioShort 1.8e-10 rad absolute.
+TEST(SimdMathTest, ShortVariantsWithinTheirBounds) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> narrow(-200.0, 20.0), half(-0.5, 0.5);
+  std::vector<double> x;
+  for (int j = 0; j < 200000; ++j) x.push_back(narrow(rng));
+  for (int j = 0; j < 50000; ++j) x.push_back(std::round(narrow(rng)) + 0.5 + 1e-3 * half(rng));
+  for (double v : {0.0, 0.5, -0.5, 1023.0, -1022.0}) x.push_back(v);
+  const std::vector<double> e = Map(x, [](const V& v) { return simd::Exp2Short(v); });
+  double worst_exp = 0.0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    const double rel =
+        static_cast<double>(std::fabs(e[j] / std::exp2(static_cast<long double>(x[j])) - 1.0L));
+    worst_exp = std::max(worst_exp, rel);
+    ASSERT_LE(rel, 7.7e-9) << "x = " << x[j];
+  }
+  EXPECT_EQ(Map({-5000.0}, [](const V& v) { return simd::Exp2Short(v); })[0], 0x1p-1022);
+
+  std::vector<double> r = LogUniform(rng, 200000, 1e-2, 1e12);
+  for (double v : {1.0, std::sqrt(0.5), std::sqrt(2.0), 4e8}) r.push_back(v);
+  const std::vector<double> l = Map(r, [](const V& v) { return simd::Log2Short(v); });
+  double worst_log = 0.0;
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    const long double exact = std::log2(static_cast<long double>(r[j]));
+    const double err = static_cast<double>(std::fabs(l[j] - exact));
+    ASSERT_LE(err, 1.03e-9 + 2.3e-16 * std::fabs(static_cast<double>(exact))) << "x = " << r[j];
+    worst_log = std::max(worst_log, err);
+  }
+
+  // atan(d / h) over the kernels' geometry: d in 0 .. 50 km, h in 20 .. 300 m, and the
+  // reduction's boundaries (d = h tan(pi/12), d = h).
+  std::uniform_real_distribution<double> height(20.0, 300.0);
+  std::vector<double> d = LogUniform(rng, 200000, 1e-3, 5e4), h(d.size());
+  for (double& v : h) v = height(rng);
+  for (double v : {0.0, 100.0, 26.794919243112270, 26.794919243112274, 1e9}) {
+    d.push_back(v);
+    h.push_back(100.0);
+  }
+  double worst_atan = 0.0;
+  for (std::size_t j = 0; j < d.size(); j += V::kLanes) {
+    const std::size_t lanes = std::min(V::kLanes, d.size() - j);
+    double out[V::kLanes];
+    simd::Store(out, simd::AtanRatioShort(simd::LoadPartial<1>(&d[j], lanes, 1.0),
+                                          simd::LoadPartial<1>(&h[j], lanes, 1.0)));
+    for (std::size_t k = 0; k < lanes; ++k) {
+      const long double exact =
+          std::atan2(static_cast<long double>(d[j + k]), static_cast<long double>(h[j + k]));
+      const double err = static_cast<double>(std::fabs(out[k] - exact));
+      worst_atan = std::max(worst_atan, err);
+      ASSERT_LE(err, 1.8e-10) << "d = " << d[j + k] << " h = " << h[j + k];
+    }
+  }
+  std::printf("Exp2Short: worst relative %.3g; Log2Short: worst %.3g; AtanRatioShort: worst %.3g\n",
+              worst_exp, worst_log, worst_atan);
+}
+
 // The kernel's d^2 threshold of the antenna floor: theta* = eta sqrt(floor/slope), so with the
 // defaults theta* = 30 sqrt(20/12) = 38.73 deg and the floor starts at d = tan(theta*) h =
 // 0.8018 h. Links on either side must match the reference, whatever the pattern.

@@ -89,9 +89,12 @@ std::vector<Variant> AllVariants() {
   return out;
 }
 
-// The kernel's bound per link for the §11 models (every per-link quantity in double:
-// channel_kernel.cc) and per rate (twice that, through the SINR).
-constexpr double kModelPowerBound = 1e-12;
+// The kernel's bound per link for the §11 models (channel_kernel.cc: the short series of
+// simd_math.h, Exp2Short 7.7e-9 relative, Log2Short 1.03e-9 absolute, AtanRatioShort 1.8e-10
+// rad, in double; the largest term is P_LoS's error times the LoS/NLoS gap in the exponent,
+// <= ~1e-8 x 10.5 log2 units = 7.3e-8 relative for Al-Hourani's highrise) and per rate (twice
+// that, through the SINR).
+constexpr double kModelPowerBound = 2e-7;
 constexpr double kModelRateBound = 2.0 * kModelPowerBound;
 // The paper kernel's bound (single precision per link), for the paper model's isotropic antenna.
 constexpr double kPaperPowerBound = 6.2e-7;
@@ -280,7 +283,6 @@ TEST(ChannelModelsTest, EpisodeThroughputAndEeMatchScalarReference) {
         const double rel_ee = std::fabs(e.fast_ee / e.ref_ee - 1.0);
         EXPECT_LE(rel_bits, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
         EXPECT_LE(rel_ee, 1e-6) << Name(v) << " trial " << trial << ", U = " << uavs;
-        EXPECT_LE(rel_bits, 1e-10) << Name(v) << " trial " << trial << ", U = " << uavs;
         worst = std::max({worst, rel_bits, rel_ee});
       }
     }
@@ -325,30 +327,30 @@ std::uint64_t GoldenHash(const ChannelParams& p) {
 
 TEST(ChannelModelsTest, GoldenBitHashes) {
   const std::vector<std::uint64_t> kGolden{
-      0xebd38734e5bda98dULL,  // al-hourani suburban db-mean cone
-      0xd6483946852ec74fULL,  // al-hourani suburban db-mean isotropic
-      0xbf6def9bca132ac4ULL,  // al-hourani suburban power-mean cone
-      0xf9258227c34e634bULL,  // al-hourani suburban power-mean isotropic
-      0x078735b6f47842e0ULL,  // al-hourani urban db-mean cone
-      0x7f2b4b4c177fc3baULL,  // al-hourani urban db-mean isotropic
-      0xfa370770ee80d6dfULL,  // al-hourani urban power-mean cone
-      0xda2667d3e0ba85c8ULL,  // al-hourani urban power-mean isotropic
-      0x48ddd3c6aa15b66aULL,  // al-hourani dense-urban db-mean cone
-      0xedd5da8e98943808ULL,  // al-hourani dense-urban db-mean isotropic
-      0x62e420f0b1c5296bULL,  // al-hourani dense-urban power-mean cone
-      0x459b7a36066775d4ULL,  // al-hourani dense-urban power-mean isotropic
-      0x54ff5bf252e5dcb0ULL,  // al-hourani highrise-urban db-mean cone
-      0xfeb330fe3e6abadbULL,  // al-hourani highrise-urban db-mean isotropic
-      0x1a1a146b33c43d96ULL,  // al-hourani highrise-urban power-mean cone
-      0xbaa571395c6a8bc0ULL,  // al-hourani highrise-urban power-mean isotropic
-      0xec1d07085363bfe3ULL,  // 3gpp-uma-av db-mean cone
-      0xae97ca33d17811c0ULL,  // 3gpp-uma-av db-mean isotropic
-      0xe86b569e066ceca5ULL,  // 3gpp-uma-av power-mean cone
-      0x258c2829757b2471ULL,  // 3gpp-uma-av power-mean isotropic
-      0xd75c9139d5aba0a6ULL,  // 3gpp-umi-av db-mean cone
-      0x24e71e3f3bf4bbf0ULL,  // 3gpp-umi-av db-mean isotropic
-      0x3e392150df271e71ULL,  // 3gpp-umi-av power-mean cone
-      0x4780037efd87c8b8ULL,  // 3gpp-umi-av power-mean isotropic
+      0x584313b60dcf88ebULL,  // al-hourani suburban db-mean cone
+      0x00233d735b41b4e7ULL,  // al-hourani suburban db-mean isotropic
+      0x792daa69947be6f7ULL,  // al-hourani suburban power-mean cone
+      0x37c0780438308359ULL,  // al-hourani suburban power-mean isotropic
+      0x277842c1f34c9f10ULL,  // al-hourani urban db-mean cone
+      0x15fe3f7bf457003aULL,  // al-hourani urban db-mean isotropic
+      0x0ad86f91ac0135a7ULL,  // al-hourani urban power-mean cone
+      0xa72aa874f04a3a7bULL,  // al-hourani urban power-mean isotropic
+      0xf740b3cdd429e5bdULL,  // al-hourani dense-urban db-mean cone
+      0x3f15642016e993b0ULL,  // al-hourani dense-urban db-mean isotropic
+      0xb0b836ec59d31103ULL,  // al-hourani dense-urban power-mean cone
+      0x00f6368f7cbc6f13ULL,  // al-hourani dense-urban power-mean isotropic
+      0x533a66bba453d3f2ULL,  // al-hourani highrise-urban db-mean cone
+      0x2c5f38e0470acb02ULL,  // al-hourani highrise-urban db-mean isotropic
+      0x01de287678f88cb4ULL,  // al-hourani highrise-urban power-mean cone
+      0x5dd21d86199e7d2fULL,  // al-hourani highrise-urban power-mean isotropic
+      0x9961fb20ec773b43ULL,  // 3gpp-uma-av db-mean cone
+      0x0512628e0f4299d4ULL,  // 3gpp-uma-av db-mean isotropic
+      0xb24c0c459b8f71feULL,  // 3gpp-uma-av power-mean cone
+      0xc4099f7df93e203eULL,  // 3gpp-uma-av power-mean isotropic
+      0x17f4d5ff5eacec13ULL,  // 3gpp-umi-av db-mean cone
+      0xbc1bae4f36639dd8ULL,  // 3gpp-umi-av db-mean isotropic
+      0x94581e7d109cf3d2ULL,  // 3gpp-umi-av power-mean cone
+      0x67b5e956c4c58c60ULL,  // 3gpp-umi-av power-mean isotropic
       0x4cfd0be11994826bULL,  // paper db-mean cone
       0x532634b5c99048d5ULL,  // paper db-mean isotropic
   };

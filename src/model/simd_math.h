@@ -385,6 +385,52 @@ FWUAV_SIMD_INLINE void StorePartial(E* p, const Pack<V, K>& a, std::size_t lanes
   for (std::size_t l = 0; l < lanes; ++l) p[l] = buffer[l];
 }
 
+// a * b + c rounded once per lane (IEEE-754 fusedMultiplyAdd): the FMA instruction where the
+// build has it, else the C library's fma (also correctly rounded), so every build gives the same
+// bits. Only the functions that spell it out use it (the project compiles with
+// -ffp-contract=off: no multiply-add is fused behind the source's back).
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, const Pack<V, K>& b, const Pack<V, K>& c) {
+  Pack<V, K> r;
+#if defined(__AVX512F__)
+  if constexpr (sizeof(V) == 64) {
+    for (std::size_t k = 0; k < K; ++k) {
+      r.v[k] = reinterpret_cast<V>(_mm512_fmadd_pd(reinterpret_cast<__m512d>(a.v[k]),
+                                                   reinterpret_cast<__m512d>(b.v[k]),
+                                                   reinterpret_cast<__m512d>(c.v[k])));
+    }
+    return r;
+  }
+#endif
+#if defined(__FMA__)
+  if constexpr (sizeof(V) == 32) {
+    for (std::size_t k = 0; k < K; ++k) {
+      r.v[k] = reinterpret_cast<V>(_mm256_fmadd_pd(reinterpret_cast<__m256d>(a.v[k]),
+                                                   reinterpret_cast<__m256d>(b.v[k]),
+                                                   reinterpret_cast<__m256d>(c.v[k])));
+    }
+    return r;
+  }
+#endif
+  for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t l = 0; l < sizeof(V) / 8; ++l)
+      r.v[k][l] = std::fma(a.v[k][l], b.v[k][l], c.v[k][l]);
+  }
+  return r;
+}
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, double b, double c) {
+  return Fma(a, Splat<V, K>(b), Splat<V, K>(c));
+}
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, const Pack<V, K>& b, double c) {
+  return Fma(a, b, Splat<V, K>(c));
+}
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, double b, const Pack<V, K>& c) {
+  return Fma(a, Splat<V, K>(b), c);
+}
+
 // Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Sqrt(const Pack<V, K>& x) {
@@ -552,6 +598,70 @@ FWUAV_SIMD_INLINE Pack<V, K> Exp2(const Pack<V, K>& x_in) {
   using I = I64Of<V>;
   const Pack<I, K> n = BitCast<I>(t) - BitCast<I>(Splat<V, K>(kShifter));
   return q * BitCast<V>((n + 1023) << 52);
+}
+
+// Shorter variants for the channel models of model.md §11, whose per-link powers need ~1e-8
+// relative, not ~1e-16 (the per-episode bound is 1e-6; the full-precision functions above cost
+// ~2x the operations). Same reductions, truncated series:
+//
+// Exp2Short(x): 2^f to degree 7 (pairs a0..a3 of Exp2's coefficients): truncation <= (ln 2 /
+// 2)^8 / 8! / (1 - 0.04) = 5.4e-9 absolute, i.e. <= 7.6e-9 relative (2^f >= 2^-1/2), rounding
+// < 3u: |Exp2Short(x) / 2^x - 1| <= 7.7e-9, saturating as Exp2.
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Exp2Short(const Pack<V, K>& x_in) {
+  using P = Pack<V, K>;
+  constexpr double kShifter = 0x1.8p52;
+  const P x = Min(Max(x_in, Splat<V, K>(-1022.0)), Splat<V, K>(1023.0));
+  const P t = x + kShifter;
+  const P f = x - (t - kShifter);
+  const P w = f * f;
+  const P a0 = Fma(f, 0x1.62e42fefa39efp-1, 0x1.0000000000000p+0);
+  const P a1 = Fma(f, 0x1.c6b08d704a0c0p-5, 0x1.ebfbdff82c58fp-3);
+  const P a2 = Fma(f, 0x1.5d87fe78a6731p-10, 0x1.3b2ab6fba4e77p-7);
+  const P a3 = Fma(f, 0x1.ffcbfc588b0c7p-17, 0x1.430912f86c787p-13);
+  const P q = Fma(Fma(a3, w, a2), w * w, Fma(a1, w, a0));
+  using I = I64Of<V>;
+  const Pack<I, K> n = BitCast<I>(t) - BitCast<I>(Splat<V, K>(kShifter));
+  return q * BitCast<V>((n + 1023) << 52);
+}
+// AtanRatioShort(y, x) = atan(y / x) in [0, pi/2] for y >= 0, x > 0, with one division (Atan
+// needs two): with m = min(x, y) and b = max(x, y), atan(m / b) is t = m / b itself or, for
+// m > tan(pi/12) b, pi/6 + atan(t) with t = (sqrt(3) m - b) / (m + sqrt(3) b) (the tangent of
+// the difference, from m and b directly); |t| <= tan(pi/12) = 0.268 either way, and atan t to
+// degree 13 of its alternating series errs by <= |t|^15 / 15 = 1.7e-10; for y > x the result
+// is pi/2 - atan(x / y). Rounding adds a few u (absolute): |error| <= 1.8e-10 radians.
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> AtanRatioShort(const Pack<V, K>& y, const Pack<V, K>& x) {
+  using P = Pack<V, K>;
+  constexpr double kTanPi12 = 0.267949192431122706;  // 2 - sqrt(3)
+  constexpr double kSqrt3 = 1.73205080756887729;
+  const auto swap = y > x;
+  const P m = Select(swap, x, y), b = Select(swap, y, x);
+  const auto mid = m > b * kTanPi12;
+  const P t = Select(mid, m * kSqrt3 - b, m) / Select(mid, b * kSqrt3 + m, b);
+  const P z = t * t;
+  P p = Fma(z, 0x1.3b13b13b13b14p-4, -0x1.745d1745d1746p-4);  // 1/13, -1/11
+  p = Fma(p, z, 0x1.c71c71c71c71cp-4);                        // 1/9
+  p = Fma(p, z, -0x1.2492492492492p-3);                       // -1/7
+  p = Fma(p, z, 0x1.999999999999ap-3);                        // 1/5
+  p = Fma(p, z, -0x1.5555555555555p-2);                       // -1/3
+  const P a = Fma(t, p * z, t);
+  const P r = Select(mid, a + 0.523598775598298873, a);  // pi/6
+  return Select(swap, 1.57079632679489661923 - r, r);
+}
+// Log2Short(x): ln z = 2 atanh(s) summed to s^9: the remainder is <= 2 |s|^11 / 11 / (1 - s^2)
+// = 7.1e-10 at the ends of the range (|s| <= 0.17158), so |Log2Short(x) - log2 x| <= 1.03e-9 +
+// 2u |log2 x| (times log2(e), plus Log2's rounding terms).
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Log2Short(const Pack<V, K>& x) {
+  const Log2Split<K, V> split = Log2Start(x);
+  const Pack<V, K> w = split.s * split.s;
+  const Pack<V, K> w2 = w * w;
+  // 2/(2i+1), i = 0..4, correctly rounded.
+  const Pack<V, K> a0 = Fma(w, 0x1.5555555555555p-1, 0x1.0000000000000p+1);
+  const Pack<V, K> a1 = Fma(w, 0x1.2492492492492p-2, 0x1.999999999999ap-2);
+  const Pack<V, K> ln_z = split.s * Fma(Fma(w2, 0x1.c71c71c71c71cp-3, a1), w2, a0);
+  return Fma(ln_z, Splat<V, K>(0x1.71547652b82fep+0), split.k);  // log2(e)
 }
 
 }  // namespace fwuav::simd

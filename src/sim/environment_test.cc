@@ -66,7 +66,8 @@ TEST(EnvironmentTest, MeasuresWithTheSelectedChannelModel) {
         ASSERT_EQ(env.serving_uav()[j], own);
         const double bits = ThroughputBits(Sinr(s[own], s[1 - own], world.channel),
                                            world.flight.timestep_s, world.channel);
-        EXPECT_NEAR(env.throughput_bits()[own] / bits, 1.0, 1e-12)
+        // 4e-7: twice the §11 kernels' 2e-7 per power (channel_models_test.cc), via the SINR.
+        EXPECT_NEAR(env.throughput_bits()[own] / bits, 1.0, 4e-7)
             << static_cast<int>(model) << " " << static_cast<int>(los);
       }
     }
@@ -103,7 +104,8 @@ TEST(EnvironmentTest, SampledChannelUsesTheTrialsSeed) {
           ThroughputBits(Sinr(s[own], s[1 - own], keyed), world.flight.timestep_s, keyed);
     }
     for (int i = 0; i < 2; ++i) {
-      EXPECT_NEAR(env.throughput_bits()[i], expected[i], 1e-12 * expected[i])
+      // 4e-8: twice the sampled kernels' 2e-8 per power (channel_draws_test.cc).
+      EXPECT_NEAR(env.throughput_bits()[i], expected[i], 4e-8 * expected[i])
           << static_cast<int>(model) << " " << i;
     }
   }
