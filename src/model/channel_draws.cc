@@ -33,7 +33,7 @@ std::int32_t ClampedFloor(double v, double lo, double hi) {
 template <bool kShadowing>
 void DrawLinksOf(std::uint32_t key0, std::uint32_t key1, std::uint32_t first_user,
                  std::size_t count, const ChannelCell& cell, double* u_los, double* normal) {
-  using UV = draws::Vec<draws::kNativeBytes>::U;
+  using UV = simd::VectorTypes<simd::kNativeIntBytes>::U64;
   constexpr std::size_t kLanes = sizeof(UV) / 8;
   // 4 vectors per block (16 users with AVX2, the kernel's group): BM_DrawLinks with shadowing
   // took 21.5 cycles per link with 4, 29.5 with 2 and 30.7 with 1 (Zen 3; the longer block

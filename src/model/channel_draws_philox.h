@@ -1,6 +1,7 @@
 // Philox4x32-10 over lanes of users and the draws of a block of users (DrawLinks,
 // channel_draws.h): the integer half of the vector code, beside channel_draws_simd.h's
-// floating-point half. Every operation is an exact integer operation, so the words are
+// floating-point half, on the packs of simd_pack.h (its MulWide is the pmuludq multiply, LowHigh
+// the blend of Uniform53). Every operation is an exact integer operation, so the words are
 // Random123's whatever the lane width, build type or instruction set (tested against
 // r123::Philox4x32_R<10> on random counters and keys, channel_draws_simd_test.cc).
 #ifndef FWUAV_MODEL_CHANNEL_DRAWS_PHILOX_H_
@@ -15,36 +16,6 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace fwuav::draws {
-
-// The full 64-bit product of the low 32 bits of each lane (pmuludq). GCC 12 does not form
-// pmuludq from the masked product, which then costs three multiplies; the intrinsics are the
-// same exact integer operation. kGeneric forces the masked product (tests).
-template <bool kGeneric, typename U>
-FWUAV_DRAWS_INLINE U MulWide(U a, U b) {
-  if constexpr (!kGeneric) {
-#if defined(__AVX512F__)
-    if constexpr (sizeof(U) == 64) {
-      // (The zero-masked form with a full mask: GCC 12 warns about the plain one's undefined
-      // source.)
-      return reinterpret_cast<U>(
-          _mm512_maskz_mul_epu32(0xff, reinterpret_cast<__m512i>(a), reinterpret_cast<__m512i>(b)));
-    }
-#endif
-#if defined(__AVX2__)
-    if constexpr (sizeof(U) == 32) {
-      return reinterpret_cast<U>(
-          _mm256_mul_epu32(reinterpret_cast<__m256i>(a), reinterpret_cast<__m256i>(b)));
-    }
-#endif
-#if defined(__SSE2__)
-    if constexpr (sizeof(U) == 16) {
-      return reinterpret_cast<U>(
-          _mm_mul_epu32(reinterpret_cast<__m128i>(a), reinterpret_cast<__m128i>(b)));
-    }
-#endif
-  }
-  return (a & 0xffffffffULL) * (b & 0xffffffffULL);
-}
 
 // Philox4x32-10 (Salmon et al., SC'11; Random123's philox4x32 with its constants and round
 // order). A lane is one call: 64-bit lanes hold the 32-bit words in their low halves. Per round
@@ -61,7 +32,7 @@ struct RoundKeys {
   UV k0[10], k1[10];
 };
 template <typename UV>
-FWUAV_DRAWS_INLINE RoundKeys<UV> MakeRoundKeys(std::uint32_t key0, std::uint32_t key1) {
+FWUAV_SIMD_INLINE RoundKeys<UV> MakeRoundKeys(std::uint32_t key0, std::uint32_t key1) {
   RoundKeys<UV> r;
   for (std::uint32_t round = 0; round < 10; ++round) {
     r.k0[round] = UV{} + static_cast<std::uint32_t>(key0 + round * kPhiloxW0);
@@ -70,28 +41,35 @@ FWUAV_DRAWS_INLINE RoundKeys<UV> MakeRoundKeys(std::uint32_t key0, std::uint32_t
   return r;
 }
 
+// Each register of a xor'ed with one round key.
+template <typename UV, std::size_t K>
+FWUAV_SIMD_INLINE simd::Pack<UV, K> XorKey(const simd::Pack<UV, K>& a, const UV& key) {
+  simd::Pack<UV, K> r;
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] ^ key;
+  return r;
+}
+
 // Rounds first..9 on K vectors of counters c[i] (word i; high halves ignored). Without masking.
 template <bool kGeneric, std::size_t kFirst, typename UV, std::size_t K>
-FWUAV_DRAWS_INLINE void PhiloxRounds(Pack<UV, K> (&c)[4], const RoundKeys<UV>& keys) {
-  const UV m0 = UV{} + kPhiloxM0, m1 = UV{} + kPhiloxM1;
+FWUAV_SIMD_INLINE void PhiloxRounds(simd::Pack<UV, K> (&c)[4], const RoundKeys<UV>& keys) {
+  using P = simd::Pack<UV, K>;
+  const P m0 = simd::Splat<UV, K>(kPhiloxM0), m1 = simd::Splat<UV, K>(kPhiloxM1);
 #pragma GCC unroll 10
   for (std::size_t round = kFirst; round < 10; ++round) {
-#pragma GCC unroll 16
-    for (std::size_t k = 0; k < K; ++k) {
-      const UV p0 = MulWide<kGeneric>(c[0].v[k], m0);
-      const UV p1 = MulWide<kGeneric>(c[2].v[k], m1);
-      c[0].v[k] = (p1 >> 32) ^ c[1].v[k] ^ keys.k0[round];
-      c[2].v[k] = (p0 >> 32) ^ c[3].v[k] ^ keys.k1[round];
-      c[1].v[k] = p1;  // lo1 (high half: hi1, ignored)
-      c[3].v[k] = p0;  // lo0
-    }
+    const P p0 = simd::MulWide<kGeneric>(c[0], m0);
+    const P p1 = simd::MulWide<kGeneric>(c[2], m1);
+    c[0] = XorKey((p1 >> 32) ^ c[1], keys.k0[round]);
+    c[2] = XorKey((p0 >> 32) ^ c[3], keys.k1[round]);
+    c[1] = p1;  // lo1 (high half: hi1, ignored)
+    c[3] = p0;  // lo0
   }
 }
 
 // Philox4x32-10 of arbitrary counters: c[i] = counter word i (low 32 bits) in, output word i
 // out (high bits zero).
 template <bool kGeneric = false, typename UV, std::size_t K>
-FWUAV_DRAWS_INLINE void Philox4x32x10(Pack<UV, K> (&c)[4], std::uint32_t key0, std::uint32_t key1) {
+FWUAV_SIMD_INLINE void Philox4x32x10(simd::Pack<UV, K> (&c)[4], std::uint32_t key0,
+                                     std::uint32_t key1) {
   PhiloxRounds<kGeneric, 0>(c, MakeRoundKeys<UV>(key0, key1));
   for (auto& word : c) word = word & 0xffffffffULL;
 }
@@ -110,8 +88,8 @@ struct CellWords {
   std::uint64_t hi_k1;  // hi(M0 a) ^ k1[1]
   std::uint64_t lo_k2;  // lo(M0 a) ^ k1[2]
 };
-FWUAV_DRAWS_INLINE CellWords MakeCellWords(std::uint32_t key0, std::uint32_t key1, std::uint32_t x,
-                                           std::uint32_t y, std::uint32_t w) {
+FWUAV_SIMD_INLINE CellWords MakeCellWords(std::uint32_t key0, std::uint32_t key1, std::uint32_t x,
+                                          std::uint32_t y, std::uint32_t w) {
   const std::uint64_t py = std::uint64_t{kPhiloxM1} * y;
   const std::uint32_t a = static_cast<std::uint32_t>(py >> 32) ^ x ^ key0;
   const std::uint64_t pa = std::uint64_t{kPhiloxM0} * a;
@@ -122,49 +100,27 @@ FWUAV_DRAWS_INLINE CellWords MakeCellWords(std::uint32_t key0, std::uint32_t key
 // Round 0's product M0 user, the one lane-dependent part of round 0 and the same for both
 // purposes.
 template <bool kGeneric = false, typename UV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<UV, K> UserProducts(const Pack<UV, K>& users) {
-  Pack<UV, K> q0;
-  for (std::size_t k = 0; k < K; ++k) q0.v[k] = MulWide<kGeneric>(users.v[k], UV{} + kPhiloxM0);
-  return q0;
+FWUAV_SIMD_INLINE simd::Pack<UV, K> UserProducts(const simd::Pack<UV, K>& users) {
+  return simd::MulWide<kGeneric>(users, simd::Splat<UV, K>(kPhiloxM0));
 }
 // The output words for the users of q0 = UserProducts(users) (low 32 bits; the high halves are
 // NOT masked: callers read the low 32 bits only).
 template <bool kGeneric = false, typename UV, std::size_t K>
-FWUAV_DRAWS_INLINE void CellPhiloxWords(const RoundKeys<UV>& keys, const CellWords& cw,
-                                        const Pack<UV, K>& q0, Pack<UV, K> (&c)[4]) {
-  const UV m0 = UV{} + kPhiloxM0, m1 = UV{} + kPhiloxM1;
-  const UV w_k1 = UV{} + cw.w_k1, lo_k0 = UV{} + cw.lo_k0, hi_k1 = UV{} + cw.hi_k1;
-  for (std::size_t k = 0; k < K; ++k) {
-    const UV q1 = MulWide<kGeneric>((q0.v[k] >> 32) ^ w_k1, m1);  // round 1 (round 0's word 2)
-    c[0].v[k] = (q1 >> 32) ^ lo_k0;
-    c[1].v[k] = q1;
-    c[2].v[k] = q0.v[k] ^ hi_k1;
-  }
-  const UV lo_k2 = UV{} + cw.lo_k2;
-  for (std::size_t k = 0; k < K; ++k) {  // round 2
-    const UV p0 = MulWide<kGeneric>(c[0].v[k], m0);
-    const UV p1 = MulWide<kGeneric>(c[2].v[k], m1);
-    c[0].v[k] = (p1 >> 32) ^ c[1].v[k] ^ keys.k0[2];
-    c[2].v[k] = (p0 >> 32) ^ lo_k2;
-    c[1].v[k] = p1;
-    c[3].v[k] = p0;
-  }
+FWUAV_SIMD_INLINE void CellPhiloxWords(const RoundKeys<UV>& keys, const CellWords& cw,
+                                       const simd::Pack<UV, K>& q0, simd::Pack<UV, K> (&c)[4]) {
+  using P = simd::Pack<UV, K>;
+  const P m0 = simd::Splat<UV, K>(kPhiloxM0), m1 = simd::Splat<UV, K>(kPhiloxM1);
+  const P q1 = simd::MulWide<kGeneric>((q0 >> 32) ^ cw.w_k1, m1);  // round 1 (round 0's word 2)
+  c[0] = (q1 >> 32) ^ cw.lo_k0;
+  c[1] = q1;
+  c[2] = q0 ^ cw.hi_k1;
+  const P p0 = simd::MulWide<kGeneric>(c[0], m0);  // round 2
+  const P p1 = simd::MulWide<kGeneric>(c[2], m1);
+  c[0] = XorKey((p1 >> 32) ^ c[1], keys.k0[2]);
+  c[2] = (p0 >> 32) ^ cw.lo_k2;
+  c[1] = p1;
+  c[3] = p0;
   PhiloxRounds<kGeneric, 3>(c, keys);
-}
-
-// Per 64-bit lane: the low 32 bits of a, the high 32 bits of b (one vpblendd).
-template <typename UV>
-FWUAV_DRAWS_INLINE UV LowHigh(UV a, UV b) {
-  using W = WOf<UV>;
-  const W wa = reinterpret_cast<W>(a), wb = reinterpret_cast<W>(b);
-  if constexpr (sizeof(UV) == 16) {
-    return reinterpret_cast<UV>(__builtin_shufflevector(wa, wb, 0, 5, 2, 7));
-  } else if constexpr (sizeof(UV) == 32) {
-    return reinterpret_cast<UV>(__builtin_shufflevector(wa, wb, 0, 9, 2, 11, 4, 13, 6, 15));
-  } else {
-    return reinterpret_cast<UV>(
-        __builtin_shufflevector(wa, wb, 0, 17, 2, 19, 4, 21, 6, 23, 8, 25, 10, 27, 12, 29, 14, 31));
-  }
 }
 
 // (hi * 2^32 + lo) >> 11 times 2^-53 per lane, from the low 32 bits of lo and hi: the scalar
@@ -173,24 +129,22 @@ FWUAV_DRAWS_INLINE UV LowHigh(UV a, UV b) {
 // less 1/2 (both subtractions exact), and their sum is a multiple of 2^-53 below 1. (lo >> 11
 // is a 32-bit lane shift: the high half's bits it shifts in are replaced by the exponent.)
 template <typename DV, typename UV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<DV, K> Uniform53(const Pack<UV, K>& lo, const Pack<UV, K>& hi) {
-  using W = WOf<UV>;
-  const UV two20 = UV{} + 0x4130000000000000ULL, half = UV{} + 0x3fe0000000000000ULL;
-  Pack<DV, K> r;
-  for (std::size_t k = 0; k < K; ++k) {
-    const DV a = reinterpret_cast<DV>(LowHigh(hi.v[k], two20)) - 0x1p20;
-    const UV lo11 = reinterpret_cast<UV>(reinterpret_cast<W>(lo.v[k]) >> 11);
-    const DV b = reinterpret_cast<DV>(LowHigh(lo11, half)) - 0.5;
-    r.v[k] = a + b;
-  }
-  return r;
+FWUAV_SIMD_INLINE simd::Pack<DV, K> Uniform53(const simd::Pack<UV, K>& lo,
+                                              const simd::Pack<UV, K>& hi) {
+  using P = simd::Pack<UV, K>;
+  const P two20 = simd::Splat<UV, K>(0x4130000000000000ULL);
+  const P half = simd::Splat<UV, K>(0x3fe0000000000000ULL);
+  const simd::Pack<DV, K> a = simd::BitCast<DV>(simd::LowHigh(hi, two20)) - 0x1p20;
+  const P lo11 = simd::BitCast<UV>(simd::BitCast<simd::U32WOf<UV>>(lo) >> 11);
+  const simd::Pack<DV, K> b = simd::BitCast<DV>(simd::LowHigh(lo11, half)) - 0.5;
+  return a + b;
 }
 
 // Users first_user + l for the lanes l of K vectors (uint32, wrapping).
 template <typename UV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<UV, K> Users(std::uint32_t first_user) {
+FWUAV_SIMD_INLINE simd::Pack<UV, K> Users(std::uint32_t first_user) {
   constexpr std::size_t kLanes = sizeof(UV) / 8;
-  Pack<UV, K> users;
+  simd::Pack<UV, K> users;
   for (std::size_t k = 0; k < K; ++k) {
     UV lanes{};
     for (std::size_t l = 0; l < kLanes; ++l) lanes[l] = k * kLanes + l;
@@ -206,9 +160,9 @@ struct CellDraws {
   CellWords los, shadowing;
 };
 template <typename UV>
-FWUAV_DRAWS_INLINE CellDraws<UV> MakeCellDraws(const RoundKeys<UV>& keys, std::uint32_t key0,
-                                               std::uint32_t key1, std::uint32_t x, std::uint32_t y,
-                                               std::uint32_t h8) {
+FWUAV_SIMD_INLINE CellDraws<UV> MakeCellDraws(const RoundKeys<UV>& keys, std::uint32_t key0,
+                                              std::uint32_t key1, std::uint32_t x, std::uint32_t y,
+                                              std::uint32_t h8) {
   return {keys, MakeCellWords(key0, key1, x, y, h8 | 0u),  // purpose 0: the LoS uniform
           MakeCellWords(key0, key1, x, y, h8 | 1u)};       // purpose 1: the shadowing
 }
@@ -216,18 +170,18 @@ FWUAV_DRAWS_INLINE CellDraws<UV> MakeCellDraws(const RoundKeys<UV>& keys, std::u
 // The draws of users first_user + l for the lanes l of K vectors: u_los[l] and, if kShadowing,
 // normal[l], as channel_draws.h lays them out.
 template <std::size_t K, bool kShadowing, bool kGeneric = false, typename UV>
-FWUAV_DRAWS_INLINE void DrawBlock(const CellDraws<UV>& cell, std::uint32_t first_user,
-                                  double* u_los, double* normal) {
-  using DV = typename Vec<sizeof(UV)>::D;
-  const Pack<UV, K> q0 = UserProducts<kGeneric>(Users<UV, K>(first_user));
-  Pack<UV, K> c[4];
+FWUAV_SIMD_INLINE void DrawBlock(const CellDraws<UV>& cell, std::uint32_t first_user, double* u_los,
+                                 double* normal) {
+  using DV = simd::F64Of<UV>;
+  const simd::Pack<UV, K> q0 = UserProducts<kGeneric>(Users<UV, K>(first_user));
+  simd::Pack<UV, K> c[4];
   CellPhiloxWords<kGeneric>(cell.keys, cell.los, q0, c);
-  Store(u_los, Uniform53<DV>(c[0], c[1]));
+  simd::Store(u_los, Uniform53<DV>(c[0], c[1]));
   if constexpr (kShadowing) {
     CellPhiloxWords<kGeneric>(cell.keys, cell.shadowing, q0, c);
-    const Pack<DV, K> u1 = 1.0 - Uniform53<DV>(c[0], c[1]);  // exact, in (0, 1]
-    const Pack<DV, K> u2 = Uniform53<DV>(c[2], c[3]);
-    Store(normal, BoxMuller(u1, u2));
+    const simd::Pack<DV, K> u1 = 1.0 - Uniform53<DV>(c[0], c[1]);  // exact, in (0, 1]
+    const simd::Pack<DV, K> u2 = Uniform53<DV>(c[2], c[3]);
+    simd::Store(normal, BoxMuller(u1, u2));
   }
 }
 

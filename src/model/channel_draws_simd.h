@@ -1,6 +1,8 @@
 // The vector code behind DrawLinks (channel_draws.h, model.md §11), floating-point half:
-// Box-Muller's logarithm and cosine in double precision with a fixed operation sequence, on
-// packs of GCC vector-extension registers (channel_draws_philox.h has Philox and the uniforms).
+// Box-Muller's logarithm and cosine in double precision with a fixed operation sequence, on the
+// packs of simd_pack.h (the pack layer it shares with the channel kernel: Pack, its operators,
+// BitCast, SelectBySign, Sqrt; channel_draws_philox.h has Philox and the uniforms). Ln is not
+// simd_math.h's Log2: a longer series and a split ln 2 for a 6u relative bound.
 //
 // Why hand-written: speed and bit-exactness. The scalar loop it replaced (Random123 per link,
 // then libm's log and cos) took ~125 cycles per 3GPP link of a 16-user DrawLinks call on Zen 3
@@ -13,8 +15,8 @@
 // operations, written out in GCC vector extensions (no FMA is formed: the project compiles with
 // -ffp-contract=off, no fast-math), so the results are the same bits whatever the lane width
 // (16, 32 or 64 bytes), the build type (-O0, -O3, sanitizers) or the instruction set: the
-// intrinsics (sqrt, blendv, pmuludq) are single exact operations with generic fallbacks, which
-// the portable build uses where SSE2 has none.
+// intrinsics (simd_pack.h's sqrt, blendv, pmuludq) are single exact operations with generic
+// fallbacks, which the portable build uses where SSE2 has none.
 //
 // Error bounds (u = 2^-53; derivations at each function, checked against long double over 10^6
 // points of the uniforms' grid in channel_draws_simd_test.cc, measured maxima in brackets):
@@ -27,14 +29,10 @@
 #ifndef FWUAV_MODEL_CHANNEL_DRAWS_SIMD_H_
 #define FWUAV_MODEL_CHANNEL_DRAWS_SIMD_H_
 
-#if defined(__SSE2__) || defined(__AVX2__) || defined(__AVX512F__)
-#include <immintrin.h>
-#endif
-
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <type_traits>
+
+#include "model/simd_pack.h"
 
 // 32- and 64-byte vector arguments change the calling convention where AVX(-512) is not
 // enabled; every function here is inlined, so no such call exists.
@@ -42,132 +40,6 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace fwuav::draws {
-
-#define FWUAV_DRAWS_INLINE inline __attribute__((always_inline))
-
-// Vectors of 64-bit lanes by size in bytes.
-template <std::size_t Bytes>
-struct Vec;
-template <>
-struct Vec<16> {
-  using U = std::uint64_t __attribute__((vector_size(16)));
-  using D = double __attribute__((vector_size(16)));
-  using W = std::uint32_t __attribute__((vector_size(16)));  // 32-bit lanes
-};
-template <>
-struct Vec<32> {
-  using U = std::uint64_t __attribute__((vector_size(32)));
-  using D = double __attribute__((vector_size(32)));
-  using W = std::uint32_t __attribute__((vector_size(32)));  // 32-bit lanes
-};
-template <>
-struct Vec<64> {
-  using U = std::uint64_t __attribute__((vector_size(64)));
-  using D = double __attribute__((vector_size(64)));
-  using W = std::uint32_t __attribute__((vector_size(64)));  // 32-bit lanes
-};
-
-// The native width for integer work: 64 bytes with AVX-512, 32 with AVX2, else 16 (SSE2 or the
-// generic lowering). It changes no per-lane operation, so it changes no result.
-#if defined(__AVX512F__)
-inline constexpr std::size_t kNativeBytes = 64;
-#elif defined(__AVX2__)
-inline constexpr std::size_t kNativeBytes = 32;
-#else
-inline constexpr std::size_t kNativeBytes = 16;
-#endif
-
-template <typename DV>
-using UOf = typename Vec<sizeof(DV)>::U;
-template <typename UV>
-using WOf = typename Vec<sizeof(UV)>::W;
-template <typename V>
-using ElementOf = std::remove_cvref_t<decltype(V{}[0])>;
-
-// K vectors of one type: each operator applies one operation to every lane of every vector, the
-// K vectors in turn, so that program order interleaves K independent dependency chains.
-template <typename V, std::size_t K>
-struct Pack {
-  V v[K];
-};
-
-template <typename S>
-concept Scalar = std::is_arithmetic_v<S>;
-
-#define FWUAV_DRAWS_BINARY(op)                                                           \
-  template <typename V, std::size_t K>                                                   \
-  FWUAV_DRAWS_INLINE Pack<V, K> operator op(const Pack<V, K>& a, const Pack<V, K>& b) {  \
-    Pack<V, K> r;                                                                        \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op b.v[k];                       \
-    return r;                                                                            \
-  }                                                                                      \
-  template <typename V, std::size_t K, Scalar S>                                         \
-  FWUAV_DRAWS_INLINE Pack<V, K> operator op(const Pack<V, K>& a, S b) {                  \
-    Pack<V, K> r;                                                                        \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op static_cast<ElementOf<V>>(b); \
-    return r;                                                                            \
-  }                                                                                      \
-  template <typename V, std::size_t K, Scalar S>                                         \
-  FWUAV_DRAWS_INLINE Pack<V, K> operator op(S a, const Pack<V, K>& b) {                  \
-    Pack<V, K> r;                                                                        \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = static_cast<ElementOf<V>>(a) op b.v[k]; \
-    return r;                                                                            \
-  }
-FWUAV_DRAWS_BINARY(+)
-FWUAV_DRAWS_BINARY(-)
-FWUAV_DRAWS_BINARY(*)
-FWUAV_DRAWS_BINARY(/)
-FWUAV_DRAWS_BINARY(&)
-FWUAV_DRAWS_BINARY(|)
-FWUAV_DRAWS_BINARY(^)
-FWUAV_DRAWS_BINARY(<<)
-FWUAV_DRAWS_BINARY(>>)
-#undef FWUAV_DRAWS_BINARY
-
-// Bit reinterpretation.
-template <typename To, typename V, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<To, K> As(const Pack<V, K>& a) {
-  static_assert(sizeof(To) == sizeof(V));
-  Pack<To, K> r;
-  for (std::size_t k = 0; k < K; ++k) r.v[k] = reinterpret_cast<To>(a.v[k]);
-  return r;
-}
-template <typename V, std::size_t K, typename E>
-FWUAV_DRAWS_INLINE void Store(E* p, const Pack<V, K>& a) {
-  static_assert(sizeof(V) % sizeof(E) == 0);
-  for (std::size_t k = 0; k < K; ++k)
-    std::memcpy(p + k * (sizeof(V) / sizeof(E)), &a.v[k], sizeof(V));
-}
-
-// a where the sign bit of mask's lane is set, else b (vblendvpd: a bit selection).
-template <typename DV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<DV, K> SelectBySign(const Pack<UOf<DV>, K>& mask, const Pack<DV, K>& a,
-                                            const Pack<DV, K>& b) {
-  Pack<DV, K> r;
-  for (std::size_t k = 0; k < K; ++k) {
-#if defined(__AVX__)
-    if constexpr (sizeof(DV) == 32) {
-      r.v[k] = reinterpret_cast<DV>(_mm256_blendv_pd(reinterpret_cast<__m256d>(b.v[k]),
-                                                     reinterpret_cast<__m256d>(a.v[k]),
-                                                     reinterpret_cast<__m256d>(mask.v[k])));
-      continue;
-    }
-#endif
-#if defined(__SSE4_1__)
-    if constexpr (sizeof(DV) == 16) {
-      r.v[k] = reinterpret_cast<DV>(_mm_blendv_pd(reinterpret_cast<__m128d>(b.v[k]),
-                                                  reinterpret_cast<__m128d>(a.v[k]),
-                                                  reinterpret_cast<__m128d>(mask.v[k])));
-      continue;
-    }
-#endif
-    using UV = UOf<DV>;
-    const UV m = UV{} - (mask.v[k] >> 63);  // all ones where the sign bit is set
-    r.v[k] = reinterpret_cast<DV>((reinterpret_cast<UV>(a.v[k]) & m) |
-                                  (reinterpret_cast<UV>(b.v[k]) & ~m));
-  }
-  return r;
-}
 
 // ln x for positive normal x (Box-Muller's x = u1 in [2^-53, 1]). x = 2^k z with z in
 // [sqrt(1/2), sqrt 2) (musl's exponent split; k to double by the 2^52 shifter, exact), then
@@ -184,18 +56,18 @@ FWUAV_DRAWS_INLINE Pack<DV, K> SelectBySign(const Pack<UOf<DV>, K>& mask, const 
 // dependency chain: the draws were latency-bound (a Horner Ln and Cos2Pi ran at ~2.4 operations
 // per cycle of Zen 3's 4).
 template <typename DV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<DV, K> Ln(const Pack<DV, K>& x) {
-  using D = Pack<DV, K>;
-  using U = Pack<UOf<DV>, K>;
+FWUAV_SIMD_INLINE simd::Pack<DV, K> Ln(const simd::Pack<DV, K>& x) {
+  using D = simd::Pack<DV, K>;
+  using U = simd::Pack<simd::U64Of<DV>, K>;
   constexpr std::uint64_t kSqrtHalfBits = 0x3fe6a09e667f3bcdULL;
   constexpr std::uint64_t kExponentMask = 0xfff0000000000000ULL;
   constexpr std::uint64_t kShifterBits = 0x4330000000000000ULL;  // 2^52
-  const U ix = As<UOf<DV>>(x);
+  const U ix = simd::BitCast<simd::U64Of<DV>>(x);
   const U tmp = ix - kSqrtHalfBits;
-  const D z = As<DV>(ix - (tmp & kExponentMask));
+  const D z = simd::BitCast<DV>(ix - (tmp & kExponentMask));
   // tmp + 1024 * 2^52 does not wrap for positive normal x: its top 12 bits are k + 1024.
   const U biased = (tmp + (std::uint64_t{1024} << 52)) >> 52;
-  const D k = As<DV>(biased | kShifterBits) - (0x1p52 + 1024.0);
+  const D k = simd::BitCast<DV>(biased | kShifterBits) - (0x1p52 + 1024.0);
   const D s = (z - 1.0) / (z + 1.0);
   const D w = s * s;
   const D w2 = w * w;
@@ -228,9 +100,9 @@ FWUAV_DRAWS_INLINE Pack<DV, K> Ln(const Pack<DV, K>& x) {
 // and the addition u, on a value >= 0.707: <= 3.3u. So |Cos2Pi(v) / cos(2 pi v) - 1| < 4u
 // = 4.4e-16, with exact zeros at v = 1/4, 3/4.
 template <typename DV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<DV, K> Cos2Pi(const Pack<DV, K>& v) {
-  using D = Pack<DV, K>;
-  using U = Pack<UOf<DV>, K>;
+FWUAV_SIMD_INLINE simd::Pack<DV, K> Cos2Pi(const simd::Pack<DV, K>& v) {
+  using D = simd::Pack<DV, K>;
+  using U = simd::Pack<simd::U64Of<DV>, K>;
   constexpr double kShifter = 0x1.8p52 + 1.0;
   const D r = v * 4.0;
   const D t = r + kShifter;
@@ -252,44 +124,19 @@ FWUAV_DRAWS_INLINE Pack<DV, K> Cos2Pi(const Pack<DV, K>& v) {
   const D cf1 = ce3 * y2 + ce2;
   const D cos = y * (cf1 * y4 + cf0) + 1.0;
   // q + 1 in t's low bits: bit 0 set (q even) takes cos, bit 1 set (q mod 4 = 1, 2) negates.
-  const U q1 = As<UOf<DV>>(t);
+  const U q1 = simd::BitCast<simd::U64Of<DV>>(t);
   const U sign = (q1 << 62) & 0x8000000000000000ULL;
-  return As<DV>(As<UOf<DV>>(SelectBySign(q1 << 63, cos, sin)) ^ sign);
-}
-
-// Correctly rounded square root per lane (one IEEE operation however it is compiled).
-template <typename DV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<DV, K> Sqrt(Pack<DV, K> x) {
-  for (DV& d : x.v) {
-#if defined(__AVX512F__)
-    if constexpr (sizeof(DV) == 64) {
-      d = reinterpret_cast<DV>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(d)));
-      continue;
-    }
-#endif
-#if defined(__AVX__)
-    if constexpr (sizeof(DV) == 32) {
-      d = reinterpret_cast<DV>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(d)));
-      continue;
-    }
-#endif
-#if defined(__SSE2__)
-    if constexpr (sizeof(DV) == 16) {
-      d = reinterpret_cast<DV>(_mm_sqrt_pd(reinterpret_cast<__m128d>(d)));
-      continue;
-    }
-#endif
-    for (std::size_t l = 0; l < sizeof(DV) / 8; ++l) d[l] = __builtin_sqrt(d[l]);
-  }
-  return x;
+  return simd::BitCast<DV>(simd::BitCast<simd::U64Of<DV>>(simd::SelectBySign(q1 << 63, cos, sin)) ^
+                           sign);
 }
 
 // Box-Muller's standard normal sqrt(-2 ln u1) cos(2 pi u2), u1 in (0, 1], u2 in [0, 1): -2 Ln
 // is exact scaling, the square root halves Ln's relative error (3u) and rounds once (u), and
 // the product adds Cos2Pi's 4u and one rounding: relative error <= 9u = 1.0e-15.
 template <typename DV, std::size_t K>
-FWUAV_DRAWS_INLINE Pack<DV, K> BoxMuller(const Pack<DV, K>& u1, const Pack<DV, K>& u2) {
-  return Sqrt(Ln(u1) * -2.0) * Cos2Pi(u2);
+FWUAV_SIMD_INLINE simd::Pack<DV, K> BoxMuller(const simd::Pack<DV, K>& u1,
+                                              const simd::Pack<DV, K>& u2) {
+  return simd::Sqrt(Ln(u1) * -2.0) * Cos2Pi(u2);
 }
 
 }  // namespace fwuav::draws

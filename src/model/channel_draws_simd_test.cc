@@ -39,11 +39,11 @@ double UniformOf(std::uint32_t lo, std::uint32_t hi) {  // the scalar definition
 // call; kGeneric: without the pmuludq intrinsics.
 template <std::size_t Bytes, bool kGeneric>
 void CheckPhiloxAgainstRandom123(std::mt19937_64& rng, int calls) {
-  using UV = typename draws::Vec<Bytes>::U;
+  using UV = typename simd::VectorTypes<Bytes>::U64;
   constexpr std::size_t kLanes = Bytes / 8, kK = 2;
   for (int call = 0; call < calls; ++call) {
     const auto key0 = static_cast<std::uint32_t>(rng()), key1 = static_cast<std::uint32_t>(rng());
-    draws::Pack<UV, kK> c[4];
+    simd::Pack<UV, kK> c[4];
     std::vector<Words> ctr(kK * kLanes);
     for (std::size_t k = 0; k < kK; ++k) {
       for (std::size_t l = 0; l < kLanes; ++l) {
@@ -76,8 +76,8 @@ TEST(ChannelDrawsSimdTest, VectorPhiloxMatchesRandom123) {
   CheckPhiloxAgainstRandom123<64, false>(rng, 625);
   CheckPhiloxAgainstRandom123<64, true>(rng, 625);
   // Random123's known answer (kat_vectors: counter, key all ones).
-  using UV = draws::Vec<32>::U;
-  draws::Pack<UV, 1> c[4];
+  using UV = simd::VectorTypes<32>::U64;
+  simd::Pack<UV, 1> c[4];
   for (auto& w : c) w.v[0] = UV{} + 0xffffffffULL;
   draws::Philox4x32x10(c, 0xffffffff, 0xffffffff);
   EXPECT_EQ(c[0].v[0][3], 0x408f276du);
@@ -88,7 +88,7 @@ TEST(ChannelDrawsSimdTest, VectorPhiloxMatchesRandom123) {
 // counter (user, x, y, w), for random keys, cells, purposes and users (10^4 links per width).
 template <std::size_t Bytes, bool kGeneric>
 void CheckCellPhilox(std::mt19937_64& rng, int calls) {
-  using UV = typename draws::Vec<Bytes>::U;
+  using UV = typename simd::VectorTypes<Bytes>::U64;
   constexpr std::size_t kLanes = Bytes / 8, kK = 2;
   for (int call = 0; call < calls; ++call) {
     const auto key0 = static_cast<std::uint32_t>(rng()), key1 = static_cast<std::uint32_t>(rng());
@@ -96,7 +96,7 @@ void CheckCellPhilox(std::mt19937_64& rng, int calls) {
     const auto w = static_cast<std::uint32_t>(rng());
     const auto first = static_cast<std::uint32_t>(rng());
     const draws::RoundKeys<UV> keys = draws::MakeRoundKeys<UV>(key0, key1);
-    draws::Pack<UV, kK> c[4];
+    simd::Pack<UV, kK> c[4];
     draws::CellPhiloxWords<kGeneric>(keys, draws::MakeCellWords(key0, key1, x, y, w),
                                      draws::UserProducts<kGeneric>(draws::Users<UV, kK>(first)), c);
     for (std::size_t k = 0; k < kK; ++k) {
@@ -124,7 +124,7 @@ TEST(ChannelDrawsSimdTest, CellPhiloxMatchesRandom123) {
 // for every group size 1..33 and lane position, with and without shadowing.
 TEST(ChannelDrawsSimdTest, DrawLinkIsDrawLinksAtEveryLanePosition) {
   std::mt19937_64 rng(13);
-  using DV = draws::Vec<16>::D;
+  using DV = simd::VectorTypes<16>::F64;
   for (int trial = 0; trial < 12; ++trial) {
     const std::uint64_t seed = rng();
     const ChannelCell cell{static_cast<std::int32_t>(rng()), static_cast<std::int32_t>(rng()),
@@ -151,9 +151,9 @@ TEST(ChannelDrawsSimdTest, DrawLinkIsDrawLinksAtEveryLanePosition) {
           ASSERT_EQ(std::bit_cast<std::uint64_t>(z[k]), std::bit_cast<std::uint64_t>(one.normal));
           const Words s =
               Random123Philox(DrawCounter(user, cell, DrawPurpose::kShadowing), key0, key1);
-          const draws::Pack<DV, 1> u1{{DV{} + (1.0 - UniformOf(s[0], s[1]))}};
-          const draws::Pack<DV, 1> u2{{DV{} + UniformOf(s[2], s[3])}};
-          const draws::Pack<DV, 1> want = draws::BoxMuller(u1, u2);
+          const simd::Pack<DV, 1> u1{{DV{} + (1.0 - UniformOf(s[0], s[1]))}};
+          const simd::Pack<DV, 1> u2{{DV{} + UniformOf(s[2], s[3])}};
+          const simd::Pack<DV, 1> want = draws::BoxMuller(u1, u2);
           ASSERT_EQ(std::bit_cast<std::uint64_t>(z[k]), std::bit_cast<std::uint64_t>(want.v[0][0]));
         }
       }
@@ -165,7 +165,7 @@ TEST(ChannelDrawsSimdTest, DrawLinkIsDrawLinksAtEveryLanePosition) {
 template <std::size_t Bytes, std::size_t K, bool kGeneric>
 void CheckBlockWidth(std::uint64_t seed, const ChannelCell& cell, std::uint32_t first,
                      const std::vector<double>& u, const std::vector<double>& z) {
-  using UV = typename draws::Vec<Bytes>::U;
+  using UV = typename simd::VectorTypes<Bytes>::U64;
   constexpr std::size_t kLanes = K * Bytes / 8;
   const auto key0 = static_cast<std::uint32_t>(seed), key1 = static_cast<std::uint32_t>(seed >> 32);
   const draws::RoundKeys<UV> keys = draws::MakeRoundKeys<UV>(key0, key1);
@@ -245,20 +245,20 @@ std::vector<double> TestPoints(std::mt19937_64& rng, int random) {
 constexpr double kU = 0x1.0p-53;
 
 TEST(ChannelDrawsSimdTest, LnCosAndBoxMullerWithinTheirBounds) {
-  using DV = draws::Vec<32>::D;
+  using DV = simd::VectorTypes<32>::F64;
   constexpr std::size_t kLanes = 4;
   std::mt19937_64 rng(14);
   const std::vector<double> points = TestPoints(rng, 1000000);
   double worst_ln = 0, worst_cos = 0, worst_bm = 0;
   for (std::size_t i = 0; i + kLanes <= points.size(); i += kLanes) {
-    draws::Pack<DV, 1> v, u1, u2;
+    simd::Pack<DV, 1> v, u1, u2;
     for (std::size_t l = 0; l < kLanes; ++l) {
       v.v[0][l] = points[i + l];
       u1.v[0][l] = 1.0 - points[i + l];  // (0, 1], Box-Muller's u1
       u2.v[0][l] = points[(i + l + 7919) % points.size()];
     }
-    const draws::Pack<DV, 1> ln = draws::Ln(u1), c = draws::Cos2Pi(v);
-    const draws::Pack<DV, 1> bm = draws::BoxMuller(u1, u2);
+    const simd::Pack<DV, 1> ln = draws::Ln(u1), c = draws::Cos2Pi(v);
+    const simd::Pack<DV, 1> bm = draws::BoxMuller(u1, u2);
     for (std::size_t l = 0; l < kLanes; ++l) {
       const long double want_ln = logl(static_cast<long double>(u1.v[0][l]));
       if (want_ln == 0) {
@@ -282,13 +282,13 @@ TEST(ChannelDrawsSimdTest, LnCosAndBoxMullerWithinTheirBounds) {
   EXPECT_LT(worst_cos, 4 * kU);
   EXPECT_LT(worst_bm, 9 * kU);
   // Exact values: ln 1 = 0, cos 0 = 1, cos(pi/2) = +-0, cos pi = -1.
-  draws::Pack<DV, 1> special{{DV{0.0, 0.25, 0.5, 0.75}}};
-  const draws::Pack<DV, 1> cs = draws::Cos2Pi(special);
+  simd::Pack<DV, 1> special{{DV{0.0, 0.25, 0.5, 0.75}}};
+  const simd::Pack<DV, 1> cs = draws::Cos2Pi(special);
   EXPECT_EQ(cs.v[0][0], 1.0);
   EXPECT_EQ(cs.v[0][1], 0.0);
   EXPECT_EQ(cs.v[0][2], -1.0);
   EXPECT_EQ(cs.v[0][3], 0.0);
-  EXPECT_EQ(draws::Ln(draws::Pack<DV, 1>{{DV{} + 1.0}}).v[0][0], 0.0);
+  EXPECT_EQ(draws::Ln(simd::Pack<DV, 1>{{DV{} + 1.0}}).v[0][0], 0.0);
   std::printf("over %zu points: Ln %.2fu, Cos2Pi %.2fu, Box-Muller %.2fu (u = 2^-53)\n",
               points.size(), worst_ln / kU, worst_cos / kU, worst_bm / kU);
 }

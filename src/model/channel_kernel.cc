@@ -452,20 +452,18 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& 
   }
   constexpr std::size_t kN = Q::kLanes;
   constexpr bool kShadowing = M != ChannelModel::kAlHourani;
-  alignas(64) double p[kN], gl[kN], gn[kN], g[kN];
-  simd::Store(p, p_los);
-  simd::Store(gl, g_los);
-  simd::Store(gn, g_nlos);
-  double u_los[kN], z[kN];
+  alignas(64) double u_los[kN], z[kN];
   DrawLinks(seed, static_cast<std::uint32_t>(j0), kN, st.cell, kShadowing, u_los, z);
-  for (std::size_t lane = 0; lane < kN; ++lane) {
-    const bool los = u_los[lane] < p[lane];
-    g[lane] = los ? gl[lane] : gn[lane];
-    if constexpr (kShadowing) {
-      g[lane] -= (los ? st.sigma_los_db : st.sigma_nlos_db) * z[lane] * kLog2PerDb;
-    }
+  // Per lane: LoS iff u < P, then the state's gain minus its shadowing (sigma z) k, the same
+  // IEEE operations in the same order as the scalar reference.
+  const auto los = simd::Load<simd::F64N, K>(u_los) < p_los;
+  Q g = simd::Select(los, g_los, g_nlos);
+  if constexpr (kShadowing) {
+    const Q sigma = simd::Select(los, simd::Splat<simd::F64N, K>(st.sigma_los_db),
+                                 simd::Splat<simd::F64N, K>(st.sigma_nlos_db));
+    g = g - sigma * simd::Load<simd::F64N, K>(z) * kLog2PerDb;
   }
-  const Q e = simd::Exp2Short(base + simd::Load<simd::F64N, K>(g));
+  const Q e = simd::Exp2Short(base + g);
   if constexpr (M == ChannelModel::kAlHourani) {
     return e / r2;
   } else {

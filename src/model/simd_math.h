@@ -1,12 +1,10 @@
-// Fixed-sequence vector math for the channel kernel (channel_kernel.cc).
+// Fixed-sequence vector math for the channel kernel (channel_kernel.cc), on the packs of
+// simd_pack.h: width conversions, a fused multiply-add, log2, atan and 2^x.
 //
-// A Pack<T, K> is K GCC vector-extension registers of type T (16, 32 or 64 bytes); each
-// operator applies one IEEE-754 operation to every lane, in an order fixed by this source and
-// not by the optimiser. Compiled without -ffast-math and with -ffp-contract=off (no fused
-// multiply-add), the results are bit-identical at -O0, -O3 and under the sanitizers; the
-// AVX-512 intrinsics below (min, sqrt, conversions, a mask test) are single IEEE operations
-// with the same results as their generic fallbacks, which the portable build uses. K > 1
-// interleaves K independent dependency chains in program order.
+// Each function applies IEEE-754 operations to every lane in an order fixed by this source
+// (simd_pack.h: no fast-math, no contraction), so the results are bit-identical at -O0, -O3 and
+// under the sanitizers; the AVX-512 and FMA intrinsics below (conversions, fma) are single IEEE
+// operations with the same results as their generic fallbacks, which the portable build uses.
 //
 // Error bounds (u = 2^-53; proofs in the comments of each function, checked against long double
 // in channel_kernel_test.cc):
@@ -14,11 +12,8 @@
 //   Atan(t), finite t:            relative error <= 4e-16 (Cephes's rational approximation)
 //   Exp2(x), |x| <= 1022:          relative error <= 4u = 4.4e-16 (Taylor to degree 13)
 //
-// Every function is a template over the register type V as well as K: the kernels use F64N, this
-// machine's native register (64 bytes with AVX-512, 32 with AVX, 16 otherwise), with as many
-// registers as their lanes need, because GCC lowers operations on 64-byte vectors without
-// AVX-512 through shuffles, the stack and scalar conversions (the paper's kernel ran 4x slower
-// that way on AVX2). The lane width changes no per-lane operation, so it changes no result.
+// Every function is a template over the register type V as well as K (the kernels use F64N,
+// simd_pack.h); the lane width changes no per-lane operation, so it changes no result.
 #ifndef FWUAV_MODEL_SIMD_MATH_H_
 #define FWUAV_MODEL_SIMD_MATH_H_
 
@@ -29,9 +24,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <type_traits>
 #include <utility>
+
+#include "model/simd_pack.h"
 
 // 64-byte vector arguments change the calling convention where AVX-512 is not enabled; every
 // function here is inlined, so no such call exists.
@@ -39,168 +34,6 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace fwuav::simd {
-
-#define FWUAV_SIMD_INLINE inline __attribute__((always_inline))
-#define FWUAV_SIMD_LAMBDA_INLINE __attribute__((always_inline))
-
-inline constexpr std::size_t kVectorLanes = 8;  // of 64-bit values; 16 of 32-bit values
-using F64 = double __attribute__((vector_size(64)));
-using I64 = std::int64_t __attribute__((vector_size(64)));
-using U64 = std::uint64_t __attribute__((vector_size(64)));
-using F32 = float __attribute__((vector_size(64)));
-using I32 = std::int32_t __attribute__((vector_size(64)));
-using U32 = std::uint32_t __attribute__((vector_size(64)));
-using F32x8 = float __attribute__((vector_size(32)));
-using I32x8 = std::int32_t __attribute__((vector_size(32)));
-
-// Vectors of 64-bit lanes by size in bytes, and the 32-bit integers of the same lane count.
-template <std::size_t Bytes>
-struct VectorTypes;
-template <>
-struct VectorTypes<64> {
-  using F64 = double __attribute__((vector_size(64)));
-  using I64 = std::int64_t __attribute__((vector_size(64)));
-  using U64 = std::uint64_t __attribute__((vector_size(64)));
-  using I32 = std::int32_t __attribute__((vector_size(32)));
-  using F32 = float __attribute__((vector_size(64)));  // twice the lanes
-  using I32W = std::int32_t __attribute__((vector_size(64)));
-  using U32W = std::uint32_t __attribute__((vector_size(64)));
-  using F32H = float __attribute__((vector_size(32)));  // the same lanes
-};
-template <>
-struct VectorTypes<32> {
-  using F64 = double __attribute__((vector_size(32)));
-  using I64 = std::int64_t __attribute__((vector_size(32)));
-  using U64 = std::uint64_t __attribute__((vector_size(32)));
-  using I32 = std::int32_t __attribute__((vector_size(16)));
-  using F32 = float __attribute__((vector_size(32)));  // twice the lanes
-  using I32W = std::int32_t __attribute__((vector_size(32)));
-  using U32W = std::uint32_t __attribute__((vector_size(32)));
-  using F32H = float __attribute__((vector_size(16)));  // the same lanes
-};
-template <>
-struct VectorTypes<16> {
-  using F64 = double __attribute__((vector_size(16)));
-  using I64 = std::int64_t __attribute__((vector_size(16)));
-  using U64 = std::uint64_t __attribute__((vector_size(16)));
-  using I32 = std::int32_t __attribute__((vector_size(8)));
-  using F32 = float __attribute__((vector_size(16)));  // twice the lanes
-  using I32W = std::int32_t __attribute__((vector_size(16)));
-  using U32W = std::uint32_t __attribute__((vector_size(16)));
-  using F32H = float __attribute__((vector_size(8)));  // the same lanes
-};
-template <typename V>
-using I64Of = typename VectorTypes<sizeof(V)>::I64;
-template <typename V>
-using U64Of = typename VectorTypes<sizeof(V)>::U64;
-template <typename V>
-using I32Of = typename VectorTypes<sizeof(V)>::I32;
-// Floats (and 32-bit integers) filling a register of V's size, and floats of V's lane count.
-template <typename V>
-using F32Of = typename VectorTypes<sizeof(V)>::F32;
-template <typename V>
-using I32WOf = typename VectorTypes<sizeof(V)>::I32W;
-template <typename V>
-using U32WOf = typename VectorTypes<sizeof(V)>::U32W;
-template <typename V>
-using F32HOf = typename VectorTypes<sizeof(V)>::F32H;
-template <typename V>
-using F64Of = typename VectorTypes<sizeof(V)>::F64;
-
-// This machine's native register of doubles.
-#if defined(__AVX512F__)
-inline constexpr std::size_t kNativeBytes = 64;
-#elif defined(__AVX__)
-inline constexpr std::size_t kNativeBytes = 32;
-#else
-inline constexpr std::size_t kNativeBytes = 16;
-#endif
-using F64N = VectorTypes<kNativeBytes>::F64;
-using I64N = VectorTypes<kNativeBytes>::I64;
-
-// K vectors: K * 8 lanes. Lanes are reached only through memory (Load/Store below), so that
-// the registers of a Pack never need to live on the stack.
-template <typename V, std::size_t K>
-struct Pack {
-  static constexpr std::size_t kLanes = K * (sizeof(V) / 8);  // (of 64-bit values)
-  V v[K];
-};
-
-template <typename S>
-concept Scalar = std::is_arithmetic_v<S>;
-
-#define FWUAV_SIMD_BINARY(op)                                                    \
-  template <typename V, std::size_t K>                                           \
-  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, const Pack<V, K>& b) { \
-    Pack<decltype(a.v[0] op b.v[0]), K> r;                                       \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op b.v[k];               \
-    return r;                                                                    \
-  }                                                                              \
-  template <typename V, std::size_t K, Scalar S>                                 \
-  FWUAV_SIMD_INLINE auto operator op(const Pack<V, K>& a, S b) {                 \
-    using E = std::remove_cvref_t<decltype(a.v[0][0])>;                          \
-    Pack<decltype(a.v[0] op static_cast<E>(b)), K> r;                            \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] op static_cast<E>(b);    \
-    return r;                                                                    \
-  }                                                                              \
-  template <typename V, std::size_t K, Scalar S>                                 \
-  FWUAV_SIMD_INLINE auto operator op(S a, const Pack<V, K>& b) {                 \
-    using E = std::remove_cvref_t<decltype(b.v[0][0])>;                          \
-    Pack<decltype(static_cast<E>(a) op b.v[0]), K> r;                            \
-    for (std::size_t k = 0; k < K; ++k) r.v[k] = static_cast<E>(a) op b.v[k];    \
-    return r;                                                                    \
-  }
-FWUAV_SIMD_BINARY(+)
-FWUAV_SIMD_BINARY(-)
-FWUAV_SIMD_BINARY(*)
-FWUAV_SIMD_BINARY(/)
-FWUAV_SIMD_BINARY(&)
-FWUAV_SIMD_BINARY(|)
-FWUAV_SIMD_BINARY(<<)
-FWUAV_SIMD_BINARY(>>)
-FWUAV_SIMD_BINARY(<)
-FWUAV_SIMD_BINARY(>)
-#undef FWUAV_SIMD_BINARY
-
-template <typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<V, K> operator-(const Pack<V, K>& a) {
-  Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) r.v[k] = -a.v[k];
-  return r;
-}
-
-template <typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<V, K> Splat(std::remove_cvref_t<decltype(V{}[0])> x) {
-  Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) {
-    if constexpr (sizeof(V) != 64) {
-      for (std::size_t l = 0; l < sizeof(V) / sizeof(x); ++l) r.v[k][l] = x;
-    } else if constexpr (sizeof(x) == 8) {
-      r.v[k] = V{x, x, x, x, x, x, x, x};
-    } else {
-      r.v[k] = V{x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x};
-    }
-  }
-  return r;
-}
-
-// mask ? a : b per lane (mask lanes all ones or zero, from a comparison).
-template <typename M, typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<V, K> Select(const Pack<M, K>& mask, const Pack<V, K>& a,
-                                    const Pack<V, K>& b) {
-  Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) r.v[k] = mask.v[k] ? a.v[k] : b.v[k];
-  return r;
-}
-
-// Bit reinterpretation.
-template <typename To, typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<To, K> BitCast(const Pack<V, K>& a) {
-  static_assert(sizeof(To) == sizeof(V));
-  Pack<To, K> r;
-  for (std::size_t k = 0; k < K; ++k) r.v[k] = reinterpret_cast<To>(a.v[k]);
-  return r;
-}
 
 template <std::size_t K>
 FWUAV_SIMD_INLINE Pack<F64, K> ToDouble(const Pack<I64, K>& a) {
@@ -311,80 +144,6 @@ FWUAV_SIMD_INLINE Pack<F32Of<VI>, K> IntToFloat(const Pack<VI, K>& a) {
   return r;
 }
 
-// min(a, b) = a < b ? a : b per lane.
-template <typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<V, K> Min(const Pack<V, K>& a, const Pack<V, K>& b) {
-  Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] < b.v[k] ? a.v[k] : b.v[k];
-  return r;
-}
-// max(a, b) = a > b ? a : b per lane.
-template <typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<V, K> Max(const Pack<V, K>& a, const Pack<V, K>& b) {
-  Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) r.v[k] = a.v[k] > b.v[k] ? a.v[k] : b.v[k];
-  return r;
-}
-
-// True if a < b in any lane. Only decides whether to skip work whose result would be
-// discarded, so it never changes a value.
-template <typename V, std::size_t K>
-FWUAV_SIMD_INLINE bool AnyLess(const Pack<V, K>& a, double b) {
-#if defined(__AVX512F__)
-  if constexpr (sizeof(V) == 64) {
-    unsigned any = 0;
-    const __m512d bv = _mm512_set1_pd(b);
-    for (std::size_t k = 0; k < K; ++k) {
-      any |= _mm512_cmp_pd_mask(reinterpret_cast<__m512d>(a.v[k]), bv, _CMP_LT_OQ);
-    }
-    return any != 0;
-  }
-#endif
-#if defined(__AVX__)
-  if constexpr (sizeof(V) == 32) {
-    int any = 0;
-    const __m256d bv = _mm256_set1_pd(b);
-    for (std::size_t k = 0; k < K; ++k) {
-      any |= _mm256_movemask_pd(_mm256_cmp_pd(reinterpret_cast<__m256d>(a.v[k]), bv, _CMP_LT_OQ));
-    }
-    return any != 0;
-  }
-#endif
-  I64Of<V> any = a.v[0] < b;
-  for (std::size_t k = 1; k < K; ++k) any |= a.v[k] < b;
-  for (std::size_t l = 1; l < sizeof(V) / 8; ++l) any[0] |= any[l];
-  return any[0] != 0;
-}
-
-template <typename V, std::size_t K, typename E>
-FWUAV_SIMD_INLINE Pack<V, K> Load(const E* p) {
-  constexpr std::size_t kPer = sizeof(V) / sizeof(E);
-  static_assert(sizeof(E) * kPer == sizeof(V));
-  Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) std::memcpy(&r.v[k], p + k * kPer, sizeof(V));
-  return r;
-}
-template <typename V, std::size_t K, typename E>
-FWUAV_SIMD_INLINE void Store(E* p, const Pack<V, K>& a) {
-  constexpr std::size_t kPer = sizeof(V) / sizeof(E);
-  static_assert(sizeof(E) * kPer == sizeof(V));
-  for (std::size_t k = 0; k < K; ++k) std::memcpy(p + k * kPer, &a.v[k], sizeof(V));
-}
-// The first `lanes` values from p, the others `pad`: a masked tail.
-template <std::size_t K, typename V = F64>
-FWUAV_SIMD_INLINE Pack<V, K> LoadPartial(const double* p, std::size_t lanes, double pad) {
-  constexpr std::size_t kCount = K * (sizeof(V) / sizeof(double));
-  double buffer[kCount];
-  for (std::size_t l = 0; l < kCount; ++l) buffer[l] = l < lanes ? p[l] : pad;
-  return Load<V, K>(buffer);
-}
-template <typename V, std::size_t K, typename E>
-FWUAV_SIMD_INLINE void StorePartial(E* p, const Pack<V, K>& a, std::size_t lanes) {
-  E buffer[K * (sizeof(V) / sizeof(E))];
-  Store(buffer, a);
-  for (std::size_t l = 0; l < lanes; ++l) p[l] = buffer[l];
-}
-
 // a * b + c rounded once per lane (IEEE-754 fusedMultiplyAdd): the FMA instruction where the
 // build has it, else the C library's fma (also correctly rounded), so every build gives the same
 // bits. Only the functions that spell it out use it (the project compiles with
@@ -429,33 +188,6 @@ FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, const Pack<V, K>& b, doubl
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, double b, const Pack<V, K>& c) {
   return Fma(a, Splat<V, K>(b), c);
-}
-
-// Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
-template <typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<V, K> Sqrt(const Pack<V, K>& x) {
-#if defined(__AVX512F__)
-  if constexpr (sizeof(V) == 64) {
-    Pack<V, K> r;
-    for (std::size_t k = 0; k < K; ++k) {
-      r.v[k] = reinterpret_cast<V>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x.v[k])));
-    }
-    return r;
-  }
-#endif
-#if defined(__AVX__)
-  if constexpr (sizeof(V) == 32) {
-    Pack<V, K> r;
-    for (std::size_t k = 0; k < K; ++k) {
-      r.v[k] = reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x.v[k])));
-    }
-    return r;
-  }
-#endif
-  double buffer[K * (sizeof(V) / 8)];
-  Store(buffer, x);
-  for (double& b : buffer) b = __builtin_sqrt(b);
-  return Load<V, K>(buffer);
 }
 
 // log2(x) for positive normal x, in two parts: log2 x = k + ln_z * log2(e).
