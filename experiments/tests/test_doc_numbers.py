@@ -361,34 +361,53 @@ def test_readme_quick_sweep_cost() -> None:
 
 def test_readme_channel_model_speeds() -> None:
     """README's channel-model table (between its ``checked: channel-model-speeds`` markers) is
-    docs/data/bench/channel-models-zen3.txt's BM_EnvStepModel medians: links/s in millions and
-    the ratio to the paper model (model 0) of the same run; and the paper kernel's old/new
-    figures of the sentence below it are that file's BM_EnvStep rows."""
+    docs/data/bench/channel-models-zen3.txt's BM_EnvStepModel medians per commit (rows prefixed
+    by it, e646b2d before and 43ce713 after): links/s in millions, the mean over the rounds, and
+    the ratio to the paper model (model 0) of the same commit; the sentence on the targets gives
+    the after-ranges; the paper kernel's old/new figures of the paragraph below it are that
+    file's BM_EnvStep rows."""
     import re
+    from collections import defaultdict
 
     path = os.path.join(REPO, "docs", "data", "bench", "channel-models-zen3.txt")
     with open(path, encoding="utf-8") as f:
         text = f.read()
-    rate = {
-        (int(m), int(los)): float(v)
-        for m, los, v in re.findall(
-            r"^BM_EnvStepModel/model:(\d)/los:(\d)/uavs:20_median .*links_per_s=([\d.]+)M/s",
-            text,
-            re.M,
-        )
-    }
-    assert len(rate) == 10
+    runs: dict[tuple[str, int, int], list[float]] = defaultdict(list)
+    for c, m, los, v in re.findall(
+        r"^(\w+) BM_EnvStepModel/model:(\d)/los:(\d)/uavs:20_median .*links_per_s=([\d.]+)M/s",
+        text,
+        re.M,
+    ):
+        runs[(c, int(m), int(los))].append(float(v))
+    assert len(runs) == 20 and all(len(v) == 2 for v in runs.values())
+    rate = {k: sum(v) / len(v) for k, v in runs.items()}
     models = {0: "paper", 1: "al-hourani (urban)", 2: "3gpp-uma-av", 3: "3gpp-umi-av"}
     modes = {0: "db-mean", 1: "power-mean", 2: "sampled"}
+    before, after = "e646", "43ce713"
     rows = []
-    for (m, los), v in rate.items():
+    for m, los in [(0, 0), (1, 0), (1, 1), (2, 0), (2, 1), (3, 0), (3, 1), (1, 2), (2, 2), (3, 2)]:
+        b, a = rate[(before, m, los)], rate[(after, m, los)]
         mode = "(every link LoS)" if m == 0 else modes[los]
-        rows.append("| %s | %s | %.1f M | %.2f |" % (models[m], mode, v, v / rate[(0, 0)]))
+        rows.append(
+            "| %s | %s | %.1f M | %.2f | %.1f M | %.2f |"
+            % (models[m], mode, b, b / rate[(before, 0, 0)], a, a / rate[(after, 0, 0)])
+        )
     with open(os.path.join(REPO, "README.md"), encoding="utf-8") as f:
         raw = f.read()
     block = raw.split("<!-- checked: channel-model-speeds -->\n")[1].split("\n<!-- end")[0]
     assert block.splitlines()[2:] == rows
     readme = doc("README.md")
+    mean = [rate[(after, m, los)] / rate[(after, 0, 0)] for m in (1, 2, 3) for los in (0, 1)]
+    sampled = [rate[(after, m, 2)] / rate[(after, 0, 0)] for m in (1, 2, 3)]
+    assert min(sampled) >= 1 / 8 and max(mean) < 1 / 2  # what the sentence says
+    for phrase in (
+        "(they run at %.3f–%.3f)" % (min(sampled), max(sampled)),
+        "(%.3f–%.3f)" % (min(mean), max(mean)),
+        "(%.1f M against %.1f M links/s before, ≥ 0.95×)"
+        % (rate[(after, 0, 0)], rate[(before, 0, 0)]),
+    ):
+        assert phrase in readme, phrase
+    assert rate[(after, 0, 0)] >= 0.95 * rate[(before, 0, 0)]
     old = [float(v) for v in re.findall(r"^OLD .*links_per_s=([\d.]+)M/s", text, re.M)]
     new = [float(v) for v in re.findall(r"^NEW .*links_per_s=([\d.]+)M/s", text, re.M)]
     sentence = "%s M against %s M links/s (%.2f–%.2f×)" % (
@@ -398,16 +417,6 @@ def test_readme_channel_model_speeds() -> None:
         max(n / o for o, n in zip(old, new, strict=True)),
     )
     assert sentence in readme, sentence
-    # The ranges of the ratios against the issue's targets, and the oracle's CPU seconds.
-    mean = [v / rate[(0, 0)] for (m, los), v in rate.items() if m > 0 and los < 2]
-    sampled = [v / rate[(0, 0)] for (m, los), v in rate.items() if los == 2]
-    ranges = "they run at %.2f–%.2f and %.2f–%.2f" % (
-        min(mean),
-        max(mean),
-        min(sampled),
-        max(sampled),
-    )
-    assert ranges in readme, ranges
     oracle = re.findall(r"^ORACLE (\w+) user_s ([\d.]+)", text, re.M)
     slow = [float(t) for c, t in oracle if c == "2918e88"]
     fast = [float(t) for c, t in oracle if c != "2918e88"]
