@@ -296,6 +296,27 @@ FWUAV_SIMD_INLINE Pack<V, K> Atan(const Pack<V, K>& t) {
   return Select(negative, -r, r);
 }
 
+// Exp2's and Exp2Short's reduction: x clamped to [-1022, 1023], t = x + 1.5 * 2^52 (its low
+// mantissa bits hold n + 2^51, n = round(x)) and f = x - n exact, |f| <= 1/2; Exp2Scale puts
+// n + 1023 into the exponent field of 2^f's approximation q.
+template <typename V, std::size_t K>
+struct Exp2Parts {
+  Pack<V, K> t, f;
+};
+inline constexpr double kExp2Shifter = 0x1.8p52;
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Exp2Parts<V, K> Exp2Reduce(const Pack<V, K>& x_in) {
+  const Pack<V, K> x = Min(Max(x_in, Splat<V, K>(-1022.0)), Splat<V, K>(1023.0));
+  const Pack<V, K> t = x + kExp2Shifter;
+  return {t, x - (t - kExp2Shifter)};
+}
+template <typename V, std::size_t K>
+FWUAV_SIMD_INLINE Pack<V, K> Exp2Scale(const Pack<V, K>& q, const Pack<V, K>& t) {
+  using I = I64Of<V>;
+  const Pack<I, K> n = BitCast<I>(t) - BitCast<I>(Splat<V, K>(kExp2Shifter));
+  return q * BitCast<V>((n + 1023) << 52);
+}
+
 // 2^x for finite x, saturating outside [-1022, 1023] (x is clamped to that range first, so the
 // result is always a normal number). x = n + f with n = round(x) (the 1.5 * 2^52 shifter: exact
 // for |x| < 2^51) and f = x - n exact, |f| <= 1/2; then 2^f = sum_k (ln 2)^k / k! f^k to degree
@@ -307,10 +328,7 @@ FWUAV_SIMD_INLINE Pack<V, K> Atan(const Pack<V, K>& t) {
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Exp2(const Pack<V, K>& x_in) {
   using P = Pack<V, K>;
-  constexpr double kShifter = 0x1.8p52;
-  const P x = Min(Max(x_in, Splat<V, K>(-1022.0)), Splat<V, K>(1023.0));
-  const P t = x + kShifter;
-  const P f = x - (t - kShifter);
+  const auto [t, f] = Exp2Reduce(x_in);
   // (ln 2)^k / k!, k = 0..13, correctly rounded, in pairs a_i = c_2i + c_2i+1 f.
   const P w = f * f;
   const P a0 = f * 0x1.62e42fefa39efp-1 + 0x1.0000000000000p+0;
@@ -326,10 +344,7 @@ FWUAV_SIMD_INLINE Pack<V, K> Exp2(const Pack<V, K>& x_in) {
   const P b1 = a3 * w + a2;
   const P b2 = a5 * w + a4;
   const P q = (a6 * w2 + b2) * w4 + (b1 * w2 + b0);
-  // n + 1023 in the exponent field: t's low mantissa bits hold n + 2^51.
-  using I = I64Of<V>;
-  const Pack<I, K> n = BitCast<I>(t) - BitCast<I>(Splat<V, K>(kShifter));
-  return q * BitCast<V>((n + 1023) << 52);
+  return Exp2Scale(q, t);
 }
 
 // Shorter variants for the channel models of model.md §11, whose per-link powers need ~1e-8
@@ -342,19 +357,14 @@ FWUAV_SIMD_INLINE Pack<V, K> Exp2(const Pack<V, K>& x_in) {
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Exp2Short(const Pack<V, K>& x_in) {
   using P = Pack<V, K>;
-  constexpr double kShifter = 0x1.8p52;
-  const P x = Min(Max(x_in, Splat<V, K>(-1022.0)), Splat<V, K>(1023.0));
-  const P t = x + kShifter;
-  const P f = x - (t - kShifter);
+  const auto [t, f] = Exp2Reduce(x_in);
   const P w = f * f;
   const P a0 = Fma(f, 0x1.62e42fefa39efp-1, 0x1.0000000000000p+0);
   const P a1 = Fma(f, 0x1.c6b08d704a0c0p-5, 0x1.ebfbdff82c58fp-3);
   const P a2 = Fma(f, 0x1.5d87fe78a6731p-10, 0x1.3b2ab6fba4e77p-7);
   const P a3 = Fma(f, 0x1.ffcbfc588b0c7p-17, 0x1.430912f86c787p-13);
   const P q = Fma(Fma(a3, w, a2), w * w, Fma(a1, w, a0));
-  using I = I64Of<V>;
-  const Pack<I, K> n = BitCast<I>(t) - BitCast<I>(Splat<V, K>(kShifter));
-  return q * BitCast<V>((n + 1023) << 52);
+  return Exp2Scale(q, t);
 }
 // AtanRatioShort(y, x) = atan(y / x) in [0, pi/2] for y >= 0, x > 0, with one division (Atan
 // needs two): with m = min(x, y) and b = max(x, y), atan(m / b) is t = m / b itself or, for
