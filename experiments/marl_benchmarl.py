@@ -133,14 +133,21 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     callback = LogEpisodes()
     callback.experiment = experiment
     experiment.callbacks.append(callback)
+    # The collector's fwuav env (inside BenchMARL's TransformedEnv; the collector lets go of it
+    # when the run ends): its seconds in reset and step, for the env's share of the wall time.
+    collector_env = experiment.collector.env
+    fwuav_env = getattr(collector_env, "base_env", collector_env)
     start = time.time()
     experiment.run()
     wall = time.time() - start
+    env_s = getattr(fwuav_env, "env_seconds", None)  # None: not a fwuav FwuavEnv
     torch.save(experiment.policy.state_dict(), os.path.join(folder, "policy.pt"))
     record = {
         "train_wall_s": wall,
         "log_s": totals.seconds,
         "train_s": wall - totals.seconds,
+        "env_s": env_s,
+        "env_share": None if env_s is None else env_s / wall,
         "env_steps": int(experiment.total_frames),
         "agent_steps": int(experiment.total_frames) * u,
         "iterations": int(experiment.n_iters_performed),

@@ -114,15 +114,16 @@ def reward_of(path: str) -> str:
 
 
 def timing_of(path: str) -> dict[str, float | str | None]:
-    """(train_s, env_steps_per_s, cpu) of a job's timing.json (None where unknown)."""
+    """(train_s, env_steps_per_s, env_share, cpu) of a job's timing.json (None where unknown;
+    env_share, the fwuav env's seconds over the training's wall time, for the TorchRL jobs)."""
     t_path = os.path.join(os.path.dirname(path), "timing.json")
     if not os.path.isfile(t_path):
-        return {"train_s": None, "env_steps_per_s": None, "cpu": None}
+        return {"train_s": None, "env_steps_per_s": None, "env_share": None, "cpu": None}
     t = read_json(t_path)
     if not isinstance(t, dict):
         raise InputError("%s: expected a JSON object" % t_path)
     out: dict[str, float | str | None] = {}
-    for key in ("train_s", "env_steps_per_s"):
+    for key in ("train_s", "env_steps_per_s", "env_share"):
         v = t.get(key)
         if v is not None and not isinstance(v, (int, float)):
             raise InputError("%s: %s = %r: expected a number" % (t_path, key, v))
@@ -205,18 +206,19 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
         "U = %d: normalised EE (min-radius = 1 on each trial) on %s; learners: mean ± 95 %% CI "
         "over the training seeds' means, heuristics: over the trials. Δ vs ddqn: paired per "
         "trial, per seed the mean difference, CI over the seeds. %% of oracle-transit: its EE "
-        "on the shared trials. Training: wall minutes and env steps (trial-steps) per second, "
-        "means over the seeds." % (u, where),
+        "on the shared trials. Training: wall minutes, env steps (trial-steps) per second and the "
+        "env's share of the wall time (the fwuav env's reset and step; TorchRL jobs), means over "
+        "the seeds." % (u, where),
         "",
         "| strategy | reward | seeds | normalised EE | Δ vs ddqn (paired) | % of oracle-transit "
-        "| training (min) | env steps/s |",
-        "|---|---|---|---|---|---|---|---|",
+        "| training (min) | env steps/s | env share |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     cpus: set[str] = set()
     for name in names:
         per = learners.get(name)
         if not per:
-            lines.append("| %s | – | 0 | %s | – | – | – | – |" % (name, NOT_RUN))
+            lines.append("| %s | – | 0 | %s | – | – | – | – | – |" % (name, NOT_RUN))
             continue
         means = mean_ci95(seed_means(table, per[k], name) for k in sorted(per))
         ref = reference_for(name, learners)
@@ -228,8 +230,9 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
         cpus.update(str(t["cpu"]) for t in timings if t["cpu"])
         train = [float(x) for t in timings if isinstance(x := t["train_s"], float)]
         rate = [float(x) for t in timings if isinstance(x := t["env_steps_per_s"], float)]
+        env = [float(x) for t in timings if isinstance(x := t["env_share"], float)]
         lines.append(
-            "| %s | %s | %d | %s | %s | %s | %s | %s |"
+            "| %s | %s | %d | %s | %s | %s | %s | %s | %s |"
             % (
                 name,
                 rewards,
@@ -239,6 +242,7 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
                 share_cell(shares.get(name)),
                 "%.1f" % (sample_mean(train) / 60) if train else "–",
                 "%.0f" % sample_mean(rate) if rate else "–",
+                "%.0f %%" % (100 * sample_mean(env)) if env else "–",
             )
         )
     for h in heuristics:
@@ -247,13 +251,13 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
         ddqn = learners.get(LEARNED, {})
         diff = diff_cell(paired_diff({-1: h_file}, h, ddqn, LEARNED), LEARNED)
         lines.append(
-            "| %s | – | – | %s | %s | %s | – | – |"
+            "| %s | – | – | %s | %s | %s | – | – | – |"
             % (h, fmt(mean_ci95(vals)), diff, share_cell(shares.get(h)))
         )
     if h_file is None:
-        lines.append("| heuristics | – | – | %s | – | – | – | – |" % NOT_RUN)
+        lines.append("| heuristics | – | – | %s | – | – | – | – | – |" % NOT_RUN)
     if shares.get("oracle") is not None:
-        lines.append("| oracle | – | – | – | – | %s | – | – |" % share_cell(shares["oracle"]))
+        lines.append("| oracle | – | – | – | – | %s | – | – | – |" % share_cell(shares["oracle"]))
     if not os.path.isfile(os.path.join(data_dir, "oracle", uu(u), "reference", "episodes.csv")):
         lines += [
             "",

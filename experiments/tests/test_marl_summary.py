@@ -46,7 +46,8 @@ def write_job(
 
 DDQN = {0: (1.5, 1.7), 1: (1.4, 1.6), 2: (1.5, 1.5)}  # seed means 1.6, 1.5, 1.5
 MAPPO = {0: (1.8, 2.0), 1: (1.7, 1.9), 2: (1.9, 1.9)}  # seed means 1.9, 1.8, 1.9
-MAPPO_TIMING = {0: (120.0, 300.0), 1: (180.0, 200.0), 2: (150.0, 250.0)}  # train_s, steps/s
+# train_s, env steps/s, env share
+MAPPO_TIMING = {0: (120.0, 300.0, 0.2), 1: (180.0, 200.0, 0.1), 2: (150.0, 250.0, 0.15)}
 
 
 @pytest.fixture(scope="module")
@@ -64,13 +65,18 @@ def run(tmp_path_factory: pytest.TempPathFactory) -> str:
             {"ddqn": {"reward": "local-change"}},
         )
     for k, (a, b) in MAPPO.items():
-        train_s, rate = MAPPO_TIMING[k]
+        train_s, rate, env_share = MAPPO_TIMING[k]
         write_job(
             os.path.join(u, "mappo", "seed%d" % k),
             [(0, "mappo", 1, a), (1, "mappo", 1, b)],
             11,
             {"run": {"eval_seed": 11, "marl": {"reward": "team"}}},
-            {"train_s": train_s, "env_steps_per_s": rate, "cpu": "Test CPU"},
+            {
+                "train_s": train_s,
+                "env_steps_per_s": rate,
+                "env_share": env_share,
+                "cpu": "Test CPU",
+            },
         )
     write_job(
         os.path.join(u, "sb3-ppo", "seed0"),
@@ -118,22 +124,26 @@ def test_learner_rows(run: str) -> None:
     # 0.0167, 0.0667, -0.0833, sum of squares 0.011667, / 2 / 3, sqrt 0.044096 x 4.303 = 19.0
     # points. No timing.json: "–".
     assert row(text, "ddqn") == (
-        "| ddqn | local-change | 3 | 1.533 ± 0.143 | — | 88.3 ± 19.0 | – | – |"
+        "| ddqn | local-change | 3 | 1.533 ± 0.143 | — | 88.3 ± 19.0 | – | – | – |"
     )
     # mappo: seed means 1.9, 1.8, 1.9 -> 1.8667 with the same deviations (+- 0.143). Paired
     # with ddqn's seed k: 0.3, 0.3 (seed 0), 0.3, 0.3, 0.4, 0.4 -> 0.3, 0.3, 0.4: 0.3333 +-
     # 0.143, above 0: higher. Shares: 0.95, 0.85 (two seeds) -> 90 %, s = 0.0707 / sqrt 2 x
-    # t(1) 12.706 = 63.5 points. Training: (120 + 180 + 150) / 3 = 150 s = 2.5 min; 250 steps/s.
+    # t(1) 12.706 = 63.5 points. Training: (120 + 180 + 150) / 3 = 150 s = 2.5 min; 250 steps/s;
+    # env share (0.2 + 0.1 + 0.15) / 3 = 15 %.
     assert row(text, "mappo") == (
-        "| mappo | team | 3 | 1.867 ± 0.143 | 0.333 ± 0.143 (higher) | 90.0 ± 63.5 | 2.5 | 250 |"
+        "| mappo | team | 3 | 1.867 ± 0.143 | 0.333 ± 0.143 (higher) | 90.0 ± 63.5 | 2.5 | 250 "
+        "| 15 % |"
     )
     # sb3-ppo: one seed, 1.2; against ddqn seed 0 only: -0.4 on both trials.
     assert row(text, "sb3-ppo") == (
-        "| sb3-ppo | local-change | 1 | 1.200 | -0.400 (1 seed) | – | – | – |"
+        "| sb3-ppo | local-change | 1 | 1.200 | -0.400 (1 seed) | – | – | – | – |"
     )
     # Expected learners without data have a row saying so.
-    assert row(text, "ddqn-previous") == "| ddqn-previous | – | 0 | not yet run | – | – | – | – |"
-    assert row(text, "qmix") == "| qmix | – | 0 | not yet run | – | – | – | – |"
+    assert row(text, "ddqn-previous") == (
+        "| ddqn-previous | – | 0 | not yet run | – | – | – | – | – |"
+    )
+    assert row(text, "qmix") == "| qmix | – | 0 | not yet run | – | – | – | – | – |"
     assert "Jobs ran on: Test CPU." in text
 
 
@@ -145,11 +155,12 @@ def test_heuristic_rows(run: str) -> None:
     # -0.2333 +- 0.143, below 0: lower. Share on the shared trials: 0.8, 0.75 -> 77.5 % +- 31.8
     # (CI over the trials: s = 0.03536 / sqrt 2 x 12.706 = 0.3177).
     assert row(text, "energy-saving") == (
-        "| energy-saving | – | – | 1.300 ± 1.271 | -0.233 ± 0.143 (lower) | 77.5 ± 31.8 | – | – |"
+        "| energy-saving | – | – | 1.300 ± 1.271 | -0.233 ± 0.143 (lower) | 77.5 ± 31.8 "
+        "| – | – | – |"
     )
     # min-radius: 1 everywhere; against ddqn: -0.6, -0.5, -0.5 -> -0.533 +- 0.143.
     assert row(text, "min-radius") == (
-        "| min-radius | – | – | 1.000 ± 0.000 | -0.533 ± 0.143 (lower) | – | – | – |"
+        "| min-radius | – | – | 1.000 ± 0.000 | -0.533 ± 0.143 (lower) | – | – | – | – |"
     )
 
 

@@ -3,6 +3,7 @@ specs hold, it truncates at T and hands out the auto-reset's first observation o
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Any
 
@@ -139,8 +140,13 @@ def test_random_rollout_truncates_at_t() -> None:
     env = FwuavEnv(n, uavs=u, preset="quick", steps=steps, seed=2)
     assert env.max_steps == steps - 1
     torch.manual_seed(3)
+    assert env.env_seconds == 0.0
+    start = time.perf_counter()
     td = env.rollout(length, break_when_any_done=False)
+    wall = time.perf_counter() - start
     assert td.batch_size == (n, length)
+    # The env's own seconds (reset and 300 steps) are real and a part of the rollout's wall time.
+    assert 0.0 < env.env_seconds < wall
     done = td["next", "done"][..., 0]
     expected = (torch.arange(length) % (steps - 1)) == steps - 2
     assert torch.equal(done, expected.expand(n, length))

@@ -52,6 +52,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from collections.abc import Mapping
 from typing import Any
 
@@ -134,6 +135,10 @@ class FwuavEnv(EnvBase):
         self._ended_episodes: np.ndarray = np.zeros(venv.num_envs, dtype=np.int64)
         self._scale = _StateScale(venv, scenario is not None)
         self._centers: np.ndarray | None = None  # [N, U, 2] of the current episodes (state)
+        # Wall seconds spent in this env's _reset and _step (the C++ VectorEnv and the tensor
+        # conversions, not TorchRL's own wrapping): a training run's env share is this over its
+        # wall time (experiments/marl.py records it per job).
+        self.env_seconds = 0.0
         self._make_specs()
         if seed is not None:
             self.set_seed(seed)
@@ -237,6 +242,20 @@ class FwuavEnv(EnvBase):
         self._pending = None
 
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs: Any) -> TensorDictBase:
+        start = time.perf_counter()
+        try:
+            return self._reset_batch(tensordict)
+        finally:
+            self.env_seconds += time.perf_counter() - start
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        start = time.perf_counter()
+        try:
+            return self._step_batch(tensordict)
+        finally:
+            self.env_seconds += time.perf_counter() - start
+
+    def _reset_batch(self, tensordict: TensorDictBase | None) -> TensorDictBase:
         mask = None if tensordict is None else tensordict.get("_reset", None)
         if mask is not None:
             flags = mask.reshape(self.num_envs).cpu().numpy()
@@ -262,7 +281,7 @@ class FwuavEnv(EnvBase):
         self._current = self._output(obs, infos, None, np.zeros(self.num_envs, dtype=bool), state)
         return self._current
 
-    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+    def _step_batch(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict.get((GROUP, "action"))
         if not self.categorical_actions:
             action = action.to(torch.int64).argmax(-1)
