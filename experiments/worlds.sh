@@ -41,10 +41,13 @@ if [ "${2:-}" = sync ]; then
     # The sweep's small files without steps.csv (1.3 MB a job at U = 6; orbits.csv keeps what
     # the worlds document reads of it), then the finished oracle jobs and the timings.
     SWEEP_SYNC_SKIP=steps.csv experiments/sweep_sync.sh "$out/$w" "$dest/$w"
-    (cd "$out/$w" && find oracle -name episodes.csv -printf '%h\n' 2> /dev/null | while read -r d; do
-      mkdir -p "$dest/$w/$d"
-      cp -p "$d/episodes.csv" "$d/config.json" "$dest/$w/$d/"
-    done)
+    # (A world whose sweep is still running has no oracle folder yet.)
+    if [ -d "$out/$w/oracle" ]; then
+      (cd "$out/$w" && find oracle -name episodes.csv -printf '%h\n' | while read -r d; do
+        mkdir -p "$dest/$w/$d"
+        cp -p "$d/episodes.csv" "$d/config.json" "$dest/$w/$d/"
+      done)
+    fi
     [ -f "$out/$w/times.txt" ] && cp -p "$out/$w/times.txt" "$dest/$w/"
     if compgen -G "$out/$w/oracle/u06/*/steps.csv" > /dev/null; then
       "${PYTHON:-.venv/bin/python}" experiments/worlds_summary.py --orbits "$out/$w" > "$dest/$w/orbits.csv.tmp"
