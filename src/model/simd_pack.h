@@ -46,41 +46,21 @@ using U32 = std::uint32_t __attribute__((vector_size(64)));
 using F32x8 = float __attribute__((vector_size(32)));
 using I32x8 = std::int32_t __attribute__((vector_size(32)));
 
-// Vectors of 64-bit lanes by size in bytes, and the 32-bit integers of the same lane count.
+// Vectors of 64-bit lanes by size in bytes (16, 32 or 64; other sizes stay incomplete), and the
+// 32-bit integers of the same lane count. (typedef, not using: GCC 12 drops a vector_size that
+// depends on a template parameter from an alias declaration, leaving a scalar.)
 template <std::size_t Bytes>
 struct VectorTypes;
-template <>
-struct VectorTypes<64> {
-  using F64 = double __attribute__((vector_size(64)));
-  using I64 = std::int64_t __attribute__((vector_size(64)));
-  using U64 = std::uint64_t __attribute__((vector_size(64)));
-  using I32 = std::int32_t __attribute__((vector_size(32)));
-  using F32 = float __attribute__((vector_size(64)));  // twice the lanes
-  using I32W = std::int32_t __attribute__((vector_size(64)));
-  using U32W = std::uint32_t __attribute__((vector_size(64)));
-  using F32H = float __attribute__((vector_size(32)));  // the same lanes
-};
-template <>
-struct VectorTypes<32> {
-  using F64 = double __attribute__((vector_size(32)));
-  using I64 = std::int64_t __attribute__((vector_size(32)));
-  using U64 = std::uint64_t __attribute__((vector_size(32)));
-  using I32 = std::int32_t __attribute__((vector_size(16)));
-  using F32 = float __attribute__((vector_size(32)));  // twice the lanes
-  using I32W = std::int32_t __attribute__((vector_size(32)));
-  using U32W = std::uint32_t __attribute__((vector_size(32)));
-  using F32H = float __attribute__((vector_size(16)));  // the same lanes
-};
-template <>
-struct VectorTypes<16> {
-  using F64 = double __attribute__((vector_size(16)));
-  using I64 = std::int64_t __attribute__((vector_size(16)));
-  using U64 = std::uint64_t __attribute__((vector_size(16)));
-  using I32 = std::int32_t __attribute__((vector_size(8)));
-  using F32 = float __attribute__((vector_size(16)));  // twice the lanes
-  using I32W = std::int32_t __attribute__((vector_size(16)));
-  using U32W = std::uint32_t __attribute__((vector_size(16)));
-  using F32H = float __attribute__((vector_size(8)));  // the same lanes
+template <std::size_t Bytes>
+requires(Bytes == 16 || Bytes == 32 || Bytes == 64) struct VectorTypes<Bytes> {
+  typedef double F64 __attribute__((vector_size(Bytes)));
+  typedef std::int64_t I64 __attribute__((vector_size(Bytes)));
+  typedef std::uint64_t U64 __attribute__((vector_size(Bytes)));
+  typedef std::int32_t I32 __attribute__((vector_size(Bytes / 2)));
+  typedef float F32 __attribute__((vector_size(Bytes)));  // twice the lanes
+  typedef std::int32_t I32W __attribute__((vector_size(Bytes)));
+  typedef std::uint32_t U32W __attribute__((vector_size(Bytes)));
+  typedef float F32H __attribute__((vector_size(Bytes / 2)));  // the same lanes
 };
 template <typename V>
 using I64Of = typename VectorTypes<sizeof(V)>::I64;
