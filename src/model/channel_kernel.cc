@@ -454,8 +454,8 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& 
   constexpr bool kShadowing = M != ChannelModel::kAlHourani;
   alignas(64) double u_los[kN], z[kN];
   DrawLinks(seed, static_cast<std::uint32_t>(j0), kN, st.cell, kShadowing, u_los, z);
-  // Per lane: LoS iff u < P, then the state's gain minus its shadowing (sigma z) k, the same
-  // IEEE operations in the same order as the scalar reference.
+  // Per lane: LoS iff u < P (P in double, as the scalar reference decides it), then the state's
+  // gain minus its shadowing, g - (sigma z) k.
   const auto los = simd::Load<simd::F64N, K>(u_los) < p_los;
   Q g = simd::Select(los, g_los, g_nlos);
   if constexpr (kShadowing) {
