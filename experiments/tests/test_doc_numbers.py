@@ -5,6 +5,7 @@ longer matches its data fails here (regenerate the data or the sentence, never o
 from __future__ import annotations
 
 import importlib.util
+import json
 import os
 import re
 import shutil
@@ -425,3 +426,32 @@ def test_readme_channel_model_speeds() -> None:
         *fast,
     )
     assert cpu in readme, cpu
+
+
+def test_marl_env_share_numbers() -> None:
+    """The env's shares in real training runs, in bench/torchrl_bench_results.md's table and
+    docs/results-marl.md's sentence, are the committed jobs' timing.json values."""
+    folder = os.path.join(REPO, "docs", "data", "bench", "marl-env-share")
+    shares = {}
+    for algo in ("mappo", "qmix"):
+        with open(os.path.join(folder, "%s-u10-seed0-timing.json" % algo), encoding="utf-8") as f:
+            t = json.load(f)
+        assert abs(t["env_share"] - t["env_s"] / t["train_wall_s"]) < 1e-12
+        shares[algo] = t
+    bench = doc(os.path.join("bench", "torchrl_bench_results.md"))
+    for name, algo in (("MAPPO", "mappo"), ("QMIX", "qmix")):
+        t = shares[algo]
+        row = "| %s | 10 | %.1f s | %.2f s | %.1f %% | %.0f |" % (
+            name,
+            t["train_wall_s"],
+            t["env_s"],
+            100 * t["env_share"],
+            t["env_steps_per_s"],
+        )
+        assert row in bench, row
+    marl = doc(os.path.join("docs", "results-marl.md"))
+    sentence = '(bench/torchrl_bench_results.md, "In training runs"): %.1f %% and %.1f %%.' % (
+        100 * shares["mappo"]["env_share"],
+        100 * shares["qmix"]["env_share"],
+    )
+    assert sentence in marl, sentence
