@@ -101,6 +101,13 @@ using PF = simd::Pack<F32V, kGroupVectors / 2>;
 
 // x = hi + lo with hi a multiple of 2^-12 (so that hi plus k * hi' below is exact in float).
 FWUAV_SIMD_INLINE double HighPart(double x) { return std::nearbyint(x * 4096.0) / 4096.0; }
+// x as floats hi + lo, hi = HighPart(x) (exact in float for |x| < 2^11), lo = x - hi rounded.
+struct SplitF {
+  float hi = 0.0f, lo = 0.0f;
+  SplitF() = default;
+  explicit SplitF(double x)
+      : hi(static_cast<float>(HighPart(x))), lo(static_cast<float>(x - HighPart(x))) {}
+};
 
 // The per-link constants of the formula above.
 struct LinkConstants {
@@ -144,6 +151,9 @@ struct LinkConstants {
     PF c_hi = simd::Splat<F32V, kGroupVectors / 2>(floor_c_hi);
     PF c_lo = simd::Splat<F32V, kGroupVectors / 2>(floor_c_lo);
     if (simd::AnyLess(d2, cone_d2)) ConeGain(d2, h, cone_d2, c_hi, c_lo);
+    // (The operations of simd::LnSplitFloat, RoundExponent and Exp2FloatFinish, spelt out here:
+    // through those functions GCC 12 kept fewer of this loop's registers, 1.35x the cycles per
+    // link on Zen 3, measured 2026-12-24.)
     const PF r2 = simd::Narrow(d2 + h2);
     // r2 = 2^k z, z in [sqrt(1/2), sqrt(2)); ln z = 2 atanh(s), s = (z - 1)/(z + 1).
     const simd::Pack<U32V, kGroupVectors / 2> ix = simd::BitCast<U32V>(r2);
@@ -209,11 +219,12 @@ struct LinkConstants {
 
 // ---- The §11 models (al-hourani, 3gpp-uma-av, 3gpp-umi-av) ----
 //
-// Every per-link quantity in double precision, with the fixed-sequence functions of simd_math.h
-// (the short series Log2Short, AtanRatioShort, Exp2Short; Sqrt) on the machine's native register
-// (simd::F64N: 4 doubles with AVX2, 8 with AVX-512, as the paper's kernel; the lane width changes
-// no result). One template instance per (model, LoS mode, antenna), chosen by one switch per call
-// (DispatchModel): no branch on the model inside the loops.
+// The db-mean and power-mean kernels compute each link in single precision with the large parts
+// of the exponents exact (ModelPowersFloat, below); the sampled kernels in double precision, with
+// the fixed-sequence functions of simd_math.h (the short series Log2Short, Exp2Short; Sqrt). Both
+// on the machine's native registers (simd::F64N: 4 doubles with AVX2, 8 with AVX-512, as the
+// paper's kernel; the lane width changes no result). One template instance per (model, LoS mode,
+// antenna), chosen by one switch per call (DispatchModel): no branch on the model in the loops.
 //
 // In log2 units (k = log2(10)/10 per dB, l = log2 d3D^2 = log2(d^2 + h^2)), a path loss
 // A + B log10(d3D) dB is the gain -A k - (B / 20) l, since log10 d3D = log10(2) l / 2 and
@@ -233,16 +244,7 @@ struct LinkConstants {
 // only for groups with a user inside the cone, as the paper's kernel does (outside, the gain's
 // min gives the floor exactly, so the shortcut changes no value).
 //
-// Precision: the exponent is a sum of terms of magnitude < 200 in double, each within a few
-// ulps; Log2Short's absolute error (1.03e-9) enters with a factor <= 46/20, AtanRatioShort's
-// 1.8e-10 rad through theta_e (|dP/dtheta_e| <= b/4 per degree), P's Exp2Short 7.7e-9 relative
-// through the LoS/NLoS gap (<= 10.5 log2 units), the final Exp2Short 7.7e-9: each power is
-// within ~1e-7 relative of the exact formula and of the scalar reference ReceivedPowerW (libm):
-// measured at most 2.6e-8 over 24 x 300 random layouts (channel_models_test.cc asserts 2e-7 per
-// link; per episode 8.6e-10, asserted 1e-6). The full-precision series (4u) cost ~2x the
-// floating-point operations, and this loop is bound by them (Zen 3: ~44 instructions per link,
-// 2 multiply and 2 add pipes): README.md "Performance" has the links per second. The sampled
-// mode's decision u < P uses the full-precision Atan and Exp2 (below).
+// The precision of each kernel is written at its code (ModelPowersFloat, SampledPowers).
 
 constexpr double kLog2PerDb = std::numbers::ln10 / 10.0 / std::numbers::ln2;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
@@ -274,6 +276,7 @@ struct ModelConstants {
       a_los = -(30.9 + 20.0 * lg_fc) * kLog2PerDb;
       a_nlos = -(32.4 + 20.0 * lg_fc) * kLog2PerDb;
     }
+    SplitForFloat();
   }
 
   double log2_p, rad_to_scaled, slope_db, floor_db, cone_tan2, floor_base;
@@ -283,6 +286,25 @@ struct ModelConstants {
   double ah_isotropic_power_mean = 0.0;  // p 10^(-(FSPL(1 m) + eta_NLoS)/10) [W m^2]
   // 3GPP: the constant gains [log2 units] (UMi: free space, LoS and NLoS fits).
   double a_fs = 0.0, a_los = 0.0, a_nlos = 0.0;
+  // The same, split for the single-precision kernels (ModelPowersFloat): the base out of the
+  // cone and with the isotropic antenna; Al-Hourani's g_NLoS - ... (ah_g_nlos0), the LoS gap
+  // (ah_dlos), P's exponent E = ah_e_c + ah_e_b theta (theta off the vertical [rad]).
+  SplitF base_floor, base_iso, f_a_fs, f_a_los, f_a_nlos, f_ah_g_nlos0, f_ah_dlos, f_ah_e_c;
+  SplitF f_ah_e_b;
+  float f_ah_rho_m1 = 0.0f, f_ah_isotropic_power_mean = 0.0f;
+  void SplitForFloat() {
+    base_floor = SplitF(floor_base);
+    base_iso = SplitF(log2_p);
+    f_a_fs = SplitF(a_fs);
+    f_a_los = SplitF(a_los);
+    f_a_nlos = SplitF(a_nlos);
+    f_ah_g_nlos0 = SplitF(ah_g_nlos0);
+    f_ah_dlos = SplitF(ah_dlos);
+    f_ah_e_c = SplitF(ah_c0 - 90.0 * ah_b);  // E = ah_c0 - ah_b (90 - theta [deg])
+    f_ah_e_b = SplitF(ah_b * kDegPerRad);
+    f_ah_rho_m1 = static_cast<float>(ah_rho_m1);
+    f_ah_isotropic_power_mean = static_cast<float>(ah_isotropic_power_mean);
+  }
 };
 
 // One UAV's terms of a §11 model, from its height h.
@@ -295,7 +317,12 @@ struct UavTerms {
   double b_nlos = 0.0;
   UavTerms() = default;
   UavTerms(ChannelModel model, const ModelConstants& c, double height_m)
-      : h(height_m), h2(height_m * height_m), inv_h(1.0 / height_m), cone_d2(c.cone_tan2 * h2) {
+      : h(height_m),
+        h2(height_m * height_m),
+        inv_h(1.0 / height_m),
+        cone_d2(c.cone_tan2 * h2),
+        f_h(static_cast<float>(height_m)),
+        f_h2(static_cast<float>(h2)) {
     if (model == ChannelModel::kAlHourani) return;
     const double lh = std::log10(std::clamp(height_m, 22.5, 300.0));
     double p1;
@@ -312,7 +339,17 @@ struct UavTerms {
       b_nlos = -(43.2 - 7.6 * lh) / 20.0;
     }
     neg_rate = -std::numbers::log2e / p1;
+    f_b_los = SplitF(b_los);
+    f_b_nlos = SplitF(b_nlos);
+    f_b_los_log2e = static_cast<float>(b_los * std::numbers::log2e);
+    f_b_nlos_log2e = static_cast<float>(b_nlos * std::numbers::log2e);
+    f_d1 = static_cast<float>(d1);
+    f_neg_rate = static_cast<float>(neg_rate);
   }
+  // For ModelPowersFloat: the slopes split (hi + lo) and times log2(e), d1, the rate, h.
+  SplitF f_b_los, f_b_nlos;
+  float f_b_los_log2e = 0.0f, f_b_nlos_log2e = 0.0f, f_d1 = 0.0f, f_neg_rate = 0.0f;
+  float f_h = 0.0f, f_h2 = 0.0f;
 };
 
 // log2 p + mu_dB k for the lanes of a group with a user inside the cone (3GPP models). Out of
@@ -326,62 +363,147 @@ __attribute__((noinline)) simd::Pack<simd::F64N, K> ConeBase(const ModelConstant
          simd::Min(x * x * c.slope_db, simd::Splat<simd::F64N, K>(c.floor_db)) * kLog2PerDb;
 }
 
-// Received powers [W] of a group of users at squared horizontal distances d2 from one UAV.
-template <ChannelModel M, LosMode L, AntennaPattern A, std::size_t K>
-FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowers(const ModelConstants& c, const UavTerms& u,
-                                                        const simd::Pack<simd::F64N, K>& d2) {
+// ---- The single-precision db-mean and power-mean kernels ----
+//
+// The formulas above with the per-link transcendental work on floats (twice the lanes per
+// register), d^2 in double, converted once (d3D^2 = d^2 + h^2 in float), and the large terms of
+// an exponent kept exact as in the paper's kernel: an exponent y is a pair (large, small), large
+// a multiple of 2^-12 below 2^9 (exact in float, as is its rounding n1 and remainder:
+// RoundExponent), small of magnitude below ~10 carrying the rounding errors. With r^2 = 2^k z
+// (LnSplitFloat: k exact), a 3GPP gain A + B l (l = log2 r^2 = k + log2 z) is large = A_hi +
+// k B_hi, small = A_lo + k B_lo + B log2(e) ln z, where A_hi, B_hi are multiples of 2^-12
+// (|k| <= 64, |B| < 4); the constants' float pairs hi + lo (SplitF) keep every power unbiased.
+// The db-mean models' P x gap (P in [0, 1], |gap| <= ~15 log2 units at the ranges flown) joins
+// the small part by one FMA; the power-mean 3GPP models use 2^y_NLoS (1 + P (2^gap - 1)), one
+// exponential of the full exponent and one of the gap.
+//
+// Precision per power, relative to the double formula (u_f = 2^-24): the exponent's rounding a
+// few u_f of the small part (~10 u_f with the FMA's P gap), from ln z and r^2's conversion as in
+// the paper kernel's analysis times B <= 2.3, and 2^f's 7.6e-9 + 5.5 u_f; and P_LoS's own error
+// in float, which the db-mean models multiply by the LoS/NLoS gap: P is within ~3 u_f for 3GPP;
+// for Al-Hourani P's exponent E = c + b theta is steep (b up to 36 per radian, suburban) and
+// theta's float error (~1 u_f pi/2 absolute; unbiased: AtanRatioFloat) moves P by up to b/4 ln 2
+// of that. Measured over 24 variants x 300 random layouts (channel_models_test.cc): at most
+// 2.34e-6 relative (Al-Hourani suburban db-mean; 3GPP <= 8.7e-7), mean error within 3.2e-8 per
+// variant; per episode <= 7.5e-8 (asserted: 4e-6 per power, 1e-6 per episode). The double
+// version of the same formulas (short series, 2.6e-8 per power) ran at 0.34-0.40 of the paper
+// kernel's links per second on Zen 3, this one at ~0.5-0.6 (README.md "Performance").
+template <std::size_t K>
+struct FloatExponent {
+  simd::Pack<simd::F32Of<simd::F64N>, K> large, small;
+};
+template <std::size_t K>
+FWUAV_SIMD_INLINE simd::Pack<simd::F32Of<simd::F64N>, K> Exp2Of(const FloatExponent<K>& y) {
+  const simd::ExponentParts<simd::F32Of<simd::F64N>, K> e = simd::RoundExponent(y.large);
+  return simd::Exp2FloatFinish(e.remainder + y.small, e.t1);
+}
+
+// The base log2 p + mu_dB k of a group with a user in the cone, in double (ConeBase), split per
+// lane into hi (a multiple of 2^-12) and lo.
+template <std::size_t K>
+__attribute__((noinline)) void ConeBaseSplit(const ModelConstants& c, const UavTerms& u,
+                                             const simd::Pack<simd::F64N, K>& d2,
+                                             simd::Pack<simd::F32Of<simd::F64N>, K / 2>& hi,
+                                             simd::Pack<simd::F32Of<simd::F64N>, K / 2>& lo) {
   using Q = simd::Pack<simd::F64N, K>;
+  constexpr double kShifter12 = 0x1.8p40;  // ulp 2^-12: rounds to the nearest multiple (even)
+  const Q base = ConeBase<K>(c, u, d2);
+  const Q base_hi = (base + kShifter12) - kShifter12;
+  hi = simd::Narrow(base_hi);
+  lo = simd::Narrow(base - base_hi);
+}
+
+// Received powers [W] of a group of users at squared horizontal distances d2 from one UAV, in
+// single precision (above).
+template <ChannelModel M, LosMode L, AntennaPattern A, std::size_t K>
+FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowersFloat(const ModelConstants& c,
+                                                             const UavTerms& u,
+                                                             const simd::Pack<simd::F64N, K>& d2) {
   static_assert(L == LosMode::kDbMean || L == LosMode::kPowerMean);
-  const Q r2 = d2 + u.h2;  // d3D^2
+  using F = simd::F32Of<simd::F64N>;
+  using QF = simd::Pack<F, K / 2>;
+  auto splat = [](float x) FWUAV_SIMD_LAMBDA_INLINE { return simd::Splat<F, K / 2>(x); };
+  QF base_hi, base_lo;
+  if constexpr (A == AntennaPattern::kIsotropic) {
+    base_hi = splat(c.base_iso.hi);
+    base_lo = splat(c.base_iso.lo);
+  } else {
+    base_hi = splat(c.base_floor.hi);
+    base_lo = splat(c.base_floor.lo);
+    if (simd::AnyLess(d2, u.cone_d2)) ConeBaseSplit<K>(c, u, d2, base_hi, base_lo);
+  }
+  // d^2 to float, d3D^2 = d^2 + h^2 in float (relative error <= 1.5 u_f; one conversion).
+  const QF d2f = simd::Narrow(d2);
+  const QF r2 = d2f + u.f_h2;
   if constexpr (M == ChannelModel::kAlHourani) {
-    // Off the vertical [rad]: atan(d / h), one division.
-    const Q theta = simd::AtanRatioShort(simd::Sqrt(d2), simd::Splat<simd::F64N, K>(u.h));
-    Q base = simd::Splat<simd::F64N, K>(c.log2_p);
-    if constexpr (A == AntennaPattern::kCone) {
-      const Q x = theta * c.rad_to_scaled;
-      base = c.log2_p -
-             simd::Min(x * x * c.slope_db, simd::Splat<simd::F64N, K>(c.floor_db)) * kLog2PerDb;
-    }
-    const Q elevation_deg = 90.0 - theta * kDegPerRad;
-    // P = 1 / (e + 1), and the free-space term is 1 / d3D^2 exactly: one division gives both,
-    // inv = 1 / ((e + 1) r2), P = inv r2, 1 / r2 = inv (e + 1) (3u relative each).
-    const Q e1 = simd::Exp2Short(c.ah_c0 - elevation_deg * c.ah_b) + 1.0;
+    const QF theta = simd::AtanRatioFloat(simd::Sqrt(d2f), splat(u.f_h));
+    // P = 1 / e1, e1 = 1 + 2^E, E = c + b theta; 1 / d3D^2 and P from one division.
+    const QF e1 = simd::Exp2Float(simd::Fma(theta, splat(c.f_ah_e_b.hi), splat(c.f_ah_e_c.hi)) +
+                                  simd::Fma(theta, splat(c.f_ah_e_b.lo), splat(c.f_ah_e_c.lo))) +
+                  1.0f;
     if constexpr (L == LosMode::kDbMean) {
-      const Q inv = 1.0 / (e1 * r2);
-      return simd::Exp2Short(base + ((inv * r2) * c.ah_dlos + c.ah_g_nlos0)) * (inv * e1);
+      const QF inv = 1.0f / (e1 * r2);
+      const QF p = inv * r2;
+      // y = base + g_NLoS0 + P D: P D (|P D| <= ~7) joins the small part (D = hi + lo: one
+      // float would bias every power by up to ~2e-7).
+      const FloatExponent<K / 2> y{
+          base_hi + c.f_ah_g_nlos0.hi,
+          simd::Fma(p, splat(c.f_ah_dlos.hi),
+                    simd::Fma(p, splat(c.f_ah_dlos.lo), base_lo + c.f_ah_g_nlos0.lo))};
+      return simd::Widen(Exp2Of(y) * (inv * e1));
     } else {
-      // (P rho_m1 + 1) / r2 = (rho_m1 + e + 1) / ((e + 1) r2).
-      const Q mean_over_r2 = (e1 + c.ah_rho_m1) / (e1 * r2);
+      // (1 + P rho_m1) / r2 = (e1 + rho_m1) / (e1 r2).
+      const QF mean_over_r2 = (e1 + c.f_ah_rho_m1) / (e1 * r2);
       if constexpr (A == AntennaPattern::kCone) {
-        return simd::Exp2Short(base + c.ah_g_nlos0) * mean_over_r2;
+        const FloatExponent<K / 2> y{base_hi + c.f_ah_g_nlos0.hi, base_lo + c.f_ah_g_nlos0.lo};
+        return simd::Widen(Exp2Of(y) * mean_over_r2);
       } else {
-        return mean_over_r2 * c.ah_isotropic_power_mean;
+        return simd::Widen(mean_over_r2 * c.f_ah_isotropic_power_mean);
       }
     }
   } else {
-    const Q l = simd::Log2Short(r2);  // log2 d3D^2
-    Q base = simd::Splat<simd::F64N, K>(c.log2_p);
-    if constexpr (A == AntennaPattern::kCone) {
-      base = simd::Splat<simd::F64N, K>(c.floor_base);
-      if (simd::AnyLess(d2, u.cone_d2)) base = ConeBase<K>(c, u, d2);
-    }
-    Q g_los, g_nlos;
+    const simd::LnSplit<F, K / 2> ln = simd::LnSplitFloat(r2);
+    // base + A + B l as (large, small).
+    // base + A + B l as (large, small).
+    auto gain = [&](const SplitF& a, const SplitF& b, float b_log2e) FWUAV_SIMD_LAMBDA_INLINE {
+      return FloatExponent<K / 2>{(base_hi + a.hi) + ln.k * b.hi,
+                                  ((base_lo + a.lo) + ln.k * b.lo) + ln.ln_z * b_log2e};
+    };
+    FloatExponent<K / 2> y_los, y_nlos;
     if constexpr (M == ChannelModel::kUmaAv) {
-      g_los = l * u.b_los + c.a_los;
-      g_nlos = l * u.b_nlos + c.a_nlos;
+      y_los = gain(c.f_a_los, u.f_b_los, u.f_b_los_log2e);
+      y_nlos = gain(c.f_a_nlos, u.f_b_nlos, u.f_b_nlos_log2e);
     } else {
-      // PL_LoS = max(FSPL, fit), PL_NLoS = max(PL_LoS, fit): minima of gains.
-      g_los = simd::Min(c.a_fs - l, l * u.b_los + c.a_los);
-      g_nlos = simd::Min(g_los, l * u.b_nlos + c.a_nlos);
+      // PL_LoS = max(FSPL, fit), PL_NLoS = max(PL_LoS, fit): minima of gains, compared on the
+      // rounded sums (near a tie either pair is the same value to rounding). Free space: A - l.
+      const FloatExponent<K / 2> fs{
+          (base_hi + c.f_a_fs.hi) - ln.k,
+          (base_lo + c.f_a_fs.lo) - ln.ln_z * std::numbers::log2e_v<float>};
+      const FloatExponent<K / 2> fit_los = gain(c.f_a_los, u.f_b_los, u.f_b_los_log2e);
+      const FloatExponent<K / 2> fit_nlos = gain(c.f_a_nlos, u.f_b_nlos, u.f_b_nlos_log2e);
+      const auto fs_lower = (fs.large + fs.small) < (fit_los.large + fit_los.small);
+      y_los = {simd::Select(fs_lower, fs.large, fit_los.large),
+               simd::Select(fs_lower, fs.small, fit_los.small)};
+      const auto los_lower = (y_los.large + y_los.small) < (fit_nlos.large + fit_nlos.small);
+      y_nlos = {simd::Select(los_lower, y_los.large, fit_nlos.large),
+                simd::Select(los_lower, y_los.small, fit_nlos.small)};
     }
-    if (u.all_los) return simd::Exp2Short(base + g_los);
-    const Q d = simd::Sqrt(d2);
-    const Q q = u.d1 / simd::Max(d, simd::Splat<simd::F64N, K>(u.d1));
-    const Q p_los = q + simd::Exp2Short(d * u.neg_rate) * (1.0 - q);
+    if (u.all_los) return simd::Widen(Exp2Of(y_los));
+    const QF d = simd::Sqrt(d2f);
+    const QF q = u.f_d1 / simd::Max(d, splat(u.f_d1));
+    // (The rate's exponent clamped at -125: Exp2Float's range; 2^-125 is 0 to P's precision.)
+    const QF p_los =
+        simd::Fma(simd::Exp2Float(simd::Max(d * u.f_neg_rate, splat(-125.0f))), 1.0f - q, q);
+    // The LoS/NLoS gap y_LoS - y_NLoS: the large parts' difference is exact; |gap| < ~45.
+    const QF gap = (y_los.large - y_nlos.large) + (y_los.small - y_nlos.small);
     if constexpr (L == LosMode::kDbMean) {
-      return simd::Exp2Short(base + (p_los * g_los + (1.0 - p_los) * g_nlos));
+      // y = y_NLoS + P gap: P gap joins the small part.
+      const FloatExponent<K / 2> y{y_nlos.large, simd::Fma(p_los, gap, y_nlos.small)};
+      return simd::Widen(Exp2Of(y));
     } else {
-      return simd::Exp2Short(base + g_los) * p_los + simd::Exp2Short(base + g_nlos) * (1.0 - p_los);
+      // P 2^y_LoS + (1 - P) 2^y_NLoS = 2^y_NLoS (1 + P (2^gap - 1)).
+      return simd::Widen(Exp2Of(y_nlos) *
+                         simd::Fma(p_los, simd::Exp2Float(gap) - 1.0f, splat(1.0f)));
     }
   }
 }
@@ -404,11 +526,12 @@ struct SampleTerms {
   }
 };
 
-// Received powers [W] of the users j0.. of a group (d2 as in ModelPowers) with each link's LoS
-// state and shadowing drawn (DrawLink, channel_draws.h): P_LoS and the two gains are the
-// vectorised ones of ModelPowers, P with the full-precision Atan and Exp2 (so that it is within
+// Received powers [W] of the users j0.. of a group (d2 as in ModelPowersFloat) with each link's
+// LoS state and shadowing drawn (DrawLink, channel_draws.h): P_LoS and the two gains are the
+// formulas above in double, P with the full-precision Atan and Exp2 (so that it is within
 // ~1e-15 of the scalar reference's, which decides the same u < P but for a u within that of P);
-// the decision and the shadowing per lane in double; the power's Log2Short and Exp2Short.
+// the decision and the shadowing per lane in double; the power's Log2Short and Exp2Short
+// (Log2Short 1.03e-9 absolute times B <= 2.3, Exp2Short 7.7e-9: within 2e-8 of the reference).
 template <ChannelModel M, AntennaPattern A, std::size_t K>
 FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> SampledPowers(const ModelConstants& c,
                                                           const UavTerms& u, const SampleTerms& st,
@@ -548,15 +671,20 @@ FWUAV_SIMD_INLINE void StoreUsersK(E* out, const simd::Pack<V, K>& v, std::size_
   }
 }
 
-// Users per group of the §11 kernels [vectors of 8 doubles].
-constexpr std::size_t kModelGroup = 4;
+// Users per group of the §11 kernels [native registers of doubles]: 4 for the sampled kernels
+// (double precision), 8 for the single-precision mean kernels (4 registers of floats; measured
+// on Zen 3: 1.2x the links per second of 4, which spent the time on the loop's dependency
+// chains; software pipelining as in the paper's kernel, or the UAVs in the outer loop, were
+// slower).
+template <LosMode L>
+constexpr std::size_t kModelGroupOf = L == LosMode::kSampled ? 4 : 8;
 
 template <ChannelModel M, LosMode L, AntennaPattern A>
 void ModelReceivedPowersW(const ModelConstants& c, const ChannelParams& params,
                           std::span<const double> user_x_m, std::span<const double> user_y_m,
                           double uav_x_m, double uav_y_m, double uav_height_m,
                           std::span<double> out_w) {
-  constexpr std::size_t K = kModelGroup;
+  constexpr std::size_t K = kModelGroupOf<L>;
   using Q = simd::Pack<simd::F64N, K>;
   const UavTerms u(M, c, uav_height_m);
   SampleTerms st;
@@ -571,13 +699,13 @@ void ModelReceivedPowersW(const ModelConstants& c, const ChannelParams& params,
                   SampledPowers<M, A, K>(c, u, st, params.channel_seed, j, dx * dx + dy * dy),
                   lanes);
     } else {
-      StoreUsersK(&out_w[j], ModelPowers<M, L, A, K>(c, u, dx * dx + dy * dy), lanes);
+      StoreUsersK(&out_w[j], ModelPowersFloat<M, L, A, K>(c, u, dx * dx + dy * dy), lanes);
     }
   }
 }
 
-// One step of a §11 model: users in groups of kModelGroup native registers (outer loop), UAVs in
-// the inner loop, as in the paper's ChannelStep, without its software pipelining. Out of line
+// One step of a §11 model: users in groups of kModelGroupOf<L> native registers (outer loop), UAVs
+// in the inner loop, as in the paper's ChannelStep, without its software pipelining. Out of line
 // (one call per step), so that each instance shows in a profile.
 template <ChannelModel M, LosMode L, AntennaPattern A>
 __attribute__((noinline)) void ModelChannelStep(
@@ -585,7 +713,7 @@ __attribute__((noinline)) void ModelChannelStep(
     std::span<const double> user_x_m, std::span<const double> user_y_m,
     std::span<const double> uav_x_m, std::span<const double> uav_y_m,
     std::span<const double> uav_height_m, LinkWorkspace& workspace) {
-  constexpr std::size_t K = kModelGroup;
+  constexpr std::size_t K = kModelGroupOf<L>;
   using Q = simd::Pack<simd::F64N, K>;
   using QI = simd::Pack<simd::I64N, K>;
   const std::size_t n = user_x_m.size();
@@ -616,7 +744,7 @@ __attribute__((noinline)) void ModelChannelStep(
         s = SampledPowers<M, A, K>(c, terms[i], samples[i], params.channel_seed, j,
                                    dx * dx + dy * dy);
       } else {
-        s = ModelPowers<M, L, A, K>(c, terms[i], dx * dx + dy * dy);
+        s = ModelPowersFloat<M, L, A, K>(c, terms[i], dx * dx + dy * dy);
       }
       total = total + s;
       const QI stronger = s > best;  // ties: the lower index stays

@@ -89,12 +89,12 @@ std::vector<Variant> AllVariants() {
   return out;
 }
 
-// The kernel's bound per link for the §11 models (channel_kernel.cc: the short series of
-// simd_math.h, Exp2Short 7.7e-9 relative, Log2Short 1.03e-9 absolute, AtanRatioShort 1.8e-10
-// rad, in double; the largest term is P_LoS's error times the LoS/NLoS gap in the exponent,
-// <= ~1e-8 x 10.5 log2 units = 7.3e-8 relative for Al-Hourani's highrise) and per rate (twice
-// that, through the SINR).
-constexpr double kModelPowerBound = 2e-7;
+// The kernel's bound per link for the §11 db-mean and power-mean models (channel_kernel.cc,
+// ModelPowersFloat: single precision with the exponents' large parts exact; the largest term is
+// P_LoS's float error times the LoS/NLoS gap in the exponent, for Al-Hourani's steep suburban
+// P(theta) up to ~2e-6; measured 2.34e-6, mean error within 3.2e-8 per variant) and per rate
+// (twice that, through the SINR).
+constexpr double kModelPowerBound = 4e-6;
 constexpr double kModelRateBound = 2.0 * kModelPowerBound;
 // The paper kernel's bound (single precision per link), for the paper model's isotropic antenna.
 constexpr double kPaperPowerBound = 6.2e-7;
@@ -189,7 +189,8 @@ TEST(ChannelModelsTest, ReceivedPowersMatchScalarReference) {
     std::uniform_real_distribution<double> height(20.0, 300.0), ratio(0.0, 3.0), dir(0.0, 6.3),
         log_far(std::log(300.0), std::log(2e4));
     std::uniform_int_distribution<int> count(1, 40);
-    double worst = 0.0;
+    double worst = 0.0, sum = 0.0, sum2 = 0.0;
+    int links = 0;
     for (int trial = 0; trial < 300; ++trial) {
       const double h = trial % 50 == 0 ? 22.5 : trial % 50 == 1 ? 100.0 : height(rng);
       const int n = count(rng);
@@ -205,11 +206,17 @@ TEST(ChannelModelsTest, ReceivedPowersMatchScalarReference) {
       ReceivedPowersW(p, ux, uy, 300.0, -700.0, h, out);
       for (int j = 0; j < n; ++j) {
         const double ref = ReceivedPowerW(d[j], h, p);
-        const double rel = std::fabs(out[j] / ref - 1.0);
+        const double signed_rel = out[j] / ref - 1.0;
+        const double rel = std::fabs(signed_rel);
         worst = std::max(worst, rel);
+        sum += signed_rel;
+        sum2 += signed_rel * signed_rel;
+        ++links;
         ASSERT_LE(rel, kModelPowerBound) << Name(v) << " d " << d[j] << " h " << h;
       }
     }
+    std::printf("  %-40s worst %.3g  mean %+.3g  rms %.3g  (%d links)\n", Name(v).c_str(), worst,
+                sum / links, std::sqrt(sum2 / links), links);
     worst_all = std::max(worst_all, worst);
   }
   std::printf("model powers: worst relative difference %.3g\n", worst_all);
@@ -327,30 +334,30 @@ std::uint64_t GoldenHash(const ChannelParams& p) {
 
 TEST(ChannelModelsTest, GoldenBitHashes) {
   const std::vector<std::uint64_t> kGolden{
-      0x584313b60dcf88ebULL,  // al-hourani suburban db-mean cone
-      0x00233d735b41b4e7ULL,  // al-hourani suburban db-mean isotropic
-      0x792daa69947be6f7ULL,  // al-hourani suburban power-mean cone
-      0x37c0780438308359ULL,  // al-hourani suburban power-mean isotropic
-      0x277842c1f34c9f10ULL,  // al-hourani urban db-mean cone
-      0x15fe3f7bf457003aULL,  // al-hourani urban db-mean isotropic
-      0x0ad86f91ac0135a7ULL,  // al-hourani urban power-mean cone
-      0xa72aa874f04a3a7bULL,  // al-hourani urban power-mean isotropic
-      0xf740b3cdd429e5bdULL,  // al-hourani dense-urban db-mean cone
-      0x3f15642016e993b0ULL,  // al-hourani dense-urban db-mean isotropic
-      0xb0b836ec59d31103ULL,  // al-hourani dense-urban power-mean cone
-      0x00f6368f7cbc6f13ULL,  // al-hourani dense-urban power-mean isotropic
-      0x533a66bba453d3f2ULL,  // al-hourani highrise-urban db-mean cone
-      0x2c5f38e0470acb02ULL,  // al-hourani highrise-urban db-mean isotropic
-      0x01de287678f88cb4ULL,  // al-hourani highrise-urban power-mean cone
-      0x5dd21d86199e7d2fULL,  // al-hourani highrise-urban power-mean isotropic
-      0x9961fb20ec773b43ULL,  // 3gpp-uma-av db-mean cone
-      0x0512628e0f4299d4ULL,  // 3gpp-uma-av db-mean isotropic
-      0xb24c0c459b8f71feULL,  // 3gpp-uma-av power-mean cone
-      0xc4099f7df93e203eULL,  // 3gpp-uma-av power-mean isotropic
-      0x17f4d5ff5eacec13ULL,  // 3gpp-umi-av db-mean cone
-      0xbc1bae4f36639dd8ULL,  // 3gpp-umi-av db-mean isotropic
-      0x94581e7d109cf3d2ULL,  // 3gpp-umi-av power-mean cone
-      0x67b5e956c4c58c60ULL,  // 3gpp-umi-av power-mean isotropic
+      0xc6ef448f2d345038ULL,  // al-hourani suburban db-mean cone
+      0x62566146d6a73233ULL,  // al-hourani suburban db-mean isotropic
+      0x46739a25a79b09c6ULL,  // al-hourani suburban power-mean cone
+      0xd7813171611925fcULL,  // al-hourani suburban power-mean isotropic
+      0xd475eb4757c50ea6ULL,  // al-hourani urban db-mean cone
+      0x7714313310b4fb15ULL,  // al-hourani urban db-mean isotropic
+      0x97eb3c3c917cc4c8ULL,  // al-hourani urban power-mean cone
+      0xd52892bc5d453e4cULL,  // al-hourani urban power-mean isotropic
+      0xe2632cbb27c43c57ULL,  // al-hourani dense-urban db-mean cone
+      0x9fb2ff2eb7326919ULL,  // al-hourani dense-urban db-mean isotropic
+      0xf670e786cdb5f036ULL,  // al-hourani dense-urban power-mean cone
+      0x65c042e99c342ab0ULL,  // al-hourani dense-urban power-mean isotropic
+      0x8ff16915a906aff2ULL,  // al-hourani highrise-urban db-mean cone
+      0xc7ced4f2612fb653ULL,  // al-hourani highrise-urban db-mean isotropic
+      0x2114768f207b84efULL,  // al-hourani highrise-urban power-mean cone
+      0x024404fe1bcab674ULL,  // al-hourani highrise-urban power-mean isotropic
+      0xbac86b1fbc0d92b1ULL,  // 3gpp-uma-av db-mean cone
+      0x2423f299de359e39ULL,  // 3gpp-uma-av db-mean isotropic
+      0x222ee09b1bb05002ULL,  // 3gpp-uma-av power-mean cone
+      0xf785d1653a8f794dULL,  // 3gpp-uma-av power-mean isotropic
+      0x6652282902ee2792ULL,  // 3gpp-umi-av db-mean cone
+      0x899bdcbf97e3f2fbULL,  // 3gpp-umi-av db-mean isotropic
+      0x2b2fdeed884e6520ULL,  // 3gpp-umi-av power-mean cone
+      0x921fd90f875e269eULL,  // 3gpp-umi-av power-mean isotropic
       0x4cfd0be11994826bULL,  // paper db-mean cone
       0x532634b5c99048d5ULL,  // paper db-mean isotropic
   };

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "model/simd_pack.h"
@@ -150,13 +151,21 @@ FWUAV_SIMD_INLINE Pack<F32Of<VI>, K> IntToFloat(const Pack<VI, K>& a) {
 // -ffp-contract=off: no multiply-add is fused behind the source's back).
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, const Pack<V, K>& b, const Pack<V, K>& c) {
+  using E = std::remove_cvref_t<decltype(V{}[0])>;
+  [[maybe_unused]] constexpr bool kFloat = std::is_same_v<E, float>;
   Pack<V, K> r;
 #if defined(__AVX512F__)
   if constexpr (sizeof(V) == 64) {
     for (std::size_t k = 0; k < K; ++k) {
-      r.v[k] = reinterpret_cast<V>(_mm512_fmadd_pd(reinterpret_cast<__m512d>(a.v[k]),
-                                                   reinterpret_cast<__m512d>(b.v[k]),
-                                                   reinterpret_cast<__m512d>(c.v[k])));
+      if constexpr (kFloat) {
+        r.v[k] = reinterpret_cast<V>(_mm512_fmadd_ps(reinterpret_cast<__m512>(a.v[k]),
+                                                     reinterpret_cast<__m512>(b.v[k]),
+                                                     reinterpret_cast<__m512>(c.v[k])));
+      } else {
+        r.v[k] = reinterpret_cast<V>(_mm512_fmadd_pd(reinterpret_cast<__m512d>(a.v[k]),
+                                                     reinterpret_cast<__m512d>(b.v[k]),
+                                                     reinterpret_cast<__m512d>(c.v[k])));
+      }
     }
     return r;
   }
@@ -164,16 +173,23 @@ FWUAV_SIMD_INLINE Pack<V, K> Fma(const Pack<V, K>& a, const Pack<V, K>& b, const
 #if defined(__FMA__)
   if constexpr (sizeof(V) == 32) {
     for (std::size_t k = 0; k < K; ++k) {
-      r.v[k] = reinterpret_cast<V>(_mm256_fmadd_pd(reinterpret_cast<__m256d>(a.v[k]),
-                                                   reinterpret_cast<__m256d>(b.v[k]),
-                                                   reinterpret_cast<__m256d>(c.v[k])));
+      if constexpr (kFloat) {
+        r.v[k] = reinterpret_cast<V>(_mm256_fmadd_ps(reinterpret_cast<__m256>(a.v[k]),
+                                                     reinterpret_cast<__m256>(b.v[k]),
+                                                     reinterpret_cast<__m256>(c.v[k])));
+      } else {
+        r.v[k] = reinterpret_cast<V>(_mm256_fmadd_pd(reinterpret_cast<__m256d>(a.v[k]),
+                                                     reinterpret_cast<__m256d>(b.v[k]),
+                                                     reinterpret_cast<__m256d>(c.v[k])));
+      }
     }
     return r;
   }
 #endif
   for (std::size_t k = 0; k < K; ++k) {
-    for (std::size_t l = 0; l < sizeof(V) / 8; ++l)
-      r.v[k][l] = std::fma(a.v[k][l], b.v[k][l], c.v[k][l]);
+    for (std::size_t l = 0; l < sizeof(V) / sizeof(E); ++l) {
+      r.v[k][l] = std::fma(a.v[k][l], b.v[k][l], c.v[k][l]);  // fmaf for float lanes
+    }
   }
   return r;
 }
@@ -404,6 +420,113 @@ FWUAV_SIMD_INLINE Pack<V, K> Log2Short(const Pack<V, K>& x) {
   const Pack<V, K> a1 = Fma(w, 0x1.2492492492492p-2, 0x1.999999999999ap-2);
   const Pack<V, K> ln_z = split.s * Fma(Fma(w2, 0x1.c71c71c71c71cp-3, a1), w2, a0);
   return Fma(ln_z, Splat<V, K>(0x1.71547652b82fep+0), split.k);  // log2(e)
+}
+
+// ---- Single precision: the per-link powers of the paper kernel (channel_kernel.cc, its error
+// analysis at the top) and of the §11 db-mean and power-mean kernels (channel_model_kernel.cc).
+// Packs of floats (F32Of of a native register: twice the lanes of doubles).
+//
+// LnSplitFloat(x) for positive normal float x: x = 2^k z, k exact (a small integer as a float),
+// z in [sqrt(1/2), sqrt(2)), and ln z = 2 atanh(s), s = (z - 1)/(z + 1), |s| <= 0.17158, summed
+// to s^9: truncation <= 7.1e-10, rounding <= 1.73 u_f |ln z| (u_f = 2^-24).
+template <typename F, std::size_t K>
+struct LnSplit {
+  Pack<F, K> k, ln_z;
+};
+template <typename F, std::size_t K>
+FWUAV_SIMD_INLINE LnSplit<F, K> LnSplitFloat(const Pack<F, K>& x) {
+  using U = U32WOf<F>;
+  using I = I32WOf<F>;
+  const Pack<U, K> ix = BitCast<U>(x);
+  const Pack<U, K> tmp = ix - 0x3f3504f3u;
+  const Pack<F, K> k = IntToFloat(BitCast<I>(tmp) >> 23);
+  const Pack<F, K> z = BitCast<F>(ix - (tmp & 0xff800000u));
+  const Pack<F, K> s = (z - 1.0f) / (z + 1.0f);
+  const Pack<F, K> w = s * s;
+  const Pack<F, K> w2 = w * w;
+  const Pack<F, K> a0 = w * 0x1.555556p-1f + 2.0f;
+  const Pack<F, K> a1 = w * 0x1.24924ap-2f + 0x1.99999ap-2f;
+  return {k, s * ((w2 * 0x1.c71c72p-3f + a1) * w2 + a0)};
+}
+
+// 2^y in two steps, for y = L + small with L exact in float: RoundExponent(L) gives n1 = round(L)
+// (in t1's low mantissa bits: t1 = L + 1.5 * 2^23) and L - n1 exactly; the caller adds its small
+// terms to that remainder, g = y - n1 (|g| <= 1.5 or so), and Exp2FloatFinish(g, t1) = 2^(n1 +
+// n2) 2^f, n2 = round(g), |f| <= 1/2, by Taylor to degree 7 in f ln 2 (truncation 7.6e-9,
+// rounding 5.5 u_f relative), the exponent n1 + n2 clamped to [-126, 127] (results beyond
+// saturate to normal floats).
+inline constexpr float kExp2ShifterF = 0x1.8p23f;
+template <typename F, std::size_t K>
+struct ExponentParts {
+  Pack<F, K> remainder, t1;
+};
+template <typename F, std::size_t K>
+FWUAV_SIMD_INLINE ExponentParts<F, K> RoundExponent(const Pack<F, K>& large) {
+  const Pack<F, K> t1 = large + kExp2ShifterF;
+  return {large - (t1 - kExp2ShifterF), t1};
+}
+template <typename F, std::size_t K>
+FWUAV_SIMD_INLINE Pack<F, K> Exp2FloatFinish(const Pack<F, K>& g, const Pack<F, K>& t1) {
+  using I = I32WOf<F>;
+  constexpr std::int32_t kShifterBits = 0x4b400000;
+  const Pack<F, K> t2 = g + kExp2ShifterF;
+  const Pack<F, K> f = g - (t2 - kExp2ShifterF);
+  const Pack<F, K> f2 = f * f;
+  const Pack<F, K> e0 = f * 0x1.62e430p-1f + 1.0f;
+  const Pack<F, K> e1 = f * 0x1.c6b08ep-5f + 0x1.ebfbe0p-3f;
+  const Pack<F, K> e2 = f * 0x1.5d87fep-10f + 0x1.3b2ab6p-7f;
+  const Pack<F, K> e3 = f * 0x1.ffcbfcp-17f + 0x1.430912p-13f;
+  const Pack<F, K> q = (e3 * f2 + e2) * (f2 * f2) + (e1 * f2 + e0);
+  Pack<I, K> n = (BitCast<I>(t1) - kShifterBits) + (BitCast<I>(t2) - kShifterBits);
+  for (std::size_t v = 0; v < K; ++v) {
+    n.v[v] = n.v[v] < -126 ? -126 : n.v[v];
+    n.v[v] = n.v[v] > 127 ? 127 : n.v[v];
+  }
+  return q * BitCast<F>((n + 127) << 23);
+}
+// 2^x for |x| <= 125 (no clamp: the caller's range): x = n + f, n = round(x) (the shifter),
+// f = x - n exact, |f| <= 1/2, 2^f as in Exp2FloatFinish: relative error <= 7.6e-9 + 5.5 u_f.
+template <typename F, std::size_t K>
+FWUAV_SIMD_INLINE Pack<F, K> Exp2Float(const Pack<F, K>& x) {
+  using I = I32WOf<F>;
+  constexpr std::int32_t kShifterBits = 0x4b400000;
+  const Pack<F, K> t = x + kExp2ShifterF;
+  const Pack<F, K> f = x - (t - kExp2ShifterF);
+  const Pack<F, K> f2 = f * f;
+  const Pack<F, K> e0 = f * 0x1.62e430p-1f + 1.0f;
+  const Pack<F, K> e1 = f * 0x1.c6b08ep-5f + 0x1.ebfbe0p-3f;
+  const Pack<F, K> e2 = f * 0x1.5d87fep-10f + 0x1.3b2ab6p-7f;
+  const Pack<F, K> e3 = f * 0x1.ffcbfcp-17f + 0x1.430912p-13f;
+  const Pack<F, K> q = (e3 * f2 + e2) * (f2 * f2) + (e1 * f2 + e0);
+  return q * BitCast<F>(((BitCast<I>(t) - kShifterBits) + 127) << 23);
+}
+
+// atan(y / x) in [0, pi/2] for y >= 0, x > 0: AtanRatioShort's reduction in float, the series
+// to t^11 (truncation <= |t|^13 / 13 = 2.8e-9). sqrt(3), pi/6 and pi/2 enter as float pairs hi +
+// lo (a single float would bias every result by up to 4.4e-8 rad, pi/2's rounding), so the
+// error is the operations' rounding, unbiased: |error| <= ~3 u_f pi/2 = 2.8e-7 radians.
+template <typename F, std::size_t K>
+FWUAV_SIMD_INLINE Pack<F, K> AtanRatioFloat(const Pack<F, K>& y, const Pack<F, K>& x) {
+  using P = Pack<F, K>;
+  constexpr float kTanPi12 = 0x1.126146p-2f;  // (the branch only: either side is exact)
+  constexpr float kSqrt3Hi = 0x1.bb67aep+0f, kSqrt3Lo = 0x1.0b0996p-25f;
+  constexpr float kPi6Hi = 0x1.0c1524p-1f, kPi6Lo = -0x1.f4a326p-27f;
+  constexpr float kPi2Hi = 0x1.921fb6p+0f, kPi2Lo = -0x1.777a5cp-25f;
+  const auto swap = y > x;
+  const P m = Select(swap, x, y), b = Select(swap, y, x);
+  const auto mid = m > b * kTanPi12;
+  // (sqrt(3) m - b) / (m + sqrt(3) b) with sqrt(3) = hi + lo.
+  const P num = Fma(m, Splat<F, K>(kSqrt3Lo), Fma(m, Splat<F, K>(kSqrt3Hi), -b));
+  const P den = Fma(b, Splat<F, K>(kSqrt3Lo), Fma(b, Splat<F, K>(kSqrt3Hi), m));
+  const P t = Select(mid, num, m) / Select(mid, den, b);
+  const P z = t * t;
+  P p = Fma(z, Splat<F, K>(-0x1.745d18p-4f), Splat<F, K>(0x1.c71c72p-4f));  // -1/11, 1/9
+  p = Fma(p, z, Splat<F, K>(-0x1.249250p-3f));                              // -1/7
+  p = Fma(p, z, Splat<F, K>(0x1.99999ap-3f));                               // 1/5
+  p = Fma(p, z, Splat<F, K>(-0x1.555556p-2f));                              // -1/3
+  const P a = Fma(t, p * z, t);
+  const P r = Select(mid, (a + kPi6Lo) + kPi6Hi, a);
+  return Select(swap, kPi2Hi + (kPi2Lo - r), r);  // lo first: it is below half an ulp of hi
 }
 
 }  // namespace fwuav::simd

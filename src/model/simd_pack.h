@@ -290,40 +290,54 @@ FWUAV_SIMD_INLINE void StorePartial(E* p, const Pack<V, K>& a, std::size_t lanes
   for (std::size_t l = 0; l < lanes; ++l) p[l] = buffer[l];
 }
 
-// Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result.
+// Correctly rounded per lane (IEEE-754 sqrt), so however it is compiled it gives one result;
+// lanes of doubles or of floats.
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Sqrt(const Pack<V, K>& x) {
+  using E = std::remove_cvref_t<decltype(V{}[0])>;
+  [[maybe_unused]] constexpr bool kFloat = std::is_same_v<E, float>;
+  Pack<V, K> r;
 #if defined(__AVX512F__)
   if constexpr (sizeof(V) == 64) {
-    Pack<V, K> r;
     for (std::size_t k = 0; k < K; ++k) {
-      r.v[k] = reinterpret_cast<V>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x.v[k])));
+      if constexpr (kFloat) {
+        r.v[k] =
+            reinterpret_cast<V>(_mm512_maskz_sqrt_ps(0xffff, reinterpret_cast<__m512>(x.v[k])));
+      } else {
+        r.v[k] = reinterpret_cast<V>(_mm512_maskz_sqrt_pd(0xff, reinterpret_cast<__m512d>(x.v[k])));
+      }
     }
     return r;
   }
 #endif
 #if defined(__AVX__)
   if constexpr (sizeof(V) == 32) {
-    Pack<V, K> r;
     for (std::size_t k = 0; k < K; ++k) {
-      r.v[k] = reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x.v[k])));
+      if constexpr (kFloat) {
+        r.v[k] = reinterpret_cast<V>(_mm256_sqrt_ps(reinterpret_cast<__m256>(x.v[k])));
+      } else {
+        r.v[k] = reinterpret_cast<V>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x.v[k])));
+      }
     }
     return r;
   }
 #endif
 #if defined(__SSE2__)
   if constexpr (sizeof(V) == 16) {
-    Pack<V, K> r;
     for (std::size_t k = 0; k < K; ++k) {
-      r.v[k] = reinterpret_cast<V>(_mm_sqrt_pd(reinterpret_cast<__m128d>(x.v[k])));
+      if constexpr (kFloat) {
+        r.v[k] = reinterpret_cast<V>(_mm_sqrt_ps(reinterpret_cast<__m128>(x.v[k])));
+      } else {
+        r.v[k] = reinterpret_cast<V>(_mm_sqrt_pd(reinterpret_cast<__m128d>(x.v[k])));
+      }
     }
     return r;
   }
 #endif
-  double buffer[K * (sizeof(V) / 8)];
-  Store(buffer, x);
-  for (double& b : buffer) b = __builtin_sqrt(b);
-  return Load<V, K>(buffer);
+  for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t l = 0; l < sizeof(V) / sizeof(E); ++l) r.v[k][l] = __builtin_sqrt(x.v[k][l]);
+  }
+  return r;
 }
 
 // The full 64-bit product of the low 32 bits of each 64-bit unsigned lane (pmuludq; the high

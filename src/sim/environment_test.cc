@@ -66,8 +66,9 @@ TEST(EnvironmentTest, MeasuresWithTheSelectedChannelModel) {
         ASSERT_EQ(env.serving_uav()[j], own);
         const double bits = ThroughputBits(Sinr(s[own], s[1 - own], world.channel),
                                            world.flight.timestep_s, world.channel);
-        // 4e-7: twice the §11 kernels' 2e-7 per power (channel_models_test.cc), via the SINR.
-        EXPECT_NEAR(env.throughput_bits()[own] / bits, 1.0, 4e-7)
+        // 8e-6: twice the §11 mean kernels' 4e-6 per power (channel_models_test.cc), via the
+        // SINR.
+        EXPECT_NEAR(env.throughput_bits()[own] / bits, 1.0, 8e-6)
             << static_cast<int>(model) << " " << static_cast<int>(los);
       }
     }
