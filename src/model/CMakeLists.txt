@@ -1,6 +1,6 @@
 # model: pure physics (model.md §3-§4), no state, units in names.
 fwuav_layer(model SOURCES air_to_ground.cc antenna.cc channel.cc channel_draws.cc
-            channel_kernel.cc energy.cc LINK fwuav_util)
+            channel_kernel.cc channel_model_kernel.cc energy.cc LINK fwuav_util)
 # Random123's Philox (Debian's librandom123-dev, header-only) for channel.los = sampled.
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h)
 if(NOT RANDOM123_INCLUDE_DIR)
@@ -14,11 +14,12 @@ target_include_directories(fwuav_model SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 set(channel_kernel_options -ffp-contract=off)
 if(FWUAV_SANITIZE)
   # ASan's use-after-scope poisoning of the always-inlined 8-register packs' locals took GCC 12
-  # 810 s for this one file at -O1 (104 s without it; 73 s in Release): the sanitizer build keeps
+  # 810 s for the kernel (then one file) at -O1 (104 s without it; 73 s in Release): the sanitizer build keeps
   # every other check here (heap, global and stack-buffer overflows, UBSan) and skips that one.
   list(APPEND channel_kernel_options -fno-sanitize-address-use-after-scope)
 endif()
-set_source_files_properties(channel_kernel.cc PROPERTIES COMPILE_OPTIONS "${channel_kernel_options}")
+set_source_files_properties(channel_kernel.cc channel_model_kernel.cc PROPERTIES COMPILE_OPTIONS
+                                                                  "${channel_kernel_options}")
 
 fwuav_test(model_antenna_test antenna_test.cc LIBS fwuav_model)
 fwuav_test(model_energy_test energy_test.cc LIBS fwuav_model)

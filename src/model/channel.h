@@ -56,10 +56,11 @@ struct LinkWorkspace {
 // The hot loop: one timestep of model.md §3 for all users and all UAVs, U x N link evaluations.
 // Each user associates to the UAV of largest received power (ties: lowest index), gets
 // tau B log2(1 + SINR) bits; per-UAV sums are written to throughput_bits[i] and users_served[i].
-// Positions in metres; heights must be > 0. Fixed-sequence vector math (channel_kernel.cc): the
-// same bits in every build type. The paper model: each received power within 6.2e-7 relative of
-// ReceivedPowerW (single-precision logarithm and exponential), sums and rates in double. The §11
-// models: every per-link quantity in double, each power within 1e-12 relative (channel_kernel.cc).
+// Positions in metres; heights must be > 0. Fixed-sequence vector math (channel_kernel.cc,
+// channel_model_kernel.cc): the same bits in every build type. The paper model: each received
+// power within 6.2e-7 relative of ReceivedPowerW (single-precision logarithm and exponential),
+// sums and rates in double. The §11 models: db-mean and power-mean in single precision, each
+// power within 4e-6 relative (measured 2.34e-6); sampled in double, within 2e-8.
 void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const double> user_x_m,
                  std::span<const double> user_y_m, std::span<const double> uav_x_m,
                  std::span<const double> uav_y_m, std::span<const double> uav_height_m,

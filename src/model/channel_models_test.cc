@@ -89,7 +89,7 @@ std::vector<Variant> AllVariants() {
   return out;
 }
 
-// The kernel's bound per link for the §11 db-mean and power-mean models (channel_kernel.cc,
+// The kernel's bound per link for the §11 db-mean and power-mean models (channel_model_kernel.cc,
 // ModelPowersFloat: single precision with the exponents' large parts exact; the largest term is
 // P_LoS's float error times the LoS/NLoS gap in the exponent, for Al-Hourani's steep suburban
 // P(theta) up to ~2e-6; measured 2.34e-6, mean error within 3.2e-8 per variant) and per rate
