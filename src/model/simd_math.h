@@ -465,18 +465,24 @@ FWUAV_SIMD_INLINE ExponentParts<F, K> RoundExponent(const Pack<F, K>& large) {
   const Pack<F, K> t1 = large + kExp2ShifterF;
   return {large - (t1 - kExp2ShifterF), t1};
 }
+// 2^f for |f| <= 1/2: Taylor to degree 7 in f ln 2 (Estrin in f^2).
 template <typename F, std::size_t K>
-FWUAV_SIMD_INLINE Pack<F, K> Exp2FloatFinish(const Pack<F, K>& g, const Pack<F, K>& t1) {
-  using I = I32WOf<F>;
-  constexpr std::int32_t kShifterBits = 0x4b400000;
-  const Pack<F, K> t2 = g + kExp2ShifterF;
-  const Pack<F, K> f = g - (t2 - kExp2ShifterF);
+FWUAV_SIMD_INLINE Pack<F, K> Exp2PolyFloat(const Pack<F, K>& f) {
   const Pack<F, K> f2 = f * f;
   const Pack<F, K> e0 = f * 0x1.62e430p-1f + 1.0f;
   const Pack<F, K> e1 = f * 0x1.c6b08ep-5f + 0x1.ebfbe0p-3f;
   const Pack<F, K> e2 = f * 0x1.5d87fep-10f + 0x1.3b2ab6p-7f;
   const Pack<F, K> e3 = f * 0x1.ffcbfcp-17f + 0x1.430912p-13f;
   const Pack<F, K> q = (e3 * f2 + e2) * (f2 * f2) + (e1 * f2 + e0);
+  return q;
+}
+template <typename F, std::size_t K>
+FWUAV_SIMD_INLINE Pack<F, K> Exp2FloatFinish(const Pack<F, K>& g, const Pack<F, K>& t1) {
+  using I = I32WOf<F>;
+  constexpr std::int32_t kShifterBits = 0x4b400000;
+  const Pack<F, K> t2 = g + kExp2ShifterF;
+  const Pack<F, K> f = g - (t2 - kExp2ShifterF);
+  const Pack<F, K> q = Exp2PolyFloat(f);
   Pack<I, K> n = (BitCast<I>(t1) - kShifterBits) + (BitCast<I>(t2) - kShifterBits);
   for (std::size_t v = 0; v < K; ++v) {
     n.v[v] = n.v[v] < -126 ? -126 : n.v[v];
@@ -492,12 +498,7 @@ FWUAV_SIMD_INLINE Pack<F, K> Exp2Float(const Pack<F, K>& x) {
   constexpr std::int32_t kShifterBits = 0x4b400000;
   const Pack<F, K> t = x + kExp2ShifterF;
   const Pack<F, K> f = x - (t - kExp2ShifterF);
-  const Pack<F, K> f2 = f * f;
-  const Pack<F, K> e0 = f * 0x1.62e430p-1f + 1.0f;
-  const Pack<F, K> e1 = f * 0x1.c6b08ep-5f + 0x1.ebfbe0p-3f;
-  const Pack<F, K> e2 = f * 0x1.5d87fep-10f + 0x1.3b2ab6p-7f;
-  const Pack<F, K> e3 = f * 0x1.ffcbfcp-17f + 0x1.430912p-13f;
-  const Pack<F, K> q = (e3 * f2 + e2) * (f2 * f2) + (e1 * f2 + e0);
+  const Pack<F, K> q = Exp2PolyFloat(f);
   return q * BitCast<F>(((BitCast<I>(t) - kShifterBits) + 127) << 23);
 }
 
