@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 // 64-byte vector arguments change the calling convention where AVX-512 is not enabled; every
 // function here is inlined, so no such call exists.
@@ -152,18 +153,22 @@ FWUAV_SIMD_INLINE Pack<V, K> operator-(const Pack<V, K>& a) {
   return r;
 }
 
+// Every lane x. The vector is built by one initialiser of all its lanes, which GCC turns into a
+// broadcast; a loop over the lanes (as this was) it sometimes compiled, in a kernel short of
+// registers, into lane-by-lane inserts (vinsertps) at every use: 14 % more instructions in the
+// Al-Hourani mean kernel's inner loop and ~25 % of its speed on Zen 3 (2026-12-24).
+// (Through a reference: a 64-byte vector returned by value warns, -Wpsabi, without AVX-512.)
+template <typename V, typename E, std::size_t... L>
+FWUAV_SIMD_INLINE void Broadcast(V& out, E x, std::index_sequence<L...>) {
+  out = V{((void)L, x)...};
+}
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Splat(std::remove_cvref_t<decltype(V{}[0])> x) {
+  using E = decltype(x);
+  V lanes;
+  Broadcast(lanes, x, std::make_index_sequence<sizeof(V) / sizeof(E)>());
   Pack<V, K> r;
-  for (std::size_t k = 0; k < K; ++k) {
-    if constexpr (sizeof(V) != 64) {
-      for (std::size_t l = 0; l < sizeof(V) / sizeof(x); ++l) r.v[k][l] = x;
-    } else if constexpr (sizeof(x) == 8) {
-      r.v[k] = V{x, x, x, x, x, x, x, x};
-    } else {
-      r.v[k] = V{x, x, x, x, x, x, x, x, x, x, x, x, x, x, x, x};
-    }
-  }
+  for (std::size_t k = 0; k < K; ++k) r.v[k] = lanes;
   return r;
 }
 
