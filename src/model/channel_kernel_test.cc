@@ -124,8 +124,7 @@ TEST(SimdMathTest, Exp2WithinItsBound) {
 }
 
 // The short variants of the §11 kernels, against long double at their stated bounds
-// (simd_math.h): Exp2Short 7.7e-9 relative, Log2Short 1.03e-9 + 2u |log2 x| absolute,
-// AtanRatioShort 1.8e-10 rad absolute.
+// (simd_math.h): Exp2Short 7.7e-9 relative, Log2Short 1.03e-9 + 2u |log2 x| absolute.
 TEST(SimdMathTest, ShortVariantsWithinTheirBounds) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> narrow(-200.0, 20.0), half(-0.5, 0.5);
@@ -154,31 +153,49 @@ TEST(SimdMathTest, ShortVariantsWithinTheirBounds) {
     worst_log = std::max(worst_log, err);
   }
 
-  // atan(d / h) over the kernels' geometry: d in 0 .. 50 km, h in 20 .. 300 m, and the
-  // reduction's boundaries (d = h tan(pi/12), d = h).
+  std::printf("Exp2Short: worst relative %.3g; Log2Short: worst %.3g\n", worst_exp, worst_log);
+}
+
+// AtanRatioFloat (the Al-Hourani mean kernels' angle, float lanes) against long double over the
+// kernels' geometry, d in 0 .. 50 km and h in 20 .. 300 m as floats, and the reduction's
+// boundaries (d = h tan(pi/12), d = h): within its stated ~3 u_f pi/2 = 2.8e-7 rad, and
+// unbiased: the mean error is far below one float ulp of pi/2 (1.2e-7; a single-float pi/2
+// alone would shift every angle by 4.4e-8).
+TEST(SimdMathTest, AtanRatioFloatWithinItsBoundAndUnbiased) {
+  constexpr std::size_t kLanes = sizeof(simd::F32) / sizeof(float);
+  std::mt19937_64 rng(13);
   std::uniform_real_distribution<double> height(20.0, 300.0);
-  std::vector<double> d = LogUniform(rng, 200000, 1e-3, 5e4), h(d.size());
-  for (double& v : h) v = height(rng);
-  for (double v : {0.0, 100.0, 26.794919243112270, 26.794919243112274, 1e9}) {
-    d.push_back(v);
-    h.push_back(100.0);
+  const std::vector<double> dd = LogUniform(rng, 200000, 1e-3, 5e4);
+  std::vector<float> d, h;
+  for (double v : dd) {
+    d.push_back(static_cast<float>(v));
+    h.push_back(static_cast<float>(height(rng)));
   }
-  double worst_atan = 0.0;
-  for (std::size_t j = 0; j < d.size(); j += V::kLanes) {
-    const std::size_t lanes = std::min(V::kLanes, d.size() - j);
-    double out[V::kLanes];
-    simd::Store(out, simd::AtanRatioShort(simd::LoadPartial<1>(&d[j], lanes, 1.0),
-                                          simd::LoadPartial<1>(&h[j], lanes, 1.0)));
-    for (std::size_t k = 0; k < lanes; ++k) {
+  for (float v : {0.0f, 100.0f, 26.794918f, 26.794920f, 1e9f}) {
+    d.push_back(v);
+    h.push_back(100.0f);
+  }
+  while (d.size() % kLanes != 0) d.push_back(1.0f), h.push_back(1.0f);
+  double worst = 0.0, sum = 0.0;
+  for (std::size_t j = 0; j < d.size(); j += kLanes) {
+    float out[kLanes];
+    simd::Store(out, simd::AtanRatioFloat(simd::Load<simd::F32, 1>(&d[j]),
+                                          simd::Load<simd::F32, 1>(&h[j])));
+    for (std::size_t k = 0; k < kLanes; ++k) {
       const long double exact =
           std::atan2(static_cast<long double>(d[j + k]), static_cast<long double>(h[j + k]));
-      const double err = static_cast<double>(std::fabs(out[k] - exact));
-      worst_atan = std::max(worst_atan, err);
-      ASSERT_LE(err, 1.8e-10) << "d = " << d[j + k] << " h = " << h[j + k];
+      const double err = static_cast<double>(out[k] - exact);
+      worst = std::max(worst, std::fabs(err));
+      sum += err;
+      ASSERT_LE(std::fabs(err), 2.8e-7) << "d = " << d[j + k] << " h = " << h[j + k];
     }
   }
-  std::printf("Exp2Short: worst relative %.3g; Log2Short: worst %.3g; AtanRatioShort: worst %.3g\n",
-              worst_exp, worst_log, worst_atan);
+  const double mean = sum / static_cast<double>(d.size());
+  EXPECT_LE(std::fabs(mean), 1e-8);
+  EXPECT_EQ(simd::AtanRatioFloat(simd::Splat<simd::F32, 1>(0.0f), simd::Splat<simd::F32, 1>(1.0f))
+                .v[0][0],
+            0.0f);
+  std::printf("AtanRatioFloat: worst %.3g rad, mean error %+.3g rad\n", worst, mean);
 }
 
 // The kernel's d^2 threshold of the antenna floor: theta* = eta sqrt(floor/slope), so with the

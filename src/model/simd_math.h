@@ -382,31 +382,6 @@ FWUAV_SIMD_INLINE Pack<V, K> Exp2Short(const Pack<V, K>& x_in) {
   const P q = Fma(Fma(a3, w, a2), w * w, Fma(a1, w, a0));
   return Exp2Scale(q, t);
 }
-// AtanRatioShort(y, x) = atan(y / x) in [0, pi/2] for y >= 0, x > 0, with one division (Atan
-// needs two): with m = min(x, y) and b = max(x, y), atan(m / b) is t = m / b itself or, for
-// m > tan(pi/12) b, pi/6 + atan(t) with t = (sqrt(3) m - b) / (m + sqrt(3) b) (the tangent of
-// the difference, from m and b directly); |t| <= tan(pi/12) = 0.268 either way, and atan t to
-// degree 13 of its alternating series errs by <= |t|^15 / 15 = 1.7e-10; for y > x the result
-// is pi/2 - atan(x / y). Rounding adds a few u (absolute): |error| <= 1.8e-10 radians.
-template <typename V, std::size_t K>
-FWUAV_SIMD_INLINE Pack<V, K> AtanRatioShort(const Pack<V, K>& y, const Pack<V, K>& x) {
-  using P = Pack<V, K>;
-  constexpr double kTanPi12 = 0.267949192431122706;  // 2 - sqrt(3)
-  constexpr double kSqrt3 = 1.73205080756887729;
-  const auto swap = y > x;
-  const P m = Select(swap, x, y), b = Select(swap, y, x);
-  const auto mid = m > b * kTanPi12;
-  const P t = Select(mid, m * kSqrt3 - b, m) / Select(mid, b * kSqrt3 + m, b);
-  const P z = t * t;
-  P p = Fma(z, 0x1.3b13b13b13b14p-4, -0x1.745d1745d1746p-4);  // 1/13, -1/11
-  p = Fma(p, z, 0x1.c71c71c71c71cp-4);                        // 1/9
-  p = Fma(p, z, -0x1.2492492492492p-3);                       // -1/7
-  p = Fma(p, z, 0x1.999999999999ap-3);                        // 1/5
-  p = Fma(p, z, -0x1.5555555555555p-2);                       // -1/3
-  const P a = Fma(t, p * z, t);
-  const P r = Select(mid, a + 0.523598775598298873, a);  // pi/6
-  return Select(swap, 1.57079632679489661923 - r, r);
-}
 // Log2Short(x): ln z = 2 atanh(s) summed to s^9: the remainder is <= 2 |s|^11 / 11 / (1 - s^2)
 // = 7.1e-10 at the ends of the range (|s| <= 0.17158), so |Log2Short(x) - log2 x| <= 1.03e-9 +
 // 2u |log2 x| (times log2(e), plus Log2's rounding terms).
@@ -502,10 +477,13 @@ FWUAV_SIMD_INLINE Pack<F, K> Exp2Float(const Pack<F, K>& x) {
   return q * BitCast<F>(((BitCast<I>(t) - kShifterBits) + 127) << 23);
 }
 
-// atan(y / x) in [0, pi/2] for y >= 0, x > 0: AtanRatioShort's reduction in float, the series
-// to t^11 (truncation <= |t|^13 / 13 = 2.8e-9). sqrt(3), pi/6 and pi/2 enter as float pairs hi +
-// lo (a single float would bias every result by up to 4.4e-8 rad, pi/2's rounding), so the
-// error is the operations' rounding, unbiased: |error| <= ~3 u_f pi/2 = 2.8e-7 radians.
+// atan(y / x) in [0, pi/2] for y >= 0, x > 0, with one division (Atan needs two): with m =
+// min(x, y) and b = max(x, y), atan(m / b) is t = m / b itself or, for m > tan(pi/12) b, pi/6 +
+// atan(t) with t = (sqrt(3) m - b) / (m + sqrt(3) b) (the tangent of the difference, from m and
+// b directly); |t| <= tan(pi/12) = 0.268 either way; for y > x the result is pi/2 - atan(x / y).
+// The series to t^11 (truncation <= |t|^13 / 13 = 2.8e-9). sqrt(3), pi/6 and pi/2 enter as float
+// pairs hi + lo (a single float would bias every result by up to 4.4e-8 rad, pi/2's rounding), so
+// the error is the operations' rounding, unbiased: |error| <= ~3 u_f pi/2 = 2.8e-7 radians.
 template <typename F, std::size_t K>
 FWUAV_SIMD_INLINE Pack<F, K> AtanRatioFloat(const Pack<F, K>& y, const Pack<F, K>& x) {
   using P = Pack<F, K>;
