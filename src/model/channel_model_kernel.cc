@@ -130,6 +130,7 @@ struct UavTerms {
   double neg_rate = 0.0;  // 3GPP: -log2(e) / p1 [1/m]
   double b_los = 0.0;     // 3GPP: slopes of the gains in l [-]
   double b_nlos = 0.0;
+  bool umi_fits = false;  // UMi-AV: PL_LoS, PL_NLoS are their fits at every link (below)
   UavTerms() = default;
   UavTerms(ChannelModel model, const ModelConstants& c, double height_m)
       : h(height_m),
@@ -154,6 +155,20 @@ struct UavTerms {
       b_nlos = -(43.2 - 7.6 * lh) / 20.0;
     }
     neg_rate = -std::numbers::log2e / p1;
+    if (model == ChannelModel::kUmiAv) {
+      // UMi's maxima are decided by the UAV's height alone above ~10 m: with every gain linear
+      // in l = log2 d3D^2, PL_NLoS's fit minus PL_LoS's, and that minus free space, grow with l
+      // (slopes b_LoS - b_NLoS, -1 - b_LoS > 0 over the clamped heights), so if both exceed a
+      // margin at the nearest link (d3D = h: l = log2 h^2) they do at every link, where the
+      // kernel's comparisons (rounding ~1e-5 log2 units) would pick the fits. The margin keeps
+      // the shortcut's bits those of the comparisons (golden hashes unchanged).
+      constexpr double kMarginLog2 = 1e-3;
+      const double l_min = std::log2(h2);
+      const double los_slope = -1.0 - b_los, nlos_slope = b_los - b_nlos;
+      umi_fits = los_slope >= 0.0 && nlos_slope >= 0.0 &&
+                 (c.a_fs - c.a_los) + los_slope * l_min > kMarginLog2 &&
+                 (c.a_los - c.a_nlos) + nlos_slope * l_min > kMarginLog2;
+    }
     f_b_los = SplitF(b_los);
     f_b_nlos = SplitF(b_nlos);
     f_b_los_log2e = static_cast<float>(b_los * std::numbers::log2e);
@@ -199,7 +214,7 @@ __attribute__((noinline)) simd::Pack<simd::F64N, K> ConeBase(const ModelConstant
 // for Al-Hourani P's exponent E = c + b theta is steep (b up to 36 per radian, suburban) and
 // theta's float error (~1 u_f pi/2 absolute; unbiased: AtanRatioFloat) moves P by up to b/4 ln 2
 // of that. Measured over 24 variants x 300 random layouts (channel_models_test.cc): at most
-// 2.34e-6 relative (Al-Hourani suburban db-mean; 3GPP <= 8.7e-7), mean error within 3.2e-8 per
+// 2.34e-6 relative (Al-Hourani suburban db-mean; 3GPP <= 9.2e-7), mean error within 3.2e-8 per
 // variant; per episode <= 7.5e-8 (asserted: 4e-6 per power, 1e-6 per episode). The double
 // version of the same formulas (short series, 2.6e-8 per power) ran at 0.34-0.40 of the paper
 // kernel's links per second on Zen 3, this one at ~0.5-0.6 (README.md "Performance").
@@ -279,13 +294,15 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowersFloat(const ModelConstant
   } else {
     const simd::LnSplit<F, K / 2> ln = simd::LnSplitFloat(r2);
     // base + A + B l as (large, small).
-    // base + A + B l as (large, small).
     auto gain = [&](const SplitF& a, const SplitF& b, float b_log2e) FWUAV_SIMD_LAMBDA_INLINE {
       return FloatExponent<K / 2>{(base_hi + a.hi) + ln.k * b.hi,
                                   ((base_lo + a.lo) + ln.k * b.lo) + ln.ln_z * b_log2e};
     };
     FloatExponent<K / 2> y_los, y_nlos;
     if constexpr (M == ChannelModel::kUmaAv) {
+      y_los = gain(c.f_a_los, u.f_b_los, u.f_b_los_log2e);
+      y_nlos = gain(c.f_a_nlos, u.f_b_nlos, u.f_b_nlos_log2e);
+    } else if (u.umi_fits) {  // (UavTerms: every UAV above ~10 m)
       y_los = gain(c.f_a_los, u.f_b_los, u.f_b_los_log2e);
       y_nlos = gain(c.f_a_nlos, u.f_b_nlos, u.f_b_nlos_log2e);
     } else {

@@ -179,8 +179,9 @@ TEST(ChannelModelsTest, SampledLosModeNeedsItsKeyAndACell) {
 }
 
 // Received powers per link against the scalar reference: heights 20-300 m (across the 3GPP
-// clamp at 22.5 m and UMa's 100 m), d/h from 0 to 3 (the cone's edge at 0.80 h) and beyond,
-// every tail length.
+// clamp at 22.5 m and UMa's 100 m) and 5 m (below ~10 m UMi's free-space loss is PL_LoS's max
+// near the UAV: the kernel's general path, UavTerms::umi_fits false), d/h from 0 to 3 (the
+// cone's edge at 0.80 h) and beyond, every tail length.
 TEST(ChannelModelsTest, ReceivedPowersMatchScalarReference) {
   double worst_all = 0.0;
   for (const Variant& v : AllVariants()) {
@@ -192,7 +193,8 @@ TEST(ChannelModelsTest, ReceivedPowersMatchScalarReference) {
     double worst = 0.0, sum = 0.0, sum2 = 0.0;
     int links = 0;
     for (int trial = 0; trial < 300; ++trial) {
-      const double h = trial % 50 == 0 ? 22.5 : trial % 50 == 1 ? 100.0 : height(rng);
+      double h = trial % 50 == 0 ? 22.5 : trial % 50 == 1 ? 100.0 : height(rng);
+      if (trial % 25 == 2) h = 5.0;  // (after the draw: the other layouts stay as they were)
       const int n = count(rng);
       std::vector<double> ux(n), uy(n), d(n), out(n);
       for (int j = 0; j < n; ++j) {
