@@ -362,8 +362,8 @@ def test_readme_quick_sweep_cost() -> None:
 
 def test_readme_channel_model_speeds() -> None:
     """README's channel-model table (between its ``checked: channel-model-speeds`` markers) is
-    section 3 of docs/data/bench/channel-models-zen3.txt: BM_EnvStepModel medians per commit
-    (rows prefixed by it, 5f3a7fc before and 06764f8 after), links/s in millions, the mean over
+    section 4 of docs/data/bench/channel-models-zen3.txt: BM_EnvStepModel medians per commit
+    (rows prefixed by it, a9144ae before and 036aac5 after), links/s in millions, the mean over
     the four rounds, and the ratio to the paper model (model 0) of the same commit; the
     sentence on the targets gives the after-ranges and UMi-AV power-mean's rounds; the paper
     kernel's old/new figures of the paragraph below it are section 1's BM_EnvStep rows."""
@@ -376,7 +376,7 @@ def test_readme_channel_model_speeds() -> None:
     runs: dict[tuple[str, int, int], list[float]] = defaultdict(list)
     for c, m, los, v in re.findall(
         r"^(\w+) BM_EnvStepModel/model:(\d)/los:(\d)/uavs:20_median .*links_per_s=([\d.]+)M/s",
-        text.split("# Section 3")[1],
+        text.split("# Section 4")[1],
         re.M,
     ):
         runs[(c, int(m), int(los))].append(float(v))
@@ -384,7 +384,7 @@ def test_readme_channel_model_speeds() -> None:
     rate = {k: sum(v) / len(v) for k, v in runs.items()}
     models = {0: "paper", 1: "al-hourani (urban)", 2: "3gpp-uma-av", 3: "3gpp-umi-av"}
     modes = {0: "db-mean", 1: "power-mean", 2: "sampled"}
-    before, after = "5f3a7fc", "06764f8"
+    before, after = "a9144ae", "036aac5"
     rows = []
     for m, los in [(0, 0), (1, 0), (1, 1), (2, 0), (2, 1), (3, 0), (3, 1), (1, 2), (2, 2), (3, 2)]:
         b, a = rate[(before, m, los)], rate[(after, m, los)]
@@ -403,17 +403,17 @@ def test_readme_channel_model_speeds() -> None:
         for m in (1, 2, 3)
         for los in (0, 1, 2)
     }
-    met = [ratio[k] for k in [(1, 0), (1, 1), (2, 0), (2, 1), (3, 0)]]
+    met = [ratio[k] for k in [(1, 0), (1, 1), (2, 0), (2, 1), (3, 0), (3, 1)]]
     sampled = [ratio[(m, 2)] for m in (1, 2, 3)]
-    # What the sentence says: sampled >= 1/8, five mean models >= 1/2, UMi power-mean below.
-    assert min(sampled) >= 1 / 8 and min(met) >= 1 / 2 and ratio[(3, 1)] < 1 / 2
+    # What the sentence says: sampled >= 1/8, all six mean models >= 1/2, UMi power-mean lowest.
+    assert min(sampled) >= 1 / 8 and min(met) >= 1 / 2 and min(met) == ratio[(3, 1)]
     rounds = [
         a / p for a, p in zip(runs[(after, 3, 1)], runs[(after, 0, 0)], strict=True)
     ]  # the rounds in file order, each against its own paper row
     for phrase in (
         "(they run at %.3f–%.3f)" % (min(sampled), max(sampled)),
         "(%.3f–%.3f)" % (min(met), max(met)),
-        "(%.3f; its four rounds ranged %.2f–%.2f" % (ratio[(3, 1)], min(rounds), max(rounds)),
+        "UMi-AV power-mean, ranged %.2f–%.2f over the rounds" % (min(rounds), max(rounds)),
         "(%.1f M against %.1f M links/s before, ≥ 0.95×)"
         % (rate[(after, 0, 0)], rate[(before, 0, 0)]),
     ):
