@@ -25,7 +25,6 @@
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
-#include <utility>
 
 // 64-byte vector arguments change the calling convention where AVX-512 is not enabled; every
 // function here is inlined, so no such call exists.
@@ -153,20 +152,15 @@ FWUAV_SIMD_INLINE Pack<V, K> operator-(const Pack<V, K>& a) {
   return r;
 }
 
-// Every lane x. The vector is built by one initialiser of all its lanes, which GCC turns into a
-// broadcast; a loop over the lanes (as this was) it sometimes compiled, in a kernel short of
-// registers, into lane-by-lane inserts (vinsertps) at every use: 14 % more instructions in the
-// Al-Hourani mean kernel's inner loop and ~25 % of its speed on Zen 3 (2026-12-24).
-// (Through a reference: a 64-byte vector returned by value warns, -Wpsabi, without AVX-512.)
-template <typename V, typename E, std::size_t... L>
-FWUAV_SIMD_INLINE void Broadcast(V& out, E x, std::index_sequence<L...>) {
-  out = V{((void)L, x)...};
-}
+// Every lane x, as x - 0 on the vector type: GCC turns the scalar operand into a broadcast and
+// folds the subtraction (x - (+0) is x for every x, -0 and NaN included). A loop over the lanes
+// (as this was) GCC 12 sometimes compiled, in a kernel short of registers, into lane-by-lane
+// inserts (vinsertps) at every use: 14 % more instructions in the Al-Hourani mean kernel's inner
+// loop and ~25 % of its speed on Zen 3 (2026-12-24); an initialiser of all the lanes gave the
+// broadcast too but cost the ASan build of channel_model_kernel.cc half as much time again.
 template <typename V, std::size_t K>
 FWUAV_SIMD_INLINE Pack<V, K> Splat(std::remove_cvref_t<decltype(V{}[0])> x) {
-  using E = decltype(x);
-  V lanes;
-  Broadcast(lanes, x, std::make_index_sequence<sizeof(V) / sizeof(E)>());
+  const V lanes = x - V{};
   Pack<V, K> r;
   for (std::size_t k = 0; k < K; ++k) r.v[k] = lanes;
   return r;
