@@ -3,7 +3,8 @@
 # the extension's stubs), unit, property and end-to-end tests (ctest, release build with -Werror),
 # the Python tests in the pinned venv against the installed wheel, PettingZoo's and Gymnasium's
 # suites against their newest releases, the MARL libraries' smoke runs (TorchRL, BenchMARL,
-# Stable-Baselines3, in a venv of their own), short fuzzing runs, the 2-rank MPI sweep check, the paper
+# Stable-Baselines3, in a venv of their own; RLlib, in another: ray pins its own gymnasium),
+# short fuzzing runs, the 2-rank MPI sweep check, the paper
 # path shrunk to seconds, the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer
 # (-O1, the sanitizers' usual level: it compiles in 60 % of -O2's time),
 # and the check that Debug, Release, ASan and the wheel's build write the same bytes. The ASan
@@ -13,6 +14,7 @@
 #   FWUAV_SKIP_ASAN=1  skip the sanitizer build      FWUAV_FUZZ_SECONDS=N  per fuzz target (10)
 #   FWUAV_VENV=DIR     the pinned venv (.venv)       FWUAV_SKIP_NEWEST=1   skip the newest stage
 #   FWUAV_SKIP_MARL=1  skip the MARL libraries' smoke stage (scripts/marl_smoke.sh)
+#   FWUAV_SKIP_RLLIB=1 skip the RLlib smoke stage (scripts/rllib_smoke.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage() { printf '\n=== %s (%s)\n' "$1" "$(date +%T)"; }
@@ -73,8 +75,13 @@ if [ "${FWUAV_SKIP_MARL:-0}" != 1 ]; then
   stage "MARL libraries: TorchRL env, BenchMARL MAPPO/IPPO/QMIX, SB3 PPO (smoke, own venv)"
   PYTEST_ADDOPTS="--basetemp=$PWD/build/pytest-marl" bash scripts/marl_smoke.sh "$FWUAV_WHEEL"
 fi
+
+if [ "${FWUAV_SKIP_RLLIB:-0}" != 1 ]; then
+  stage "RLlib: shared-parameter PPO through its PettingZoo wrapper (smoke, own venv)"
+  PYTEST_ADDOPTS="--basetemp=$PWD/build/pytest-rllib" bash scripts/rllib_smoke.sh "$FWUAV_WHEEL"
+fi
 }
-stage "newest releases and MARL libraries (beside the release build; log build/extras.log)"
+stage "newest releases, MARL libraries, RLlib (beside the release build; log build/extras.log)"
 python_extras >build/extras.log 2>&1 &
 extras_pid=$!
 
@@ -102,7 +109,7 @@ extras_ok=1
 wait "$extras_pid" || extras_ok=0
 cat build/extras.log
 if [ "$extras_ok" != 1 ]; then
-  echo "test.sh: the newest-releases or MARL stage failed (log above: build/extras.log)" >&2
+  echo "test.sh: the newest-releases, MARL or RLlib stage failed (log above: build/extras.log)" >&2
   exit 1
 fi
 
