@@ -299,10 +299,9 @@ FWUAV_SIMD_INLINE simd::Pack<simd::F64N, K> ModelPowersFloat(const ModelConstant
                                   ((base_lo + a.lo) + ln.k * b.lo) + ln.ln_z * b_log2e};
     };
     FloatExponent<K / 2> y_los, y_nlos;
-    if constexpr (M == ChannelModel::kUmaAv) {
-      y_los = gain(c.f_a_los, u.f_b_los, u.f_b_los_log2e);
-      y_nlos = gain(c.f_a_nlos, u.f_b_nlos, u.f_b_nlos_log2e);
-    } else if (u.umi_fits) {  // (UavTerms: every UAV above ~10 m)
+    // UMa's losses are its fits; UMi's too when its UAV's height says so (UavTerms::umi_fits:
+    // every UAV above ~10 m).
+    if (M == ChannelModel::kUmaAv || u.umi_fits) {
       y_los = gain(c.f_a_los, u.f_b_los, u.f_b_los_log2e);
       y_nlos = gain(c.f_a_nlos, u.f_b_nlos, u.f_b_nlos_log2e);
     } else {
