@@ -9,11 +9,13 @@ extension and the CLI come from one build.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import subprocess
 import sys
 from collections.abc import Callable
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 
@@ -61,6 +63,18 @@ def cli() -> Callable[..., subprocess.CompletedProcess]:
         return subprocess.run([str(CLI), *args], capture_output=True, text=True, check=check)
 
     return run
+
+
+def load_example(name: str) -> ModuleType:
+    """examples/python/NAME.py imported as the module NAME (registered in sys.modules, so that
+    pickling by reference, as RLlib's remote env runners do, finds it)."""
+    path = os.path.join(REPO, "examples", "python", name + ".py")
+    spec = importlib.util.spec_from_file_location(name, path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
 
 
 def read_csv(path: Path) -> list[dict]:

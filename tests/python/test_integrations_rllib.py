@@ -8,7 +8,6 @@ is most of it); skipped without ray[rllib] (scripts/rllib_smoke.sh's venv has it
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 import subprocess
@@ -25,18 +24,14 @@ pytest.importorskip("ray")
 pytest.importorskip("ray.rllib")
 
 import fwuav  # noqa: E402
+from conftest import load_example  # noqa: E402
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "python" / "rllib_ppo.py"
 
 
 @pytest.fixture(scope="module")
 def rllib_ppo() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("rllib_ppo", EXAMPLE)
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["rllib_ppo"] = module
-    spec.loader.exec_module(module)
-    return module
+    return load_example("rllib_ppo")
 
 
 @pytest.fixture(scope="module")

@@ -4,9 +4,7 @@ and the --smoke run trains and evaluates through fwuav.evaluate."""
 
 from __future__ import annotations
 
-import importlib.util
 import math
-import sys
 from pathlib import Path
 from types import ModuleType
 
@@ -17,18 +15,12 @@ pytest.importorskip("stable_baselines3")
 pytest.importorskip("supersuit")
 
 import fwuav  # noqa: E402
-
-EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "python" / "sb3_ppo.py"
+from conftest import load_example  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def sb3_ppo() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("sb3_ppo", EXAMPLE)
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["sb3_ppo"] = module
-    spec.loader.exec_module(module)
-    return module
+    return load_example("sb3_ppo")
 
 
 def test_truncations_marked_with_last_observation(sb3_ppo: ModuleType) -> None:
