@@ -12,35 +12,17 @@
 # is reinstalled every run. About 1 min with the venv in place, 3 min more to build it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-start=$SECONDS
-venv=${FWUAV_MARL_VENV:-.venv-marl}
-constraints=$PWD/requirements/marl-constraints.txt
-wheel=${1:-$(ls -t build/dist/fwuav-*.whl 2>/dev/null | head -n 1 || true)}
-log() { printf 'marl_smoke: %s\n' "$*" >&2; }
-stage() { log "$1 ($((SECONDS - start)) s)"; }
-[ -n "$wheel" ] && [ -f "$wheel" ] || {
-  log "no fwuav wheel (give one, or build it: scripts/venv.sh builds build/dist/fwuav-*.whl)"
-  exit 2
-}
-export PIP_DISABLE_PIP_VERSION_CHECK=1
-pip_q() { "$venv/bin/python" -m pip --quiet "$@" 2> >(grep -v "^WARNING: Location '.*' is ignored" >&2); }
-
-stamp=$venv/.marl-constraints.sha256
-want=$(sha256sum "$constraints" | cut -d' ' -f1)
-if [ ! -x "$venv/bin/python" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  stage "installing $venv from $constraints"
-  [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-  # torch first and alone: 2.13.0+cpu, the wheel on this machine's disk (never a CUDA build).
-  pip_q install -c "$constraints" "torch==2.13.0+cpu"
-  pip_q install -c "$constraints" torchrl tensordict stable-baselines3 supersuit hydra-core \
+source scripts/smoke_venv.sh
+smoke_init marl_smoke
+smoke_wheel "${1:-}"
+install_marl() {
+  pip_q install -c "$1" torchrl tensordict stable-baselines3 supersuit hydra-core \
     tqdm numpy gymnasium pettingzoo pytest
   # BenchMARL's torchvision and av requirements are for video logging only: not installed.
-  pip_q install -c "$constraints" --no-deps benchmarl
-  echo "$want" > "$stamp"
-fi
-stage "installing $wheel"
-pip_q install --no-deps --force-reinstall "$wheel"
-py=$venv/bin/python
+  pip_q install -c "$1" --no-deps benchmarl
+}
+smoke_venv "${FWUAV_MARL_VENV:-.venv-marl}" "$PWD/requirements/marl-constraints.txt" install_marl
+stage "versions"
 "$py" - <<'EOF'
 import importlib.metadata as md
 names = ["fwuav", "torch", "torchrl", "tensordict", "benchmarl", "stable_baselines3",

@@ -12,40 +12,11 @@
 # is reinstalled every run. About 1 min with the venv in place, 1.5 min more to build it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-start=$SECONDS
-venv=${FWUAV_RLLIB_VENV:-.venv-rllib}
-constraints=$PWD/requirements/rllib-constraints.txt
-wheel=${1:-$(ls -t build/dist/fwuav-*.whl 2>/dev/null | head -n 1 || true)}
-log() { printf 'rllib_smoke: %s\n' "$*" >&2; }
-current="" since=$SECONDS
-# stage NAME: ends the current stage (its seconds, and the total so far), starts NAME.
-stage() {
-  if [ -n "$current" ]; then
-    log "$current: $((SECONDS - since)) s (total $((SECONDS - start)) s)"
-  fi
-  current=$1 since=$SECONDS
-  [ "$1" = done ] || log "$1"
-}
-[ -n "$wheel" ] && [ -f "$wheel" ] || {
-  log "no fwuav wheel (give one, or build it: scripts/venv.sh builds build/dist/fwuav-*.whl)"
-  exit 2
-}
-export PIP_DISABLE_PIP_VERSION_CHECK=1
-pip_q() { "$venv/bin/python" -m pip --quiet "$@" 2> >(grep -v "^WARNING: Location '.*' is ignored" >&2); }
-
-stamp=$venv/.rllib-constraints.sha256
-want=$(sha256sum "$constraints" | cut -d' ' -f1)
-if [ ! -x "$venv/bin/python" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  stage "installing $venv from $constraints"
-  [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-  # torch first and alone: 2.13.0+cpu, the wheel on this machine's disk (never a CUDA build).
-  pip_q install -c "$constraints" "torch==2.13.0+cpu"
-  pip_q install -c "$constraints" "ray[rllib]" pettingzoo pytest
-  echo "$want" > "$stamp"
-fi
-stage "installing $wheel"
-pip_q install --no-deps --force-reinstall "$wheel"
-py=$venv/bin/python
+source scripts/smoke_venv.sh
+smoke_init rllib_smoke
+smoke_wheel "${1:-}"
+install_rllib() { pip_q install -c "$1" "ray[rllib]" pettingzoo pytest; }
+smoke_venv "${FWUAV_RLLIB_VENV:-.venv-rllib}" "$PWD/requirements/rllib-constraints.txt" install_rllib
 stage "versions"
 "$py" - <<'EOF'
 import importlib.metadata as md
@@ -65,4 +36,3 @@ test -s "$tmp/rllib-ppo/episodes.csv" && test -s "$tmp/rllib-ppo/config.json"
 test -s "$tmp/rllib-ppo/timing.json"
 grep -q '^0,rllib-ppo,2,' "$tmp/rllib-ppo/episodes.csv"
 stage "done"
-log "done in $((SECONDS - start)) s"
