@@ -67,10 +67,20 @@ function(fwuav_test name)
   # mostly GoogleTest templates, compile in well under -O3's time, and spend their run time in the
   # libraries. The last -O on the command line wins.
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  if(FWUAV_SANITIZE)
+    # And at -O0 under the sanitizers (the libraries keep the preset's -O1): a test source
+    # compiled 2.5x faster (config_test.cc: 20 s against 50 s), the sanitizer build's tests are
+    # a quarter of its compile, and the checks instrument every access at any level.
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE FWUAV_BINARY="${PROJECT_BINARY_DIR}/src/cli/fwuav"
                                              FWUAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
+  # OpenMP threads sleep at barriers instead of spinning: ctest runs two tests at a time on
+  # machines of two cores, where a spinning thread takes the other test's core (the ASan training
+  # test: 52 s of CPU against 67 s, same results).
+  set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
 add_subdirectory(src)

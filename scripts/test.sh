@@ -6,7 +6,7 @@
 # Stable-Baselines3, in a venv of their own; RLlib, in another: ray pins its own gymnasium),
 # short fuzzing runs, the 2-rank MPI sweep check, the paper
 # path shrunk to seconds, the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer
-# (-O1, the sanitizers' usual level: it compiles in 60 % of -O2's time),
+# (-O1, the sanitizers' usual level: it compiles in 60 % of -O2's time; the test sources at -O0),
 # and the check that Debug, Release, ASan and the wheel's build write the same bytes. The ASan
 # and Debug builds run in the background beside the later stages (scripts/build_variants.sh).
 # Installs what is missing first: Debian packages (scripts/install-deps.sh), then the venv

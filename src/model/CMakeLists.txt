@@ -17,6 +17,12 @@ if(FWUAV_SANITIZE)
   # 810 s for the kernel (then one file) at -O1 (104 s without it; 73 s in Release): the sanitizer build keeps
   # every other check here (heap, global and stack-buffer overflows, UBSan) and skips that one.
   list(APPEND channel_kernel_options -fno-sanitize-address-use-after-scope)
+  # UBSan's pointer checks (alignment, object size, pointer overflow, array bounds) are skipped
+  # here too: the kernels reach memory only by memcpy of whole vectors (simd::Load/Store), which
+  # ASan checks, and index their lane arrays by compile-time counts. They took 57 s of the
+  # §11 kernel's 92 s ASan compile (GCC 12) and a quarter of the oracle tests' time. The
+  # arithmetic checks (signed overflow, shifts, conversions) stay.
+  list(APPEND channel_kernel_options -fno-sanitize=alignment,object-size,pointer-overflow,bounds)
 endif()
 set_source_files_properties(channel_kernel.cc channel_model_kernel.cc PROPERTIES COMPILE_OPTIONS
                                                                   "${channel_kernel_options}")

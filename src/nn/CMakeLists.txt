@@ -23,7 +23,7 @@ fwuav_test(nn_dqn_learner_test dqn_learner_test.cc LIBS fwuav_nn)
 if(FWUAV_BUILD_TESTS AND FWUAV_SANITIZE)
   # Learning a bandit takes ~60 s under the sanitizers and exercises nothing the other learner
   # tests do not: it runs in the other builds.
-  set_tests_properties(nn_dqn_learner_test PROPERTIES ENVIRONMENT
-                       "GTEST_FILTER=-DqnLearner.LearnsATinyBandit")
+  set_property(TEST nn_dqn_learner_test APPEND PROPERTY ENVIRONMENT
+               "GTEST_FILTER=-DqnLearner.LearnsATinyBandit")
 endif()
 fwuav_test(nn_dqn_target_test dqn_target_test.cc LIBS fwuav_nn)
