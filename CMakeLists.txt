@@ -63,16 +63,12 @@ function(fwuav_test name)
   endif()
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  # The test sources themselves at -O1 in Release (the libraries they test keep -O3): they are
-  # mostly GoogleTest templates, compile in well under -O3's time, and spend their run time in the
-  # libraries. The last -O on the command line wins.
-  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
-  if(FWUAV_SANITIZE)
-    # And at -O0 under the sanitizers (the libraries keep the preset's -O1): a test source
-    # compiled 2.5x faster (config_test.cc: 20 s against 50 s), the sanitizer build's tests are
-    # a quarter of its compile, and the checks instrument every access at any level.
-    target_compile_options(${name} PRIVATE -O0)
-  endif()
+  # The test sources themselves at -O0 in every build (the libraries they test keep the build's
+  # level): they are mostly GoogleTest templates and spend their run time in the libraries.
+  # config_test.cc compiles in 13 s against 16 s at -O1 (Release), 20 s against 53 s under the
+  # sanitizers (GCC 12); the Release tests ran in the same 42 s. The last -O on the command line
+  # wins.
+  target_compile_options(${name} PRIVATE -O0)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE FWUAV_BINARY="${PROJECT_BINARY_DIR}/src/cli/fwuav"
                                              FWUAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
