@@ -15,7 +15,7 @@ set(channel_kernel_options -ffp-contract=off)
 if(FWUAV_SANITIZE)
   # ASan's use-after-scope poisoning of the always-inlined 8-register packs' locals took GCC 12
   # 810 s for the kernel (then one file) at -O1 (104 s without it; 73 s in Release): the sanitizer build keeps
-  # every other check here (heap, global and stack-buffer overflows, UBSan) and skips that one.
+  # ASan's other checks here (heap, global and stack-buffer overflows) and skips that one.
   list(APPEND channel_kernel_options -fno-sanitize-address-use-after-scope)
   # UBSan's pointer checks (alignment, object size, pointer overflow, array bounds) are skipped
   # here too: the kernels reach memory only by memcpy of whole vectors (simd::Load/Store), which
