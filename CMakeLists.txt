@@ -54,6 +54,17 @@ endif()
 if(FWUAV_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  # GoogleTest's and GoogleMock's headers, precompiled once for every test file (each test reuses
+  # this target's header): parsing them took 2.3 s of each of the 40 test files' compiles, twice
+  # per test run (Release and the sanitizers). A test's flags are this target's (-O0, -fopenmp,
+  # which every test gets: GCC drops a precompiled header built with another _OPENMP) plus its
+  # libraries' include paths and its definitions, which leave the header valid (-Winvalid-pch
+  # says otherwise).
+  file(WRITE ${PROJECT_BINARY_DIR}/test_pch.cc "")
+  add_library(fwuav_test_pch OBJECT ${PROJECT_BINARY_DIR}/test_pch.cc)
+  target_compile_options(fwuav_test_pch PRIVATE -O0)
+  target_link_libraries(fwuav_test_pch PRIVATE GTest::gtest GTest::gmock OpenMP::OpenMP_CXX)
+  target_precompile_headers(fwuav_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
 endif()
 
 # fwuav_test(name source... LIBS lib...): one GoogleTest binary per test file, registered with CTest.
@@ -69,7 +80,9 @@ function(fwuav_test name)
   # sanitizers (GCC 12); the Release tests ran in the same 42 s. The last -O on the command line
   # wins.
   target_compile_options(${name} PRIVATE -O0)
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_precompile_headers(${name} REUSE_FROM fwuav_test_pch)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
+                                        OpenMP::OpenMP_CXX)
   target_compile_definitions(${name} PRIVATE FWUAV_BINARY="${PROJECT_BINARY_DIR}/src/cli/fwuav"
                                              FWUAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})

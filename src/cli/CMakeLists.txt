@@ -5,6 +5,11 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/cli SYMBOLIC)
 add_executable(fwuav main.cc common_options.cc config_command.cc report_command.cc
                      simulate_command.cc sweep_command.cc train_command.cc)
 target_include_directories(fwuav PRIVATE ${root})
+# One translation unit for the seven files (CMake's unity build): Debian's CLI11 (2.1, header-only)
+# emits its own ~1.2 MB of code (the formatter's, the validators' and the config parser's virtual
+# functions) into every file that includes it: 6.9 s of a -O3 compile and 13.5 s under the
+# sanitizers, per file. Once instead of seven times saves about a minute of CPU per build.
+set_target_properties(fwuav PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(fwuav PRIVATE fwuav_sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `fwuav report` runs `PYTHON -m fwuav.report`: an installed program (the wheel's) the interpreter
 # beside it in bin/, a build-tree one FWUAV_REPORT_PYTHON, with the build's Python package first on

@@ -9,7 +9,7 @@
 // `ddqn.trunk_layers`. The list of keys, their types, help lines and allowed ranges is
 // declared once, in config_registry.cc; everything here is driven by that table.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>

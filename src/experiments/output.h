@@ -1,7 +1,7 @@
 #ifndef FWUAV_EXPERIMENTS_OUTPUT_H_
 #define FWUAV_EXPERIMENTS_OUTPUT_H_
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <span>
 #include <stdexcept>
 #include <string>

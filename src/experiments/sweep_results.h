@@ -5,7 +5,7 @@
 // that a resumed sweep is the same one) and DIR/sweep.csv, aggregated from the jobs'
 // episodes.csv, which are read back here.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
