@@ -67,12 +67,13 @@ if(FWUAV_BUILD_TESTS)
   target_precompile_headers(fwuav_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
 endif()
 
-# fwuav_test(name source... LIBS lib...): one GoogleTest binary per test file, registered with CTest.
+# fwuav_test(name source... LIBS lib... [SECONDS release sanitizers]): one GoogleTest binary per test
+# file, registered with CTest.
 function(fwuav_test name)
   if(NOT FWUAV_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "LIBS;SECONDS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   # The test sources themselves at -O0 in every build (the libraries they test keep the build's
   # level): they are mostly GoogleTest templates and spend their run time in the libraries.
@@ -90,6 +91,16 @@ function(fwuav_test name)
   # machines of two cores, where a spinning thread takes the other test's core (the ASan training
   # test: 52 s of CPU against 67 s, same results).
   set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+  # SECONDS release sanitizers: a long test's run time in each build (2 cores), which ctest reads
+  # as its COST and starts the costliest tests first; in file order the longest came last and
+  # ran alone (the sanitizer tests: 138 s for 230 s of CPU on 2 cores).
+  if(T_SECONDS)
+    list(GET T_SECONDS 0 cost)
+    if(FWUAV_SANITIZE)
+      list(GET T_SECONDS 1 cost)
+    endif()
+    set_tests_properties(${name} PROPERTIES COST ${cost})
+  endif()
 endfunction()
 
 add_subdirectory(src)

@@ -20,16 +20,30 @@ skip_asan=0
 jobs=$(nproc)
 stage() { printf '\n=== variants: %s (%s)\n' "$1" "$(date +%T)"; }
 
+debug_build() {
+  cmake --preset debug >/dev/null
+  cmake --build --preset debug -j"$jobs" --target fwuav
+}
 if [ "$skip_asan" != 1 ]; then
   stage "AddressSanitizer + UBSan build"
   cmake --preset asan -DFWUAV_REPORT_PYTHON="$py" >/dev/null
   cmake --build --preset asan -j"$jobs"
-  stage "AddressSanitizer + UBSan tests"
+  # The Debug build compiles beside the tests: ctest leaves a core idle while its last, longest
+  # tests run. Its output goes to its own log, printed after the tests'.
+  stage "AddressSanitizer + UBSan tests, the Debug build of fwuav beside them"
+  debug_build >build/variants-debug.log 2>&1 &
+  debug_pid=$!
   while [ ! -e "$ready" ]; do sleep 2; done
+  tests_ok=1
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --preset asan
+    ctest --preset asan || tests_ok=0
+  debug_ok=1
+  wait "$debug_pid" || debug_ok=0
+  echo "--- the Debug build (build/variants-debug.log):"
+  cat build/variants-debug.log
+  if [ "$tests_ok" != 1 ] || [ "$debug_ok" != 1 ]; then exit 1; fi
+else
+  stage "Debug build of fwuav"
+  debug_build
 fi
-stage "Debug build of fwuav"
-cmake --preset debug >/dev/null
-cmake --build --preset debug -j"$jobs" --target fwuav
 stage "done"

@@ -31,18 +31,21 @@ set(installed 0)
 if(FWUAV_PYTHON_INSTALL)
   set(installed 1)
 endif()
-set_source_files_properties(report_command.cc PROPERTIES COMPILE_DEFINITIONS
-  "FWUAV_REPORT_PYTHON=\"${FWUAV_REPORT_PYTHON}\";FWUAV_REPORT_PYTHONPATH=\"${report_path}\";FWUAV_INSTALLED=${installed}")
+# For report_command.cc, on the whole target: CMake leaves a file with definitions of its own out of
+# the unity build above.
+target_compile_definitions(fwuav PRIVATE FWUAV_REPORT_PYTHON="${FWUAV_REPORT_PYTHON}"
+                                         FWUAV_REPORT_PYTHONPATH="${report_path}"
+                                         FWUAV_INSTALLED=${installed})
 
 # The end-to-end tests run the binary; they share cli/test_util.h and link no layer.
 fwuav_test(cli_e2e_test e2e_test.cc LIBS nlohmann_json::nlohmann_json)
-fwuav_test(cli_train_e2e_test train_e2e_test.cc)
+fwuav_test(cli_train_e2e_test train_e2e_test.cc SECONDS 4 53)
 # Trains for real (~1 min): not built under the sanitizers, where it would never run.
 if(NOT FWUAV_SANITIZE)
-  fwuav_test(cli_learning_test learning_test.cc)
+  fwuav_test(cli_learning_test learning_test.cc SECONDS 26 0)
 endif()
-fwuav_test(cli_sweep_e2e_test sweep_e2e_test.cc)
-fwuav_test(cli_world_e2e_test world_e2e_test.cc LIBS nlohmann_json::nlohmann_json)
+fwuav_test(cli_sweep_e2e_test sweep_e2e_test.cc SECONDS 10 62)
+fwuav_test(cli_world_e2e_test world_e2e_test.cc LIBS nlohmann_json::nlohmann_json SECONDS 2 18)
 if(FWUAV_BUILD_TESTS)
   foreach(t cli_e2e_test cli_train_e2e_test cli_learning_test cli_sweep_e2e_test
             cli_world_e2e_test)

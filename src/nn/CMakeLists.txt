@@ -19,7 +19,7 @@ fwuav_test(nn_dueling_network_test dueling_network_test.cc LIBS fwuav_nn)
 fwuav_test(nn_adam_test adam_test.cc LIBS fwuav_nn)
 fwuav_test(nn_replay_buffer_test replay_buffer_test.cc LIBS fwuav_nn)
 fwuav_test(nn_safetensors_test safetensors_test.cc LIBS fwuav_nn)
-fwuav_test(nn_dqn_learner_test dqn_learner_test.cc LIBS fwuav_nn)
+fwuav_test(nn_dqn_learner_test dqn_learner_test.cc LIBS fwuav_nn SECONDS 42 20)
 if(FWUAV_BUILD_TESTS AND FWUAV_SANITIZE)
   # Learning a bandit takes ~60 s under the sanitizers and exercises nothing the other learner
   # tests do not: it runs in the other builds.
