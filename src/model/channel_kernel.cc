@@ -318,7 +318,9 @@ void ChannelStep(const ChannelParams& params, double timestep_s, std::span<const
       const P s = k.Stage2(e);
       e = e_next;
       total = total + s;
-      const PI stronger = s > best;  // ties: the lower index stays
+      // Ties: the lower index stays. `auto`: a comparison's mask is I64N's Pack with GCC, another
+      // 64-bit integer vector with Clang (Select takes either).
+      const auto stronger = s > best;
       best = simd::Select(stronger, s, best);
       serving = simd::Select(
           stronger, simd::Splat<simd::I64N, kGroupVectors>(static_cast<std::int64_t>(i)), serving);

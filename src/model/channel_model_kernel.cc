@@ -560,7 +560,9 @@ __attribute__((noinline)) void ModelChannelStep(
         s = ModelPowersFloat<M, L, A, K>(c, terms[i], dx * dx + dy * dy);
       }
       total = total + s;
-      const QI stronger = s > best;  // ties: the lower index stays
+      // Ties: the lower index stays. `auto`: a comparison's mask is I64N's Pack with GCC, another
+      // 64-bit integer vector with Clang (Select takes either).
+      const auto stronger = s > best;
       best = simd::Select(stronger, s, best);
       serving =
           simd::Select(stronger, simd::Splat<simd::I64N, K>(static_cast<std::int64_t>(i)), serving);
