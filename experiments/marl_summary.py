@@ -19,6 +19,10 @@ the same layout. Written into DOC between ``<!-- generated: NAME -->`` markers:
   oracle-transit's EE on the shared trials (learners: per seed the mean over the trials, CI over
   the seeds; heuristics: CI over the trials), the training wall time and env steps per second
   (mean over the seeds; timing.json), and the CPUs the jobs ran on;
+- best-two: the two library algorithms that get the 10x budget, by the rule declared before
+  U = 20 ran: of marl.py's default algorithms, the two with the highest normalised EE at the
+  quick budget averaged over U = 6 and 20 (per fleet size the mean over the 3 seeds' means),
+  once every one of them has all its seeds at both; until then, what it waits for;
 - tuning: the same tables for TUNING_DIR's fleet sizes.
 
 A learner at a budget scale K != 1 (NAME-xK) is compared with ddqn-xK where that exists. A
@@ -288,6 +292,42 @@ def status(data_dir: str) -> str:
     return "\n".join(lines)
 
 
+def best_two(
+    data_dir: str,
+    fleets: Sequence[int] = (6, 20),
+    candidates: Sequence[str] = PYTHON_LEARNERS,
+) -> str:
+    """The 10x-budget choice (see the module docstring): the candidates ranked by their mean
+    normalised EE over `fleets`, or what the choice still waits for."""
+    missing = []
+    score: dict[str, float] = {}
+    for name in candidates:
+        per_fleet = []
+        for u in fleets:
+            per = learner_files(data_dir, u).get(name, {})
+            if len(per) < SEEDS:
+                missing.append("%s at U = %d (%d/%d seeds)" % (name, u, len(per), SEEDS))
+                continue
+            table = TrialTable(list(per.values()), ["norm_ee"])
+            per_fleet.append(sample_mean([seed_means(table, per[k], name) for k in sorted(per)]))
+        if len(per_fleet) == len(fleets):
+            score[name] = sample_mean(per_fleet)
+    where = " and ".join("U = %d" % u for u in fleets)
+    if missing:
+        return "The choice waits for: %s." % "; ".join(missing)
+    ranked = sorted(score, key=lambda n: -score[n])
+    lines = [
+        "Mean normalised EE at the quick budget over %s (per fleet size the mean of the %d seeds' "
+        "means), highest first:" % (where, SEEDS),
+        "",
+        "| algorithm | mean normalised EE |",
+        "|---|---|",
+    ]
+    lines += ["| %s | %.3f |" % (n, score[n]) for n in ranked]
+    lines += ["", "The 10x budget goes to **%s** and **%s**." % (ranked[0], ranked[1])]
+    return "\n".join(lines)
+
+
 def tuning(tuning_dir: str | None) -> str:
     """The tuning pass's tables, one per fleet size it has."""
     todo = "TODO: the tuning pass has not been run yet (see the commands above)."
@@ -307,6 +347,7 @@ def sections(data_dir: str, tuning_dir: str | None = None) -> dict[str, str]:
     parts = {"status": status(data_dir)}
     for u in FLEETS:
         parts[uu(u)] = fleet_table(data_dir, u)
+    parts["best-two"] = best_two(data_dir)
     parts["tuning"] = tuning(tuning_dir)
     return parts
 

@@ -229,3 +229,31 @@ def test_doc_sections_are_the_committed_data() -> None:
         start = "<!-- generated: %s -->\n" % name
         end = "<!-- end generated: %s -->" % name
         assert doc.split(start, 1)[1].split(end, 1)[0] == body + "\n", name
+
+
+def test_best_two(tmp_path: Any) -> None:
+    ms = driver("marl_summary")
+    root = str(tmp_path)
+    # One trial per job at U = 6 and 20; seed means (norm EE) per algorithm and fleet size.
+    means = {
+        "mappo": {6: (1.6, 1.7, 1.8), 20: (1.2, 1.3, 1.4)},  # 1.7, 1.3 -> 1.5
+        "ippo": {6: (1.9, 1.9, 1.9), 20: (1.0, 1.0, 1.0)},  # 1.9, 1.0 -> 1.45
+        "qmix": {6: (1.4, 1.5, 1.6), 20: (1.5, 1.6, 1.7)},  # 1.5, 1.6 -> 1.55
+    }
+    for name, per_u in means.items():
+        for u, vals in per_u.items():
+            for k, v in enumerate(vals):
+                write_job(
+                    os.path.join(root, "u%02d" % u, name, "seed%d" % k), [(0, name, 1, v)], 11
+                )
+    text = ms.best_two(root, candidates=("mappo", "ippo", "qmix"))
+    # Ranked qmix 1.55, mappo 1.50, ippo 1.45: qmix and mappo, though ippo is best at U = 6.
+    assert "| qmix | 1.550 |\n| mappo | 1.500 |\n| ippo | 1.450 |" in text
+    assert text.endswith("The 10x budget goes to **qmix** and **mappo**.")
+    # An algorithm short of a seed at one fleet size: no choice yet, and the gap named.
+    shutil.rmtree(os.path.join(root, "u20", "ippo", "seed2"))
+    text = ms.best_two(root, candidates=("mappo", "ippo", "qmix", "vdn"))
+    assert text == (
+        "The choice waits for: ippo at U = 20 (2/3 seeds); vdn at U = 6 (0/3 seeds); "
+        "vdn at U = 20 (0/3 seeds)."
+    )
