@@ -600,6 +600,20 @@ def test_unknown_strategies_get_distinct_styles() -> None:
     assert (b["color"], b["marker"]) == ("#17becf", "h")
     assert figures.style_for("zeta-test")["color"] == "#bcbd22"
     assert figures.style_for("ddqn")["label"] == "DDQN (ours)"
+    # Twelve learners seen later (a MARL comparison's size) take k = 3..14 in sorted order:
+    # no two of the fifteen look alike, and the three above keep theirs. k = 3: colour 3,
+    # marker 3, solid; k = 5: colour 0 again, marker 5, dashed.
+    names = ["learner-%02d" % k for k in range(12)]
+    order_strategies(names)
+    styles = [figures.style_for(n) for n in ["alpha-test", "beta-test", "zeta-test"] + names]
+    assert len({(st["color"], st["marker"]) for st in styles}) == 15
+    assert (styles[0]["color"], styles[2]["color"]) == ("#8c564b", "#bcbd22")
+    assert (styles[3]["color"], styles[3]["marker"], styles[3]["ls"]) == ("#e377c2", "<", "-")
+    assert (styles[5]["color"], styles[5]["marker"], styles[5]["ls"]) == (
+        "#8c564b",
+        "d",
+        (0, (4, 1)),
+    )
 
 
 def test_flatten_names_the_items_of_a_list_of_objects() -> None:

@@ -87,24 +87,38 @@ STYLE: dict[str, Style] = {
     ),
 }
 _BUILTIN_STYLES = frozenset(STYLE)
-_EXTRA_COLORS = ["#8c564b", "#17becf", "#bcbd22", "#e377c2"]
-_EXTRA_MARKERS = ["X", "h", "p", "<"]
+# Strategies without a style of their own (a user's learners): extra k gets colour k mod 5,
+# marker k mod 6 and, from the sixth on, a dashed then dotted line, so no two of the first 30
+# share colour and marker, and the first five differ in colour.
+_EXTRA_COLORS = ["#8c564b", "#17becf", "#bcbd22", "#e377c2", "#00796b"]
+_EXTRA_MARKERS = ["X", "h", "p", "<", ">", "d"]
+_EXTRA_LINES: list[str | tuple[int, tuple[int, int]]] = ["-", (0, (4, 1)), (0, (1, 1))]
 
 FIG_W, FIG_H = 3.5, 2.6  # inches
 FONT_PT = 8
 DPI = 200
 
 
+_EXTRA_INDEX: dict[str, int] = {}  # each extra strategy's k, kept once given
+
+
 def style_for(strategy: str) -> Style:
-    """Line style of a strategy; names without one get the next extra colour and marker."""
+    """Line style of a strategy; names without one get the next extra colour and marker: the
+    extras seen so far and not yet styled take the next free k in sorted order, so a name keeps
+    its look from figure to figure and no two names share a k."""
     if strategy in STYLE:
         return STYLE[strategy]
-    extras = sorted(s for s in seen_strategies() | {strategy} if s not in _BUILTIN_STYLES)
-    k = extras.index(strategy)
+    for name in sorted(
+        s
+        for s in seen_strategies() | {strategy}
+        if s not in _BUILTIN_STYLES and s not in _EXTRA_INDEX
+    ):
+        _EXTRA_INDEX[name] = len(_EXTRA_INDEX)
+    k = _EXTRA_INDEX[strategy]
     st = dict(
         color=_EXTRA_COLORS[k % len(_EXTRA_COLORS)],
         marker=_EXTRA_MARKERS[k % len(_EXTRA_MARKERS)],
-        ls="-",
+        ls=_EXTRA_LINES[k // len(_EXTRA_COLORS) % len(_EXTRA_LINES)],
         lw=1.0,
         ms=4.0,
         mfc="white",
