@@ -588,11 +588,17 @@ def test_non_numeric_column_exits_2(fake_runs: str) -> None:
     )
 
 
-def test_unknown_strategies_get_distinct_styles() -> None:
+def test_unknown_strategies_get_distinct_styles(monkeypatch: pytest.MonkeyPatch) -> None:
     # Names beyond STRATEGY_ORDER get the extra colours in sorted order, whatever order
-    # they are styled in ("alpha" first, then "beta").
+    # they are styled in ("alpha" first, then "beta"). A fresh process's state: no name seen
+    # or styled yet (other tests in this one have drawn learners of their own).
+    from fwuav import strategies
     from fwuav.report import figures
     from fwuav.strategies import order_strategies
+
+    monkeypatch.setattr(strategies, "_seen", set())
+    monkeypatch.setattr(figures, "_EXTRA_INDEX", {})
+    monkeypatch.setattr(figures, "STYLE", {k: figures.STYLE[k] for k in figures._BUILTIN_STYLES})
 
     order_strategies(["ddqn", "zeta-test", "beta-test", "alpha-test"])
     b, a = figures.style_for("beta-test"), figures.style_for("alpha-test")
