@@ -299,12 +299,13 @@ def best_two(
 ) -> str:
     """The 10x-budget choice (see the module docstring): the candidates ranked by their mean
     normalised EE over `fleets`, or what the choice still waits for."""
+    found = {u: learner_files(data_dir, u) for u in fleets}  # one glob per fleet size
     missing = []
     score: dict[str, float] = {}
     for name in candidates:
         per_fleet = []
         for u in fleets:
-            per = learner_files(data_dir, u).get(name, {})
+            per = found[u].get(name, {})
             if len(per) < SEEDS:
                 missing.append("%s at U = %d (%d/%d seeds)" % (name, u, len(per), SEEDS))
                 continue
