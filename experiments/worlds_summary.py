@@ -16,6 +16,8 @@ checked with its rules). Written into DOC between ``<!-- generated: NAME -->`` m
 
 - overview: per world and claim, the report's verdict; the worlds not yet run are named;
 - answer: per claim of the paper's conclusion about its DDQN, the worlds where it holds, in words;
+- across: per world (the paper's first), the learners' and oracle-transit's orbits at U = 6
+  and the learners' shares of oracle-transit at every fleet size (as in the world sections);
 - cost: the wall time of each world's run (times.txt) and the CPU its jobs name;
 - world-WORLD: per fleet size, each strategy's normalised EE (mean ± 95 % CI over the 3 seeds'
   means, each over its 40 trials: the heuristics' trials differ per seed too), its share of
@@ -143,6 +145,22 @@ def verdict(m: MeanCi) -> str:
     return "higher" if lo > 0 else "lower" if hi < 0 else "tied"
 
 
+def orbit_means(world_dir: str) -> dict[str, tuple[MeanCi, MeanCi]]:
+    """{strategy: (radius, height)} at U = ORBIT_U from the world's orbits.csv (a learner's
+    mean ± CI over its seeds' files; the oracle, which starts on its orbits, left out), or {}."""
+    path = os.path.join(world_dir, "orbits.csv")
+    if not os.path.isfile(path):
+        return {}
+    by: dict[str, list[tuple[float, float]]] = {}
+    for r in read_records(path, ORBIT_COLS, ["episodes", "radius_m", "height_m"]):
+        by.setdefault(str(r["strategy"]), []).append((float(r["radius_m"]), float(r["height_m"])))
+    return {
+        s: (mean_ci95(x for x, _ in by[s]), mean_ci95(y for _, y in by[s]))
+        for s in order_strategies(by)
+        if s != "oracle"
+    }
+
+
 def world_section(world_dir: str) -> str:
     """The tables of one world (see the module docstring)."""
     table = TrialTable(sweep_files(world_dir), ["norm_ee"])
@@ -183,14 +201,8 @@ def world_section(world_dir: str) -> str:
                 for s in named
             ]
             lines.append("| %d | %s |" % (u, " | ".join(cells)))
-    orbits = os.path.join(world_dir, "orbits.csv")
-    if os.path.isfile(orbits):
-        rows = read_records(orbits, ORBIT_COLS, ["episodes", "radius_m", "height_m"])
-        by: dict[str, list[tuple[float, float]]] = {}
-        for r in rows:
-            by.setdefault(str(r["strategy"]), []).append(
-                (float(r["radius_m"]), float(r["height_m"]))
-            )
+    orbits = orbit_means(world_dir)
+    if orbits:
         lines += [
             "",
             "Orbits at U = %d on the shared trials (mean radius and height over the UAVs and "
@@ -200,11 +212,7 @@ def world_section(world_dir: str) -> str:
             "| strategy | radius (m) | height (m) |",
             "|---|---|---|",
         ]
-        for s in order_strategies(by):
-            if s == "oracle":
-                continue
-            rad = mean_ci95(x for x, _ in by[s])
-            hgt = mean_ci95(y for _, y in by[s])
+        for s, (rad, hgt) in orbits.items():
             lines.append("| %s | %s | %s |" % (s, fmt(rad, 0), fmt(hgt, 0)))
     return "\n".join(lines)
 
@@ -240,6 +248,56 @@ def overview(data_dir: str, done: Sequence[str]) -> str:
     todo = [w for w in WORLDS if w not in done]
     if todo:
         lines += ["", "Not yet run: " + ", ".join(todo) + "."]
+    return "\n".join(lines)
+
+
+ACROSS = (*LEARNERS, ORACLE_TRANSIT)  # the strategies compared across the worlds
+
+
+def across(data_dir: str, done: Sequence[str]) -> str:
+    """The learners' orbits at U = ORBIT_U and their shares of oracle-transit at every fleet
+    size, one row per world (the paper's first: the reference), from the world sections' data."""
+    if not done:
+        return "No world run yet."
+    worlds = sorted(done, key=lambda w: w != "paper")  # stable: the rest in WORLDS' order
+    head = " | ".join("%s radius | %s height" % (s, s) for s in ACROSS)
+    lines = [
+        "Orbits at U = %d on the shared trials (m; learners: mean ± 95 %% CI over the seeds):"
+        % ORBIT_U,
+        "",
+        "| world | " + head + " |",
+        "|---|" + "---|" * (2 * len(ACROSS)),
+    ]
+    for w in worlds:
+        orbits = orbit_means(os.path.join(data_dir, w))
+        cells = []
+        for s in ACROSS:
+            got = orbits.get(s)
+            cells += [fmt(got[0], 0), fmt(got[1], 0)] if got else ["–", "–"]
+        lines.append("| %s | %s |" % (w, " | ".join(cells)))
+    fleets = sorted(
+        {
+            int(os.path.basename(os.path.dirname(p))[1:])
+            for w in worlds
+            for p in glob.glob(os.path.join(data_dir, w, "oracle", "u[0-9]*", "reference"))
+        }
+    )
+    shares = {w: {u: oracle_shares(os.path.join(data_dir, w), u) for u in fleets} for w in worlds}
+    lines += [
+        "",
+        "Share of oracle-transit's EE on the shared trials, % (mean ± 95 % CI over the 3 "
+        "training seeds):",
+        "",
+        "| world | " + " | ".join("%s U = %d" % (s, u) for s in LEARNERS for u in fleets) + " |",
+        "|---|" + "---|" * (len(LEARNERS) * len(fleets)),
+    ]
+    for w in worlds:
+        cells = [
+            fmt(MeanCi(100 * m.mean, 100 * m.ci95, m.n), 1) if (m := shares[w][u].get(s)) else "–"
+            for s in LEARNERS
+            for u in fleets
+        ]
+        lines.append("| %s | %s |" % (w, " | ".join(cells)))
     return "\n".join(lines)
 
 
@@ -330,6 +388,7 @@ def sections(data_dir: str) -> dict[str, str]:
         "overview": overview(data_dir, done),
         "answer": answer(data_dir, done),
         "cost": cost(data_dir, done),
+        "across": across(data_dir, done),
     }
     for w in WORLDS:
         if w in done:

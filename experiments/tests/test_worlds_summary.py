@@ -4,6 +4,7 @@ oracle-transit on the shared trials, the orbits, and bad input as one line with 
 
 import json
 import os
+import shutil
 import sys
 
 import pytest
@@ -113,3 +114,27 @@ def test_an_unfinished_world_says_what_is_committed(world: str) -> None:
     )
     assert parts["world-paper"].startswith("Not yet run")
     assert parts["overview"] == "No world run yet."
+
+
+def test_across_puts_the_paper_first(world: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    ws = driver("worlds_summary")
+    for w in ("urban", "paper"):
+        shutil.copytree(world, str(tmp_path / w))
+    # The paper world's orbits: ddqn's two seeds at radius 100 and 120 m, both at 150 m: 110 m,
+    # s = 14.142, / sqrt(2) = 10, x t(1) 12.706 = 127 m; heights 150 +- 0. urban has none.
+    (tmp_path / "paper" / "orbits.csv").write_text(
+        "file,strategy,episodes,radius_m,height_m\n"
+        "ddqn-seed0,ddqn,10,100.0,150.0\nddqn-seed1,ddqn,10,120.0,150.0\n",
+        encoding="utf-8",
+    )
+    lines = ws.across(str(tmp_path), ["urban", "paper"]).splitlines()
+    rows = [line for line in lines if line.startswith(("| paper", "| urban"))]
+    # Orbits first (paper, then urban), then the shares of oracle-transit (U = 2 only: 92.5 %
+    # +- 31.8 as in test_oracle_shares; no ddqn-improved in the fixture).
+    assert rows == [
+        "| paper | 110 ± 127 | 150 ± 0 | – | – | – | – |",
+        "| urban | – | – | – | – | – | – |",
+        "| paper | 92.5 ± 31.8 | – |",
+        "| urban | 92.5 ± 31.8 | – |",
+    ]
+    assert "| world | ddqn U = 2 | ddqn-improved U = 2 |" in lines
