@@ -18,7 +18,8 @@ checked with its rules). Written into DOC between ``<!-- generated: NAME -->`` m
 - answer: per claim of the paper's conclusion about its DDQN, the worlds where it holds, in words;
 - across: per world (the paper's first), the learners' and oracle-transit's orbits at U = 6
   and the learners' shares of oracle-transit at every fleet size (as in the world sections);
-- cost: the wall time of each world's run (times.txt) and the CPU its jobs name;
+- cost: the wall time of each world's run (the sweep: its jobs' timing.json; the oracle runs:
+  times.txt) and the CPU its jobs name;
 - world-WORLD: per fleet size, each strategy's normalised EE (mean ± 95 % CI over the 3 seeds'
   means, each over its 40 trials: the heuristics' trials differ per seed too), its share of
   oracle-transit's EE on the shared trials (the learners: mean over trials per seed, CI over
@@ -326,15 +327,33 @@ def answer(data_dir: str, done: Sequence[str]) -> str:
     return "\n".join(lines)
 
 
+def job_hours(timing_path: str) -> float:
+    """A sweep job's wall hours from its timing.json: training and evaluation. A job resumed
+    after an interruption (resumed_from_episode > 0) ran its first episodes in an earlier,
+    killed process whose time is lost; they count at the rate of the episodes it ran."""
+    with open(timing_path, encoding="utf-8") as f:
+        t = json.load(f)
+    try:
+        train = float(t["train_s"]) + int(t.get("resumed_from_episode", 0)) * float(
+            t["train_s_per_episode"]
+        )
+        return (train + float(t["eval_s"])) / 3600
+    except (KeyError, TypeError, ValueError) as e:
+        raise InputError("%s: no train_s, train_s_per_episode or eval_s (%s)" % (timing_path, e))
+
+
 def cost(data_dir: str, done: Sequence[str]) -> str:
-    """Wall time per world and step kind (times.txt), with the CPU of its jobs' timing.json."""
+    """Wall hours per world: the sweep as the sum of its jobs' own times (timing.json: robust to
+    the sweep being stopped and resumed), the oracle and learner runs from times.txt (a run that
+    was stopped started afresh, so its line is its whole cost), and the CPU its jobs name."""
     lines = [
-        "| world | sweep (h) | oracles (h) | learners on the shared trials (h) | CPU |",
+        "| world | sweep (h, its 24 jobs) | oracles (h) | learners on the shared trials (h) "
+        "| CPU |",
         "|---|---|---|---|---|",
     ]
     for w in done:
         path = os.path.join(data_dir, w, "times.txt")
-        sums = {"sweep": 0.0, "oracle": 0.0, "learner": 0.0}
+        sums = {"oracle": 0.0, "learner": 0.0}
         if os.path.isfile(path):
             with open(path, encoding="utf-8") as f:
                 for line in f:
@@ -342,22 +361,19 @@ def cost(data_dir: str, done: Sequence[str]) -> str:
                     if len(parts) != 4 or parts[2] != "wall_s":
                         raise InputError("%s: malformed line %r" % (path, line.strip()))
                     kind = parts[1].split("-")[0]
-                    sums[kind if kind in ("sweep", "oracle") else "learner"] += float(parts[3])
+                    if kind != "sweep":  # the sweep's own line: its last start only
+                        sums[kind if kind == "oracle" else "learner"] += float(parts[3]) / 3600
         cpus = set()
+        sweep_h = 0.0
         for timing in glob.glob(
             os.path.join(data_dir, w, "u*", "**", "timing.json"), recursive=True
         ):
+            sweep_h += job_hours(timing)
             with open(timing, encoding="utf-8") as f:
                 cpus.add(str(json.load(f).get("cpu", "?")))
         lines.append(
             "| %s | %.2f | %.2f | %.2f | %s |"
-            % (
-                w,
-                sums["sweep"] / 3600,
-                sums["oracle"] / 3600,
-                sums["learner"] / 3600,
-                ", ".join(sorted(cpus)),
-            )
+            % (w, sweep_h, sums["oracle"], sums["learner"], ", ".join(sorted(cpus)))
         )
     return "\n".join(lines)
 

@@ -138,3 +138,25 @@ def test_across_puts_the_paper_first(world: str, tmp_path) -> None:  # type: ign
         "| urban | 92.5 ± 31.8 | – |",
     ]
     assert "| world | ddqn U = 2 | ddqn-improved U = 2 |" in lines
+
+
+def test_job_hours_counts_a_resumed_jobs_lost_episodes(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    ws = driver("worlds_summary")
+    p = tmp_path / "timing.json"
+    # Resumed from episode 30: the 120 episodes it ran took 1800 s (15 s each), so the 30 lost
+    # ones count 30 x 15 = 450 s; with 90 s of evaluation: (1800 + 450 + 90) / 3600 = 0.65 h.
+    p.write_text(
+        json.dumps(
+            {
+                "train_s": 1800.0,
+                "train_s_per_episode": 15.0,
+                "resumed_from_episode": 30,
+                "eval_s": 90.0,
+            }
+        ),
+        encoding="utf-8",
+    )
+    assert abs(ws.job_hours(str(p)) - 0.65) < 1e-12
+    p.write_text(json.dumps({"train_s": 1800.0}), encoding="utf-8")
+    with pytest.raises(ws.InputError, match="timing.json: no train_s"):
+        ws.job_hours(str(p))
