@@ -327,8 +327,9 @@ def answer(data_dir: str, done: Sequence[str]) -> str:
     return "\n".join(lines)
 
 
-def job_hours(timing_path: str) -> float:
-    """A sweep job's wall hours from its timing.json: training and evaluation. A job resumed
+def job_hours(timing_path: str) -> tuple[float, str]:
+    """A sweep job's wall hours from its timing.json, and the CPU it names: training and
+    evaluation. A job resumed
     after an interruption (resumed_from_episode > 0) ran its first episodes in an earlier,
     killed process whose time is lost; they count at the rate of the episodes it ran."""
     with open(timing_path, encoding="utf-8") as f:
@@ -337,7 +338,7 @@ def job_hours(timing_path: str) -> float:
         train = float(t["train_s"]) + int(t.get("resumed_from_episode", 0)) * float(
             t["train_s_per_episode"]
         )
-        return (train + float(t["eval_s"])) / 3600
+        return (train + float(t["eval_s"])) / 3600, str(t.get("cpu", "?"))
     except (KeyError, TypeError, ValueError) as e:
         raise InputError("%s: no train_s, train_s_per_episode or eval_s (%s)" % (timing_path, e))
 
@@ -368,9 +369,9 @@ def cost(data_dir: str, done: Sequence[str]) -> str:
         for timing in glob.glob(
             os.path.join(data_dir, w, "u*", "**", "timing.json"), recursive=True
         ):
-            sweep_h += job_hours(timing)
-            with open(timing, encoding="utf-8") as f:
-                cpus.add(str(json.load(f).get("cpu", "?")))
+            hours, cpu = job_hours(timing)
+            sweep_h += hours
+            cpus.add(cpu)
         lines.append(
             "| %s | %.2f | %.2f | %.2f | %s |"
             % (w, sweep_h, sums["oracle"], sums["learner"], ", ".join(sorted(cpus)))

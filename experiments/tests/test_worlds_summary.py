@@ -156,7 +156,8 @@ def test_job_hours_counts_a_resumed_jobs_lost_episodes(tmp_path) -> None:  # typ
         ),
         encoding="utf-8",
     )
-    assert abs(ws.job_hours(str(p)) - 0.65) < 1e-12
+    hours, cpu = ws.job_hours(str(p))
+    assert abs(hours - 0.65) < 1e-12 and cpu == "?"  # no "cpu" key: named "?"
     p.write_text(json.dumps({"train_s": 1800.0}), encoding="utf-8")
     with pytest.raises(ws.InputError, match="timing.json: no train_s"):
         ws.job_hours(str(p))
