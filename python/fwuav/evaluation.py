@@ -273,16 +273,27 @@ def evaluate(
     return rows
 
 
-def cpu_model() -> str:
-    """The CPU's model name (/proc/cpuinfo), or "" where unknown."""
+def cpu_model(cpuinfo: str = "/proc/cpuinfo") -> str:
+    """The CPU model as the fwuav program records it (util/machine.h's CpuModel): the first
+    processor's "model name" with its "cpu family" and "model" numbers, e.g. "AMD EPYC (family
+    26, model 2)" (virtual machines often name only the brand), the name alone where the numbers
+    are missing, "unknown" without a name, "" where the file cannot be read."""
+    fields: dict[str, str] = {}
     try:
-        with open("/proc/cpuinfo") as f:
+        with open(cpuinfo) as f:
             for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
+                if not line.strip():
+                    break  # the first processor's block ends
+                key, colon, value = line.partition(":")
+                if colon:
+                    fields.setdefault(key.strip(), value.strip())
     except OSError:
-        pass
-    return ""
+        return ""
+    name = fields.get("model name")
+    if not name:
+        return "unknown"
+    family, model = fields.get("cpu family"), fields.get("model")
+    return "%s (family %s, model %s)" % (name, family, model) if family and model else name
 
 
 def run_config_json(cfg: _core.Config, command: str, seed: int, run: Mapping[str, Any]) -> str:

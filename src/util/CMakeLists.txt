@@ -17,3 +17,4 @@ set_source_files_properties(machine.cc PROPERTIES COMPILE_DEFINITIONS
 
 fwuav_test(util_rng_test rng_test.cc LIBS fwuav_util)
 fwuav_test(util_text_test text_test.cc LIBS fwuav_util)
+fwuav_test(util_machine_test machine_test.cc LIBS fwuav_util)

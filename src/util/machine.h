@@ -1,13 +1,20 @@
 #ifndef FWUAV_UTIL_MACHINE_H_
 #define FWUAV_UTIL_MACHINE_H_
 
+#include <iosfwd>
 #include <string>
 
 namespace fwuav {
 
-// The CPU model of this machine ("model name" of /proc/cpuinfo, e.g. "AMD EPYC"), or "unknown".
-// Recorded in every run's config.json: with -march=native, bit-identity holds per CPU.
+// The CPU model of this machine: /proc/cpuinfo's first "model name" with its "cpu family" and
+// "model" numbers (e.g. "AMD EPYC (family 26, model 2)": virtual machines often name only the
+// brand, and the numbers tell a Zen 3 from a Zen 5), the name alone where the numbers are
+// missing, or "unknown". Recorded in every run's config.json: with -march=native, bit-identity
+// holds per CPU.
 std::string CpuModel();
+
+// The same, read from `cpuinfo` (the text of /proc/cpuinfo).
+std::string CpuModelFrom(std::istream& cpuinfo);
 
 // The peak resident set size of this process so far, in KiB (getrusage's ru_maxrss); 0 if unknown.
 long PeakRssKib();

@@ -227,6 +227,23 @@ def test_config_json_pairs_with_the_cli_runs_of_the_same_seed(cli, tmp_path: Pat
         Keep(), uavs=UAVS, episodes=1, seed=SEED + 1, steps=STEPS, name="k", out=tmp_path / "o"
     )
     assert trial_key(str(tmp_path / "o" / "episodes.csv")) != key
+    # Both record the machine's CPU alike (util/machine.h's CpuModel and its Python twin).
+    cli_cfg = json.loads((tmp_path / "cli" / "config.json").read_text())
+    assert cfg["run"]["machine"]["cpu"] == cli_cfg["run"]["machine"]["cpu"]
+
+
+def test_cpu_model_names_the_first_processors_family_and_model(tmp_path: Path) -> None:
+    from fwuav.evaluation import cpu_model
+
+    info = tmp_path / "cpuinfo"
+    block = "processor\t: {0}\ncpu family\t: {1}\nmodel\t\t: {2}\nmodel name\t: AMD EPYC\n\n"
+    info.write_text(block.format(0, 26, 2) + block.format(1, 25, 1))
+    assert cpu_model(str(info)) == "AMD EPYC (family 26, model 2)"
+    info.write_text("processor\t: 0\nmodel name\t: Neoverse-V2\n")
+    assert cpu_model(str(info)) == "Neoverse-V2"
+    info.write_text("processor\t: 0\nBogoMIPS\t: 50.00\n")
+    assert cpu_model(str(info)) == "unknown"
+    assert cpu_model(str(tmp_path / "absent")) == ""
 
 
 class Faulty:
