@@ -212,13 +212,13 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
         "trial, per seed the mean difference, CI over the seeds. %% of oracle-transit: its EE "
         "on the shared trials. Training: wall minutes, env steps (trial-steps) per second and the "
         "env's share of the wall time (the fwuav env's reset and step; TorchRL jobs), means over "
-        "the seeds." % (u, where),
+        "the seeds (†: the seeds ran on different CPUs, below)." % (u, where),
         "",
         "| strategy | reward | seeds | normalised EE | Δ vs ddqn (paired) | % of oracle-transit "
         "| training (min) | env steps/s | env share |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
-    cpus: set[str] = set()
+    cpus: dict[str, list[str]] = {}  # CPU -> the jobs that trained on it ("mappo 0")
     for name in names:
         per = learners.get(name)
         if not per:
@@ -230,8 +230,12 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
             paired_diff(per, name, learners.get(ref, {}), ref), ref
         )  # fmt: skip
         rewards = "/".join(sorted({reward_of(p) for p in per.values()}))
-        timings = [timing_of(p) for p in per.values()]
-        cpus.update(str(t["cpu"]) for t in timings if t["cpu"])
+        timings = [timing_of(per[k]) for k in sorted(per)]
+        ran_on = {str(t["cpu"]) for t in timings if t["cpu"]}
+        for k, t in zip(sorted(per), timings, strict=True):
+            if t["cpu"]:
+                cpus.setdefault(str(t["cpu"]), []).append("%s %d" % (name, k))
+        mixed = " †" if len(ran_on) > 1 else ""
         train = [float(x) for t in timings if isinstance(x := t["train_s"], float)]
         rate = [float(x) for t in timings if isinstance(x := t["env_steps_per_s"], float)]
         env = [float(x) for t in timings if isinstance(x := t["env_share"], float)]
@@ -244,8 +248,8 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
                 fmt(means),
                 diff,
                 share_cell(shares.get(name)),
-                "%.1f" % (sample_mean(train) / 60) if train else "–",
-                "%.0f" % sample_mean(rate) if rate else "–",
+                "%.1f%s" % (sample_mean(train) / 60, mixed) if train else "–",
+                "%.0f%s" % (sample_mean(rate), mixed) if rate else "–",
                 "%.0f %%" % (100 * sample_mean(env)) if env else "–",
             )
         )
@@ -267,8 +271,12 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
             "",
             "The shared trials' oracle run (oracle/%s/reference/): %s." % (uu(u), NOT_RUN),
         ]
-    if cpus:
-        lines += ["", "Jobs ran on: %s." % ", ".join(sorted(cpus))]
+    if len(cpus) == 1:
+        lines += ["", "Jobs ran on: %s." % next(iter(cpus))]
+    elif cpus:  # which job on which: a wall time compares only with those of its own CPU
+        lines += ["", "Jobs ran on (learner and seed): %s." % "; ".join(
+            "%s: %s" % (cpu, ", ".join(jobs)) for cpu, jobs in sorted(cpus.items())
+        )]  # fmt: skip
     return "\n".join(lines)
 
 

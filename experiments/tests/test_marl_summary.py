@@ -147,6 +147,26 @@ def test_learner_rows(run: str) -> None:
     assert "Jobs ran on: Test CPU." in text
 
 
+def test_a_row_whose_seeds_ran_on_two_cpus_is_marked(run: str, tmp_path) -> None:
+    import json
+    import shutil
+
+    ms = driver("marl_summary")
+    moved = str(tmp_path / "run")
+    shutil.copytree(run, moved)
+    path = os.path.join(moved, "u02", "mappo", "seed2", "timing.json")
+    with open(path) as f:
+        timing = json.load(f)
+    timing["cpu"] = "Other CPU"
+    with open(path, "w") as f:
+        json.dump(timing, f)
+    text = ms.fleet_table(moved, 2)
+    # The same means as in test_learner_rows (2.5 min, 250 steps/s), marked: seed 2 trained on
+    # another CPU, so the mean mixes two machines' wall times.
+    assert "| 2.5 † | 250 † | 15 % |" in row(text, "mappo")
+    assert "Jobs ran on (learner and seed): Other CPU: mappo 2; Test CPU: mappo 0, mappo 1." in text
+
+
 def test_heuristic_rows(run: str) -> None:
     ms = driver("marl_summary")
     text = ms.fleet_table(run, 2)
