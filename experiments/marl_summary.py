@@ -18,7 +18,9 @@ the same layout. Written into DOC between ``<!-- generated: NAME -->`` markers:
   with its verdict (higher / lower / tied: the CI excludes 0 or not), the share of
   oracle-transit's EE on the shared trials (learners: per seed the mean over the trials, CI over
   the seeds; heuristics: CI over the trials), the training wall time and env steps per second
-  (mean over the seeds; timing.json), and the CPUs the jobs ran on;
+  (mean over the seeds; timing.json; † where the seeds ran on different CPUs), the CPUs the jobs
+  ran on, and every Python learner of the quick budget against ddqn-improved, paired alike (does
+  a library algorithm beat our learner?);
 - best-two: the two library algorithms that get the 10x budget, by the rule declared before
   U = 20 ran: of marl.py's default algorithms, the two with the highest normalised EE at the
   quick budget averaged over U = 6 and 20 (per fleet size the mean over the 3 seeds' means),
@@ -53,6 +55,7 @@ USAGE = "marl_summary.py DOC DATA_DIR [TUNING_DIR]"
 FLEETS = (2, 6, 10, 20)
 SEEDS = 3  # training seeds per learner in the full run
 CPP_LEARNERS = ("ddqn", "ddqn-improved", "ddqn-previous")
+IMPROVED = "ddqn-improved"  # our learner: does a library algorithm beat it?
 PYTHON_LEARNERS = ("mappo", "ippo", "qmix", "vdn", "sb3-ppo")  # marl.py's default algorithms
 EXPECTED = CPP_LEARNERS + PYTHON_LEARNERS
 RUN = "`.venv-marl/bin/python experiments/marl.py --out runs/marl --uavs %d`"
@@ -184,6 +187,25 @@ def reference_for(name: str, learners: dict[str, dict[int, str]]) -> str:
     return LEARNED
 
 
+def against_improved(learners: dict[str, dict[int, str]], names: Sequence[str]) -> list[str]:
+    """The lines under a table that answer "does a library algorithm beat ddqn-improved?": each
+    learner of the quick budget but the C++ ones against ddqn-improved, paired as Δ vs ddqn is
+    (per seed k the mean difference over the trials to ddqn-improved's seed k, CI over seeds)."""
+    improved = learners.get(IMPROVED, {})
+    cells = []
+    for name in names:
+        if name in CPP_LEARNERS or not learners.get(name) or not improved:
+            continue
+        if reference_for(name, learners) != LEARNED or re.search(r"-x[0-9p]+", name):
+            continue  # another budget: ddqn-improved has no run at it
+        m = paired_diff(learners[name], name, improved, IMPROVED)
+        if m.n:
+            cells.append("%s %s" % (name, diff_cell(m, LEARNED)))
+    if not cells:
+        return []
+    return ["", "Against %s (paired as Δ vs ddqn): %s." % (IMPROVED, "; ".join(cells))]
+
+
 def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> str:
     """The table of one fleet size (see the module docstring); the `expected` learners have a
     row even without data."""
@@ -266,6 +288,7 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
         lines.append("| heuristics | – | – | %s | – | – | – | – | – |" % NOT_RUN)
     if shares.get("oracle") is not None:
         lines.append("| oracle | – | – | – | – | %s | – | – | – |" % share_cell(shares["oracle"]))
+    lines += against_improved(learners, names)
     if not os.path.isfile(os.path.join(data_dir, "oracle", uu(u), "reference", "episodes.csv")):
         lines += [
             "",

@@ -167,6 +167,32 @@ def test_a_row_whose_seeds_ran_on_two_cpus_is_marked(run: str, tmp_path) -> None
     assert "Jobs ran on (learner and seed): Other CPU: mappo 2; Test CPU: mappo 0, mappo 1." in text
 
 
+def test_library_algorithms_against_ddqn_improved(run: str, tmp_path) -> None:
+    import shutil
+
+    ms = driver("marl_summary")
+    assert "Against ddqn-improved" not in ms.fleet_table(run, 2)  # no ddqn-improved: no line
+    moved = str(tmp_path / "run")
+    shutil.copytree(run, moved)
+    for k in range(3):
+        write_job(
+            os.path.join(moved, "u02", "ddqn-improved", "seed%d" % k),
+            [(0, "ddqn-improved", 1, 2.0), (1, "ddqn-improved", 1, 2.0)],
+            11,
+            {"ddqn": {"reward": "difference"}},
+        )
+    text = ms.fleet_table(moved, 2)
+    # mappo's seed means 1.9, 1.8, 1.9 against 2.0 on every trial: -0.1, -0.2, -0.1 -> -0.1333;
+    # deviations 0.0333, -0.0667, 0.0333, sum of squares 0.006667, / 2 / 3, sqrt 0.03333 x
+    # t(2) 4.303 = 0.143: the interval reaches above 0 (-0.133 + 0.143 = 0.010), tied. sb3-ppo's
+    # one seed, 1.2 against 2.0: -0.8. The C++
+    # learners (ddqn) are not in the line.
+    assert (
+        "Against ddqn-improved (paired as Δ vs ddqn): mappo -0.133 ± 0.143 (tied); "
+        "sb3-ppo -0.800 (1 seed)."
+    ) in text
+
+
 def test_heuristic_rows(run: str) -> None:
     ms = driver("marl_summary")
     text = ms.fleet_table(run, 2)
