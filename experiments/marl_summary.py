@@ -191,13 +191,13 @@ def against_improved(learners: dict[str, dict[int, str]], names: Sequence[str]) 
     """The lines under a table that answer "does a library algorithm beat ddqn-improved?": each
     learner of the quick budget but the C++ ones against ddqn-improved, paired as Δ vs ddqn is
     (per seed k the mean difference over the trials to ddqn-improved's seed k, CI over seeds)."""
-    improved = learners.get(IMPROVED, {})
+    improved = learners.get(IMPROVED)
+    if not improved:
+        return []
     cells = []
     for name in names:
-        if name in CPP_LEARNERS or not learners.get(name) or not improved:
-            continue
-        if reference_for(name, learners) != LEARNED or re.search(r"-x[0-9p]+", name):
-            continue  # another budget: ddqn-improved has no run at it
+        if name in CPP_LEARNERS or not learners.get(name) or re.search(r"-x[0-9p]+", name):
+            continue  # (NAME-xK: another budget, at which ddqn-improved has no run)
         m = paired_diff(learners[name], name, improved, IMPROVED)
         if m.n:
             cells.append("%s %s" % (name, diff_cell(m, LEARNED)))

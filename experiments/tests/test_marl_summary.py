@@ -185,8 +185,7 @@ def test_library_algorithms_against_ddqn_improved(run: str, tmp_path) -> None:
     # mappo's seed means 1.9, 1.8, 1.9 against 2.0 on every trial: -0.1, -0.2, -0.1 -> -0.1333;
     # deviations 0.0333, -0.0667, 0.0333, sum of squares 0.006667, / 2 / 3, sqrt 0.03333 x
     # t(2) 4.303 = 0.143: the interval reaches above 0 (-0.133 + 0.143 = 0.010), tied. sb3-ppo's
-    # one seed, 1.2 against 2.0: -0.8. The C++
-    # learners (ddqn) are not in the line.
+    # one seed, 1.2 against 2.0: -0.8. The C++ learners (ddqn) are not in the line.
     assert (
         "Against ddqn-improved (paired as Δ vs ddqn): mappo -0.133 ± 0.143 (tied); "
         "sb3-ppo -0.800 (1 seed)."
