@@ -328,10 +328,10 @@ def answer(data_dir: str, done: Sequence[str]) -> str:
 
 
 def job_hours(timing_path: str) -> tuple[float, str]:
-    """A sweep job's wall hours from its timing.json, and the CPU it names: training and
-    evaluation. A job resumed
-    after an interruption (resumed_from_episode > 0) ran its first episodes in an earlier,
-    killed process whose time is lost; they count at the rate of the episodes it ran."""
+    """A sweep job's wall hours (training and evaluation) from its timing.json, and the CPU it
+    names. A job resumed after an interruption (resumed_from_episode > 0) ran its first episodes
+    in an earlier, killed process whose time is lost; they count at the rate of the episodes it
+    ran."""
     with open(timing_path, encoding="utf-8") as f:
         t = json.load(f)
     try:
