@@ -50,7 +50,11 @@ the budget, the seeds, the library versions and the command line), training.csv
 the report's Fig. 3), timing.json (wall seconds of training, of the training log, of both
 evaluations; env steps per second; the CPU model from lscpu) and the trained weights
 (policy.pt, sb3-ppo.zip). A job whose episodes.csv exists is done and skipped (episodes.csv is
-written last); an interrupted job starts afresh. ``fwuav report OUT`` draws every learner of a
+written last). An interrupted job resumes: a BenchMARL job from its checkpoint (resume.pt,
+every ``--checkpoint-every`` iterations, 10 by default, and at the end of training; removed
+when the job is done) to the numbers of an uninterrupted run (marl_resume.py), a C++ control by
+``fwuav train --resume`` (the same); an SB3 job starts afresh. A job trained in several
+attempts records their number and the training seconds up to each one's last checkpoint. ``fwuav report OUT`` draws every learner of a
 fleet size beside the heuristics (they are all on the same trials).
 
 Budget: the quick preset's, 150 training episodes of T - 1 = 249 steps, times
@@ -96,8 +100,8 @@ This file is the entry point (the steps run in order); the driver's modules are 
 marl_common.py (the protocol's names and numbers), marl_plan.py (the command line: a Plan),
 marl_configs.py (the libraries' configurations and the checks of ``--set``), marl_layout.py
 (the output folders, the records, sync), marl_cpp.py (the heuristics, reference and cpp steps),
-marl_benchmarl.py and marl_sb3.py (the training), marl_python.py (the python step: each job
-trained, evaluated and recorded).
+marl_benchmarl.py and marl_sb3.py (the training), marl_resume.py (checkpoints and resumed
+jobs), marl_python.py (the python step: each job trained, evaluated and recorded).
 """
 
 from __future__ import annotations

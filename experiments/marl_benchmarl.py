@@ -1,7 +1,7 @@
 """experiments/marl.py's BenchMARL training (mappo, ippo, qmix, vdn, iql): one job's
 Experiment built from marl_configs.py's configurations on fwuav's TorchRL task, its training
-episodes' totals handed to a fwuav.TrainingLog as the batches come in, its greedy policy for
-fwuav.evaluate."""
+episodes' totals handed to a fwuav.TrainingLog as the batches come in, checkpointed and resumed
+by marl_resume.py, its greedy policy for fwuav.evaluate."""
 
 from __future__ import annotations
 
@@ -11,9 +11,18 @@ import os
 import time
 from typing import Any
 
-from marl_common import BENCHMARL_CONFIGS, PRESET, Progress, train_seed
+from marl_common import BENCHMARL_CONFIGS, PRESET, Progress, log, train_seed
 from marl_configs import apply_settings, benchmarl_budget, benchmarl_defaults, quiet_libraries
 from marl_plan import Plan
+from marl_resume import (
+    append_rows,
+    kept_training_rows,
+    load_checkpoint,
+    restore_experiment,
+    save_checkpoint,
+    stop_after_batches,
+    stop_now,
+)
 
 
 class EpisodeTotals:
@@ -62,7 +71,8 @@ class EpisodeTotals:
 
 
 def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: str) -> Any:
-    """Trains one BenchMARL job; returns (fwuav policy, settings, train record)."""
+    """Trains one BenchMARL job (resumed from its checkpoint if it has one); returns (fwuav
+    policy, settings, train record)."""
     import numpy as np
     import torch
     from benchmarl.experiment import Callback, Experiment
@@ -79,6 +89,10 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     cfg = sections["experiment"]
     on_policy = sections["algorithm"].on_policy()
     n = cfg.n_envs_per_worker(on_policy)
+    if plan.checkpoint_every:  # iterations; BenchMARL calls the driver's saver (below)
+        cfg.checkpoint_interval = plan.checkpoint_every * cfg.collected_frames_per_batch(on_policy)
+        cfg.checkpoint_at_end = True
+        cfg.exclude_buffer_from_checkpoint = True  # its state_dict copies the whole storage
     overrides = plan.env_overrides(algo)
     task_config = {
         "uavs": u,
@@ -87,12 +101,24 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
         "overrides": overrides,
         "threads": min(plan.threads, n),
     }
-    task = FwuavTask.FWUAV.get_task(config=task_config)  # type: ignore[attr-defined]  # an Enum member
+    resume = load_checkpoint(folder)
+    driver: dict[str, Any] = resume["driver"] if resume else {}
+    per_env = int(driver.get("episodes_per_env", 0))  # episodes each trial has ended
+    # A resumed job's envs start on the episodes after the checkpoint's (env n: n + per_env N).
+    env_config = dict(task_config, episode=per_env * n) if resume else task_config
+    task = FwuavTask.FWUAV.get_task(config=env_config)  # type: ignore[attr-defined]  # an Enum member
     seed = train_seed(k)
+    rows = kept_training_rows(folder, per_env * n) if resume else ""
     train_log = fwuav.TrainingLog(
         folder, name, uavs=u, seed=seed, preset=PRESET, overrides=overrides, steps=plan.horizon
     )
+    append_rows(train_log.path, rows)
+    train_log.episodes = per_env * n
     totals = EpisodeTotals(train_log, n)
+    totals.count[:] = per_env
+    totals.ended = per_env * n
+    totals.seconds = float(driver.get("log_s", 0.0))
+    stop_after, batches = stop_after_batches(), [0]
     progress = Progress("%s U = %d seed %d" % (name, u, k), cfg.get_max_n_frames(on_policy),
                         "frames")  # fmt: skip
 
@@ -114,6 +140,9 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
             if hasattr(layer, "eps"):
                 eps = float(layer.eps)
             totals.add_steps(first, steps, done, eps)
+            batches[0] += 1
+            if batches[0] == stop_after:
+                stop_now("%s U = %d seed %d" % (name, u, k))
 
         def on_train_end(self, training_td: Any, group: str) -> None:
             progress.update(self.experiment.total_frames)  # the batch collected and learnt
@@ -137,10 +166,43 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     # when the run ends): its seconds in reset and step, for the env's share of the wall time.
     collector_env = experiment.collector.env
     fwuav_env = getattr(collector_env, "base_env", collector_env)
+    prior_wall, prior_env = float(driver.get("train_wall_s", 0.0)), float(driver.get("env_s", 0.0))
+    attempts = int(driver.get("attempts", 0)) + 1
     start = time.time()
-    experiment.run()
-    wall = time.time() - start
+
+    def save() -> None:  # replaces BenchMARL's checkpoint (which leaves out the optimisers, ...)
+        save_checkpoint(
+            folder,
+            experiment,
+            {
+                "episodes_per_env": experiment.total_frames // (n * (plan.horizon - 1)),
+                "frames": experiment.total_frames,
+                "train_wall_s": prior_wall + time.time() - start,
+                "env_s": prior_env + getattr(fwuav_env, "env_seconds", 0.0),
+                "log_s": totals.seconds,
+                "attempts": attempts,
+            },
+        )
+
+    experiment._save_experiment = save  # called at every checkpoint_interval and at the end
+    if resume:
+        log("%s at U = %d, seed %d: resumed at %d of %d frames (attempt %d)"
+            % (name, u, k, driver["frames"], plan.frames(), attempts))  # fmt: skip
+        restore_experiment(experiment, resume)  # the random generators: the last thing
+        start = time.time()
+        # Experiment.run() seeds every generator first (BenchMARL 1.5.2), which would undo the
+        # checkpoint's; a resumed job runs run()'s loop without that.
+        try:
+            experiment._collection_loop()
+        except BaseException:
+            experiment.close()
+            raise
+    else:
+        experiment.run()
+    wall = prior_wall + time.time() - start
     env_s = getattr(fwuav_env, "env_seconds", None)  # None: not a fwuav FwuavEnv
+    if env_s is not None:
+        env_s += prior_env
     torch.save(experiment.policy.state_dict(), os.path.join(folder, "policy.pt"))
     record = {
         "train_wall_s": wall,
@@ -153,6 +215,8 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
         "iterations": int(experiment.n_iters_performed),
         "training_episodes": totals.ended,
         "benchmarl_folder": str(experiment.folder_name),
+        "attempts": attempts,
+        "resumed_at_frames": int(driver.get("frames", 0)),
     }
     settings = {
         "library": "benchmarl",

@@ -52,6 +52,7 @@ TRAIN_SEED_BASE = 1000
 QUICK_TRAIN_EPISODES = 150  # configs/quick.toml's [sweep] train_episodes
 PARALLEL_TRIALS = 10  # trials collected side by side (BenchMARL envs, SB3 copies)
 PRESET = "quick"
+CHECKPOINT_EVERY = 10  # BenchMARL iterations between a job's checkpoints (marl_resume.py)
 
 # --smoke: U = 2, one seed, T = 10, 2 evaluation and 2 shared trials, 16 training episodes
 # (144 frames) in 2 trials side by side.

@@ -16,6 +16,7 @@ from typing import Any
 from marl_common import CONTROL, CPP_CHECKPOINTS, PRESET, TRAIN_SEED_BASE, log, train_seed, uu
 from marl_layout import finish, fresh_folder, partial, read_json, write_json
 from marl_plan import Plan
+from marl_resume import begin_attempt, counted_seconds
 
 from fwuav.evaluation import cpu_model
 
@@ -199,14 +200,17 @@ def cpp_train(plan: Plan, u: int, k: int, name: str, extra: list[str]) -> None:
         args = ["train", "--preset", PRESET, "--uavs", str(u), "--seed", str(seed)]
         args += ["--episodes", str(plan.episodes), "--threads", str(plan.threads)]
         args += [*extra, "--set", "ddqn.name=%s" % name, *steps_args(plan), *resume]
+        attempts = begin_attempt(folder, os.path.join(train_dir, "checkpoint.safetensors"))
         wall = run_fwuav(plan, args + ["--out", train_dir], os.path.join(folder, "train.log"))
+        train_s = counted_seconds(attempts, wall)  # of every attempt, up to its last checkpoint
         frames = plan.episodes * (steps - 1)
         write_json(
             done,
             {
-                "train_s": wall,
+                "train_s": train_s,
+                "attempts": len(attempts),
                 "env_steps": frames,
-                "env_steps_per_s": frames / wall,
+                "env_steps_per_s": frames / train_s,
                 "cpu": cpu_model(),
                 "threads": plan.threads,
                 "train_seed": seed,

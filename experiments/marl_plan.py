@@ -18,6 +18,7 @@ from typing import Any
 
 from marl_common import (
     ALGORITHMS,
+    CHECKPOINT_EVERY,
     DEFAULT_ALGORITHMS,
     DEFAULT_REWARD,
     EVAL_EPISODES,
@@ -117,6 +118,7 @@ class Plan:
     cpp_sweep_given: bool  # --cpp-sweep given (else --smoke trains its own tiny ddqn)
     threads: int
     torch_threads: int
+    checkpoint_every: int  # BenchMARL iterations between a job's checkpoints (0: none)
     fwuav_bin: str
     tag: str | None
     dest: str
@@ -230,6 +232,11 @@ def parse_args(argv: Sequence[str]) -> Plan:
     p.add_argument("--cpp-sweep", default=None, help="runs/worlds/paper (--smoke: its own)")
     p.add_argument("--threads", default="2", help="fwuav worker threads (2)")
     p.add_argument("--torch-threads", default="1", help="torch.set_num_threads (1)")
+    p.add_argument(
+        "--checkpoint-every",
+        default=str(CHECKPOINT_EVERY),
+        help="BenchMARL iterations between a job's checkpoints (%d; 0: none)" % CHECKPOINT_EVERY,
+    )
     p.add_argument("--fwuav", default=None, help="the fwuav program (build/release/src/cli)")
     p.add_argument("--steps", default=None, help="T (the preset's 250); for tests")
     p.add_argument("--smoke", action="store_true", help="tiny budgets, U = 2, every algorithm")
@@ -284,6 +291,7 @@ def parse_args(argv: Sequence[str]) -> Plan:
         cpp_sweep_given=a.cpp_sweep is not None,
         threads=parse_int(a.threads, "--threads", 1, 256),
         torch_threads=parse_int(a.torch_threads, "--torch-threads", 1, 256),
+        checkpoint_every=parse_int(a.checkpoint_every, "--checkpoint-every", 0, 1000000),
         fwuav_bin=a.fwuav or os.environ.get("FWUAV_BIN") or default_binary(),
         tag=a.tag,
         dest=a.dest,

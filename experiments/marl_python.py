@@ -16,6 +16,7 @@ from marl_benchmarl import train_benchmarl
 from marl_common import DRIVER, PRESET, SB3, log, train_seed, uu
 from marl_layout import finish, fresh_folder, partial, versions, write_json
 from marl_plan import Plan, applies
+from marl_resume import RESUME_FILE, remove_checkpoint
 from marl_sb3 import train_sb3
 
 from fwuav.evaluation import cpu_model
@@ -32,7 +33,8 @@ def python_job(plan: Plan, algo: str, u: int, k: int) -> None:
     if os.path.isfile(os.path.join(folder, "episodes.csv")):
         return
     log("%s at U = %d, seed %d: training (%d frames)" % (name, u, k, plan.frames()))
-    fresh_folder(folder)
+    if not os.path.isfile(os.path.join(folder, RESUME_FILE)):
+        fresh_folder(folder)  # an interrupted job without a checkpoint starts afresh
     torch.set_num_threads(plan.torch_threads)
     if algo == SB3:
         policy, settings, record = train_sb3(plan, u, k, folder, name)
@@ -103,6 +105,7 @@ def python_job(plan: Plan, algo: str, u: int, k: int) -> None:
         "smoke": plan.smoke,
     }
     finish(staging, folder, marl)
+    remove_checkpoint(folder)  # done: its weights are policy.pt
     mean = sum(r["norm_ee"] for r in rows) / len(rows)
     log("%s at U = %d, seed %d: done, norm EE %.3f, %.0f s training, %.0f env steps/s"
         % (name, u, k, mean, record["train_s"], timing["env_steps_per_s"]))  # fmt: skip

@@ -43,6 +43,24 @@ test -s "$tmp/sb3-ppo/episodes.csv"
 stage "experiments/marl.py --smoke"
 "$py" experiments/marl.py --smoke --out "$tmp/marl"
 test -s "$tmp/marl/u02/mappo/seed0/episodes.csv" && test -s "$tmp/marl/u02/sb3-ppo/seed0/training.csv"
+stage "experiments/marl.py --smoke: jobs stopped part-way and resumed (marl_resume.py)"
+# mappo and qmix checkpointed every iteration, the process stopped (exit 75, as if killed) on
+# the 3rd batch of a job (of 4), rerun until done: the same files as the uninterrupted run's.
+resume=(experiments/marl.py python --smoke --algorithms mappo,qmix --checkpoint-every 1
+  --out "$tmp/resumed")
+for want in 75 75 0; do
+  status=0
+  FWUAV_MARL_STOP_AFTER_BATCHES=$([ "$want" = 0 ] && echo 0 || echo 3) "$py" "${resume[@]}" \
+    || status=$?
+  [ "$status" = "$want" ] || { echo "marl_smoke: resume: exit $status, expected $want" >&2; exit 1; }
+done
+for algo in mappo qmix; do
+  for f in training.csv episodes.csv; do
+    cmp "$tmp/marl/u02/$algo/seed0/$f" "$tmp/resumed/u02/$algo/seed0/$f"
+  done
+  grep -q '"attempts": 2' "$tmp/resumed/u02/$algo/seed0/timing.json"
+  test ! -e "$tmp/resumed/u02/$algo/seed0/resume.pt"
+done
 cp docs/results-marl.md "$tmp/results-marl.md"  # its tables from the smoke run, in a copy
 "$py" experiments/marl_summary.py "$tmp/results-marl.md" "$tmp/marl"
 grep -q '^| mappo | team | 1 |' "$tmp/results-marl.md"
