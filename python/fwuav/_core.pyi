@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CheckpointPolicy', 'Config', 'MAX_EPISODES', 'MAX_STEPS', 'MAX_UAVS', 'NUM_ACTIONS', 'STATE_FEATURES', 'STATE_NEIGHBOURS', 'Session', 'Trial', 'VectorSession', 'action_names', 'action_range', 'config_from_json', 'config_keys', 'csv_headers', 'load_config', 'load_scenario', 'measurement_names', 'observation_layout', 'preset_names', 'state_names', 'strategies', 'world_names']
+__all__: list[str] = ['CheckpointPolicy', 'Config', 'MAX_EPISODES', 'MAX_STEPS', 'MAX_UAVS', 'NUM_ACTIONS', 'STATE_FEATURES', 'STATE_NEIGHBOURS', 'Session', 'Trial', 'VectorSession', 'action_names', 'action_range', 'config_from_json', 'config_keys', 'cpu_model', 'csv_headers', 'load_config', 'load_scenario', 'measurement_names', 'observation_layout', 'preset_names', 'state_names', 'strategies', 'world_names']
 class Config:
     """
     A validated run configuration (as `fwuav config` prints it)
@@ -170,6 +170,10 @@ def config_from_json(arg0: str) -> Config:
     ...
 def config_keys() -> list[str]:
     ...
+def cpu_model(cpuinfo_text: str | None = None) -> str:
+    """
+    The CPU model as config.json records it (util/machine.h's CpuModel): this machine's, or that of the given /proc/cpuinfo text
+    """
 def csv_headers() -> dict[str, str]:
     """
     The headers of episodes.csv, steps.csv, training.csv and sweep.csv, as the CLI writes them

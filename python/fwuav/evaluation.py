@@ -273,27 +273,20 @@ def evaluate(
     return rows
 
 
-def cpu_model(cpuinfo: str = "/proc/cpuinfo") -> str:
-    """The CPU model as the fwuav program records it (util/machine.h's CpuModel): the first
-    processor's "model name" with its "cpu family" and "model" numbers, e.g. "AMD EPYC (family
-    26, model 2)" (virtual machines often name only the brand), the name alone where the numbers
-    are missing, "unknown" without a name, "" where the file cannot be read."""
-    fields: dict[str, str] = {}
+def cpu_model(cpuinfo: str | None = None) -> str:
+    """The CPU model as the fwuav program records it (util/machine.h's CpuModel, through the
+    extension): the first processor's "model name" with its "cpu family" and "model" numbers,
+    e.g. "AMD EPYC (family 26, model 2)" (virtual machines often name only the brand), the name
+    alone where the numbers are missing, "unknown" without a name or a readable file. `cpuinfo`:
+    another file than this machine's /proc/cpuinfo."""
+    if cpuinfo is None:
+        return _core.cpu_model()
     try:
-        with open(cpuinfo) as f:
-            for line in f:
-                if not line.strip():
-                    break  # the first processor's block ends
-                key, colon, value = line.partition(":")
-                if colon:
-                    fields.setdefault(key.strip(), value.strip())
+        with open(cpuinfo, encoding="utf-8", errors="replace") as f:
+            text = f.read()
     except OSError:
-        return ""
-    name = fields.get("model name")
-    if not name:
         return "unknown"
-    family, model = fields.get("cpu family"), fields.get("model")
-    return "%s (family %s, model %s)" % (name, family, model) if family and model else name
+    return _core.cpu_model(text)
 
 
 def run_config_json(cfg: _core.Config, command: str, seed: int, run: Mapping[str, Any]) -> str:

@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -199,6 +200,16 @@ PYBIND11_MODULE(_core, m) {
         [](const std::string& s) { return ConfigFromJson(nlohmann::json::parse(s), "config"); });
   m.def("load_config", &LoadPyConfig, py::arg("path"), py::arg("preset"), py::arg("overrides"),
         py::arg("world") = py::none());
+  m.def(
+      "cpu_model",
+      [](const std::optional<std::string>& cpuinfo_text) {
+        if (!cpuinfo_text) return CpuModel();
+        std::istringstream in(*cpuinfo_text);
+        return CpuModelFrom(in);
+      },
+      py::arg("cpuinfo_text") = py::none(),
+      "The CPU model as config.json records it (util/machine.h's CpuModel): this machine's, or "
+      "that of the given /proc/cpuinfo text");
   m.def("preset_names", &PresetNames);
   m.def("world_names", &WorldNames);
   m.def("config_keys", &ConfigKeys);

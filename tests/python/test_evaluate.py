@@ -227,7 +227,7 @@ def test_config_json_pairs_with_the_cli_runs_of_the_same_seed(cli, tmp_path: Pat
         Keep(), uavs=UAVS, episodes=1, seed=SEED + 1, steps=STEPS, name="k", out=tmp_path / "o"
     )
     assert trial_key(str(tmp_path / "o" / "episodes.csv")) != key
-    # Both record the machine's CPU alike (util/machine.h's CpuModel and its Python twin).
+    # Both record the machine's CPU alike (util/machine.h's CpuModel, which the package calls).
     cli_cfg = json.loads((tmp_path / "cli" / "config.json").read_text())
     assert cfg["run"]["machine"]["cpu"] == cli_cfg["run"]["machine"]["cpu"]
 
@@ -243,7 +243,7 @@ def test_cpu_model_names_the_first_processors_family_and_model(tmp_path: Path) -
     assert cpu_model(str(info)) == "Neoverse-V2"
     info.write_text("processor\t: 0\nBogoMIPS\t: 50.00\n")
     assert cpu_model(str(info)) == "unknown"
-    assert cpu_model(str(tmp_path / "absent")) == ""
+    assert cpu_model(str(tmp_path / "absent")) == "unknown"  # as the C++ CpuModel
 
 
 class Faulty:
