@@ -54,8 +54,9 @@ written last). An interrupted job resumes: a BenchMARL job from its checkpoint (
 every ``--checkpoint-every`` iterations, 10 by default, and at the end of training; removed
 when the job is done) to the numbers of an uninterrupted run (marl_resume.py), a C++ control by
 ``fwuav train --resume`` (the same); an SB3 job starts afresh. A job trained in several
-attempts records their number and the training seconds up to each one's last checkpoint. ``fwuav report OUT`` draws every learner of a
-fleet size beside the heuristics (they are all on the same trials).
+attempts records their number and the training seconds up to each one's last checkpoint.
+``fwuav report OUT`` draws every learner of a fleet size beside the heuristics (they are all on
+the same trials).
 
 Budget: the quick preset's, 150 training episodes of T - 1 = 249 steps, times
 ``--budget-scale K``, in env steps. BenchMARL counts a frame per trial-timestep (one step of
