@@ -13,7 +13,7 @@ from typing import Any
 
 from marl_common import BENCHMARL_CONFIGS, PRESET, Progress, log, train_seed
 from marl_configs import apply_settings, benchmarl_budget, benchmarl_defaults, quiet_libraries
-from marl_plan import Plan
+from marl_plan import Plan, applies
 from marl_resume import (
     append_rows,
     kept_training_rows,
@@ -101,7 +101,18 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
         "overrides": overrides,
         "threads": min(plan.threads, n),
     }
-    resume = load_checkpoint(folder)
+    # What a checkpoint must have been written by, to be resumed: this job, these settings.
+    job = {
+        "algorithm": algo,
+        "uavs": u,
+        "seed_index": k,
+        "frames": plan.frames(),
+        "task": task_config,
+        "sets": [x.text for x in plan.settings if applies(x, algo)],
+        "trials": n,
+        "torch_threads": plan.torch_threads,
+    }
+    resume = load_checkpoint(folder, job)
     driver: dict[str, Any] = resume["driver"] if resume else {}
     per_env = int(driver.get("episodes_per_env", 0))  # episodes each trial has ended
     # A resumed job's envs start on the episodes after the checkpoint's (env n: n + per_env N).
@@ -181,6 +192,7 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
                 "env_s": prior_env + getattr(fwuav_env, "env_seconds", 0.0),
                 "log_s": totals.seconds,
                 "attempts": attempts,
+                "job": job,
             },
         )
 

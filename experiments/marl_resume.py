@@ -22,6 +22,7 @@ is done again and not counted."""
 
 from __future__ import annotations
 
+import json
 import os
 import random
 import time
@@ -49,14 +50,21 @@ def stop_now(what: str) -> None:
     os._exit(STOP_STATUS)
 
 
-def load_checkpoint(folder: str) -> dict[str, Any] | None:
-    """The job's checkpoint, or None (a job that starts afresh)."""
+def load_checkpoint(folder: str, job: dict[str, Any]) -> dict[str, Any] | None:
+    """The job's checkpoint, or None (a job that starts afresh); RuntimeError if it was written
+    by another job or other settings (`job`: what this one is)."""
     import torch
 
     path = os.path.join(folder, RESUME_FILE)
     if not os.path.isfile(path):
         return None
     doc: dict[str, Any] = torch.load(path, weights_only=False)
+    written = doc["driver"].get("job")
+    if json.dumps(written, sort_keys=True) != json.dumps(job, sort_keys=True):
+        raise RuntimeError(
+            "%s: written by another job or other settings (%s, not %s): remove it to start afresh"
+            % (path, json.dumps(written, sort_keys=True), json.dumps(job, sort_keys=True))
+        )
     return doc
 
 

@@ -61,6 +61,11 @@ for algo in mappo qmix; do
   grep -q '"attempts": 2' "$tmp/resumed/u02/$algo/seed0/timing.json"
   test ! -e "$tmp/resumed/u02/$algo/seed0/resume.pt"
 done
+# A checkpoint written with other settings is refused (the job fails, named), not resumed.
+other=(experiments/marl.py python --smoke --algorithms mappo --checkpoint-every 1 --out "$tmp/other")
+FWUAV_MARL_STOP_AFTER_BATCHES=3 "$py" "${other[@]}" 2>/dev/null && exit 1 || [ $? = 75 ]
+! "$py" "${other[@]}" --set experiment.lr=1e-3 2>"$tmp/other.err" || exit 1
+grep -q "resume.pt: written by another job or other settings" "$tmp/other.err"
 cp docs/results-marl.md "$tmp/results-marl.md"  # its tables from the smoke run, in a copy
 "$py" experiments/marl_summary.py "$tmp/results-marl.md" "$tmp/marl"
 grep -q '^| mappo | team | 1 |' "$tmp/results-marl.md"
