@@ -5,7 +5,8 @@
 # tests/python/test_integrations_*.py (the TorchRL env against parallel_env, check_env_specs,
 # rollouts; BenchMARL's MAPPO, IPPO and QMIX on tiny experiments; the SB3 truncation wrapper),
 # examples/python/sb3_ppo.py --smoke and experiments/marl.py --smoke (issue 22's driver: every
-# algorithm, the heuristics, the oracles and a C++ control at U = 2 on tiny budgets).
+# algorithm, the heuristics, the oracles and a C++ control at U = 2 on tiny budgets; then mappo
+# and qmix stopped part-way and resumed, byte-identical to the uninterrupted jobs).
 #   scripts/marl_smoke.sh [WHEEL]   WHEEL defaults to the newest build/dist/fwuav-*.whl
 #   FWUAV_MARL_VENV=DIR             the venv (default .venv-marl, ignored by git)
 # The venv is rebuilt only when marl-constraints.txt changed (a stamp in the venv); the wheel
