@@ -131,7 +131,7 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     totals.seconds = float(driver.get("log_s", 0.0))
     stop_after, batches = stop_after_batches(), [0]
     progress = Progress("%s U = %d seed %d" % (name, u, k), cfg.get_max_n_frames(on_policy),
-                        "frames")  # fmt: skip
+                        "frames", int(driver.get("frames", 0)))  # fmt: skip
 
     class LogEpisodes(Callback):  # type: ignore[misc]
         def on_batch_collected(self, batch: Any) -> None:

@@ -94,12 +94,13 @@ def train_seed(k: int) -> int:
 
 
 class Progress:
-    """A progress line on stderr now and then (every 10 % of the budget or 60 s)."""
+    """A progress line on stderr now and then (every 10 % of the budget or 60 s); `first`: the
+    units done before this process started (a resumed job), left out of the time to go."""
 
-    def __init__(self, what: str, total: int, unit: str) -> None:
-        self.what, self.total, self.unit = what, total, unit
+    def __init__(self, what: str, total: int, unit: str, first: int = 0) -> None:
+        self.what, self.total, self.unit, self.first = what, total, unit, first
         self.start = self.last = time.time()
-        self.shown = 0.0
+        self.shown = first / total if total else 0.0
 
     def update(self, done: int) -> None:
         now = time.time()
@@ -107,6 +108,7 @@ class Progress:
         if share - self.shown >= 0.1 or now - self.last >= 60 or done >= self.total:
             self.shown, self.last = share, now
             elapsed = now - self.start
-            eta = elapsed / share - elapsed if share > 0 else math.nan
+            here = (done - self.first) / (self.total - self.first) if self.total > self.first else 1
+            eta = elapsed / here - elapsed if here > 0 else math.nan
             log("%s: %d/%d %s (%.0f %%), %.0f s, ~%.0f s to go"
                 % (self.what, done, self.total, self.unit, 100 * share, elapsed, eta))  # fmt: skip
