@@ -114,7 +114,8 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     }
     resume = load_checkpoint(folder, job)
     driver: dict[str, Any] = resume["driver"] if resume else {}
-    per_env = int(driver.get("episodes_per_env", 0))  # episodes each trial has ended
+    # Episodes each trial has ended (a checkpoint's iterations collect whole episodes).
+    per_env = int(driver.get("frames", 0)) // (n * (plan.horizon - 1))
     # A resumed job's envs start on the episodes after the checkpoint's (env n: n + per_env N).
     env_config = dict(task_config, episode=per_env * n) if resume else task_config
     task = FwuavTask.FWUAV.get_task(config=env_config)  # type: ignore[attr-defined]  # an Enum member
@@ -186,7 +187,6 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
             folder,
             experiment,
             {
-                "episodes_per_env": experiment.total_frames // (n * (plan.horizon - 1)),
                 "frames": experiment.total_frames,
                 "train_wall_s": prior_wall + time.time() - start,
                 "env_s": prior_env + getattr(fwuav_env, "env_seconds", 0.0),
