@@ -114,25 +114,27 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     }
     resume = load_checkpoint(folder, job)
     driver: dict[str, Any] = resume["driver"] if resume else {}
-    # Episodes each trial has ended (a checkpoint's iterations collect whole episodes).
-    per_env = int(driver.get("frames", 0)) // (n * (plan.horizon - 1))
-    # A resumed job's envs start on the episodes after the checkpoint's (env n: n + per_env N).
-    env_config = dict(task_config, episode=per_env * n) if resume else task_config
+    done_frames = int(driver.get("frames", 0))
+    # Episodes each trial has ended (a checkpoint's iterations collect whole episodes), and all
+    # trials together: a resumed job's env n starts on episode done_episodes + n.
+    per_env = done_frames // (n * (plan.horizon - 1))
+    done_episodes = per_env * n
+    env_config = dict(task_config, episode=done_episodes) if resume else task_config
     task = FwuavTask.FWUAV.get_task(config=env_config)  # type: ignore[attr-defined]  # an Enum member
     seed = train_seed(k)
-    rows = kept_training_rows(folder, per_env * n) if resume else ""
+    rows = kept_training_rows(folder, done_episodes) if resume else ""
     train_log = fwuav.TrainingLog(
         folder, name, uavs=u, seed=seed, preset=PRESET, overrides=overrides, steps=plan.horizon
     )
     append_rows(train_log.path, rows)
-    train_log.episodes = per_env * n
+    train_log.episodes = done_episodes
     totals = EpisodeTotals(train_log, n)
     totals.count[:] = per_env
-    totals.ended = per_env * n
+    totals.ended = done_episodes
     totals.seconds = float(driver.get("log_s", 0.0))
     stop_after, batches = stop_after_batches(), [0]
     progress = Progress("%s U = %d seed %d" % (name, u, k), cfg.get_max_n_frames(on_policy),
-                        "frames", int(driver.get("frames", 0)))  # fmt: skip
+                        "frames", done_frames)  # fmt: skip
 
     class LogEpisodes(Callback):  # type: ignore[misc]
         def on_batch_collected(self, batch: Any) -> None:
@@ -199,7 +201,7 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     experiment._save_experiment = save  # called at every checkpoint_interval and at the end
     if resume:
         log("%s at U = %d, seed %d: resumed at %d of %d frames (attempt %d)"
-            % (name, u, k, driver["frames"], plan.frames(), attempts))  # fmt: skip
+            % (name, u, k, done_frames, plan.frames(), attempts))  # fmt: skip
         restore_experiment(experiment, resume)  # the random generators: the last thing
         start = time.time()
         # Experiment.run() seeds every generator first (BenchMARL 1.5.2), which would undo the
@@ -228,7 +230,7 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
         "training_episodes": totals.ended,
         "benchmarl_folder": str(experiment.folder_name),
         "attempts": attempts,
-        "resumed_at_frames": int(driver.get("frames", 0)),
+        "resumed_at_frames": done_frames,
     }
     settings = {
         "library": "benchmarl",
