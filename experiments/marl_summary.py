@@ -20,7 +20,8 @@ the same layout. Written into DOC between ``<!-- generated: NAME -->`` markers:
   the seeds; heuristics: CI over the trials), the training wall time and env steps per second
   (mean over the seeds; timing.json; † where the seeds ran on different CPUs), the CPUs the jobs
   ran on, and every Python learner of the quick budget against ddqn-improved, paired alike (does
-  a library algorithm beat our learner?);
+  a library algorithm beat our learner?), and every NAME-xK against NAME and (a Python learner)
+  against ddqn-improved, both at the quick budget, paired alike (does more budget change it?);
 - best-two: the two library algorithms that get the 10x budget, by the rule declared before
   U = 20 ran: of marl.py's default algorithms, the two with the highest normalised EE at the
   quick budget averaged over U = 6 and 20 (per fleet size the mean over the 3 seeds' means),
@@ -206,6 +207,34 @@ def against_improved(learners: dict[str, dict[int, str]], names: Sequence[str]) 
     return ["", "Against %s (paired as Δ vs ddqn): %s." % (IMPROVED, "; ".join(cells))]
 
 
+def against_quick(learners: dict[str, dict[int, str]], names: Sequence[str]) -> list[str]:
+    """The lines under a table that answer "does K times the budget change it?": each learner
+    NAME-xK against NAME at the quick budget, and each Python one against ddqn-improved at the
+    quick budget (which has no K-times run), paired as Δ vs ddqn is (per seed k the mean
+    difference over the trials to the other's seed k, CI over the seeds)."""
+    to_quick: list[str] = []
+    to_improved: list[str] = []
+    for name in names:
+        m = re.fullmatch(r"(.+)-x[0-9p]+", name)
+        if not m or not learners.get(name):
+            continue
+        base = m.group(1)
+        for ref, cells in ((base, to_quick), (IMPROVED, to_improved)):
+            if ref == IMPROVED and base in CPP_LEARNERS:
+                continue  # (the C++ learners are compared with ddqn-xK in the table)
+            d = paired_diff(learners[name], name, learners.get(ref, {}), ref)
+            if d.n:
+                cells.append("%s %s" % (name, diff_cell(d, LEARNED)))
+    lines = []
+    if to_quick:
+        lines += ["", "Against the quick budget (NAME-xK − NAME, paired as Δ vs ddqn): %s."
+                  % "; ".join(to_quick)]  # fmt: skip
+    if to_improved:
+        lines += ["", "Against %s at the quick budget (paired alike): %s."
+                  % (IMPROVED, "; ".join(to_improved))]  # fmt: skip
+    return lines
+
+
 def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> str:
     """The table of one fleet size (see the module docstring); the `expected` learners have a
     row even without data."""
@@ -289,6 +318,7 @@ def fleet_table(data_dir: str, u: int, expected: Sequence[str] = EXPECTED) -> st
     if shares.get("oracle") is not None:
         lines.append("| oracle | – | – | – | – | %s | – | – | – |" % share_cell(shares["oracle"]))
     lines += against_improved(learners, names)
+    lines += against_quick(learners, names)
     if not os.path.isfile(os.path.join(data_dir, "oracle", uu(u), "reference", "episodes.csv")):
         lines += [
             "",

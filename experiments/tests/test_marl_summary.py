@@ -192,6 +192,51 @@ def test_library_algorithms_against_ddqn_improved(run: str, tmp_path) -> None:
     ) in text
 
 
+def test_a_larger_budget_against_the_quick_one(run: str, tmp_path) -> None:
+    import shutil
+
+    ms = driver("marl_summary")
+    moved = str(tmp_path / "run")
+    shutil.copytree(run, moved)
+    u = os.path.join(moved, "u02")
+    for k in range(3):
+        write_job(
+            os.path.join(u, "ddqn-improved", "seed%d" % k),
+            [(0, "ddqn-improved", 1, 2.0), (1, "ddqn-improved", 1, 2.0)],
+            11,
+        )
+    for k, (a, b) in {0: (2.0, 2.2), 1: (1.9, 2.1), 2: (2.2, 2.2)}.items():
+        write_job(
+            os.path.join(u, "mappo-x10", "seed%d" % k),
+            [(0, "mappo-x10", 1, a), (1, "mappo-x10", 1, b)],
+            11,
+        )
+    write_job(
+        os.path.join(u, "ddqn-x10", "seed0"), [(0, "ddqn-x10", 1, 1.6), (1, "ddqn-x10", 1, 1.8)], 11
+    )
+    text = ms.fleet_table(moved, 2)
+    # mappo-x10 against ddqn-x10 (its budget's ddqn; one seed, 1.7): seed 0's 2.1 - 1.7 = 0.4.
+    assert "| vs ddqn-x10: 0.400 (1 seed) |" in row(text, "mappo-x10")
+    # Against the quick budget, seed by seed: ddqn-x10 seed 0 (1.6, 1.8) - ddqn's (1.5, 1.7) =
+    # 0.1 (one seed). mappo-x10 - mappo (1.8, 2.0 / 1.7, 1.9 / 1.9, 1.9): 0.2, 0.2, 0.3 ->
+    # 0.2333; deviations -0.0333, -0.0333, 0.0667, sum of squares 0.006667, / 2 / 3, sqrt
+    # 0.03333 x t(2) 4.303 = 0.143; 0.233 - 0.143 > 0: higher.
+    assert (
+        "Against the quick budget (NAME-xK − NAME, paired as Δ vs ddqn): ddqn-x10 0.100 (1 seed); "
+        "mappo-x10 0.233 ± 0.143 (higher)."
+    ) in text
+    # mappo-x10 against ddqn-improved's 2.0: 0.1, 0.0, 0.2 -> 0.1; deviations 0, -0.1, 0.1, sum
+    # of squares 0.02, / 2 / 3, sqrt 0.05774 x 4.303 = 0.248: tied. Not ddqn-x10 (C++: it is
+    # in the table against ddqn-xK), and not in the quick budget's line against ddqn-improved.
+    assert (
+        "Against ddqn-improved at the quick budget (paired alike): mappo-x10 0.100 ± 0.248 (tied)."
+    ) in text
+    assert (
+        "mappo-x10"
+        not in [x for x in text.splitlines() if x.startswith("Against ddqn-improved (")][0]
+    )
+
+
 def test_heuristic_rows(run: str) -> None:
     ms = driver("marl_summary")
     text = ms.fleet_table(run, 2)
