@@ -34,7 +34,7 @@ Steps (default: all four, in this order; each skips what is already done):
   sweep, those of 1000 + k) into
   OUT/uNN/ddqn-previous/seedK/train/ and flown the same way. With ``--budget-scale K`` != 1
   no sweep checkpoint has that budget: ddqn-xK (the quick preset's ddqn) and
-  ddqn-previous-xK are trained here instead.
+  ddqn-previous-xK are trained here instead. ``--no-control`` leaves the control out.
 - ``python``: every (algorithm, U, seed) job of ``--algorithms``: trained, then flown greedy
   (argmax / the distribution's mode) through ``fwuav.evaluate`` on the evaluation trials
   (OUT/uNN/ALGO/seedK/episodes.csv, strategy name ALGO) and the shared trials

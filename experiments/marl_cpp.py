@@ -241,7 +241,8 @@ def step_cpp(plan: Plan) -> None:
                     cpp_evaluate(plan, u, k, learner, ckpt, sweep_timing(ckpt, plan.horizon))
             else:  # no sweep has this budget: the paper's ddqn trained here too
                 cpp_train(plan, u, k, "ddqn" + sx, [])
-            cpp_train(plan, u, k, CONTROL + sx, ["--set", "ddqn.communication=previous"])
+            if plan.control:
+                cpp_train(plan, u, k, CONTROL + sx, ["--set", "ddqn.communication=previous"])
 
 
 def smoke_sweep(plan: Plan) -> str:

@@ -121,6 +121,7 @@ class Plan:
     checkpoint_every: int  # BenchMARL iterations between a job's checkpoints (0: none)
     fwuav_bin: str
     tag: str | None
+    control: bool  # the cpp step trains the protocol's control (ddqn-previous); --no-control
     dest: str
     smoke: bool
     steps: int | None  # --steps T, passed to fwuav (None: the preset's)
@@ -239,6 +240,11 @@ def parse_args(argv: Sequence[str]) -> Plan:
     )
     p.add_argument("--fwuav", default=None, help="the fwuav program (build/release/src/cli)")
     p.add_argument("--steps", default=None, help="T (the preset's 250); for tests")
+    p.add_argument(
+        "--no-control",
+        action="store_true",
+        help="cpp: leave out the protocol's control (ddqn-previous[-xK])",
+    )
     p.add_argument("--smoke", action="store_true", help="tiny budgets, U = 2, every algorithm")
     a = p.parse_args(list(argv))
 
@@ -294,6 +300,7 @@ def parse_args(argv: Sequence[str]) -> Plan:
         checkpoint_every=parse_int(a.checkpoint_every, "--checkpoint-every", 0, 1000000),
         fwuav_bin=a.fwuav or os.environ.get("FWUAV_BIN") or default_binary(),
         tag=a.tag,
+        control=not a.no_control,
         dest=a.dest,
         smoke=bool(a.smoke),
         steps=steps,

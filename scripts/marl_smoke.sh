@@ -44,6 +44,11 @@ test -s "$tmp/sb3-ppo/episodes.csv"
 stage "experiments/marl.py --smoke"
 "$py" experiments/marl.py --smoke --out "$tmp/marl"
 test -s "$tmp/marl/u02/mappo/seed0/episodes.csv" && test -s "$tmp/marl/u02/sb3-ppo/seed0/training.csv"
+# A larger budget: the cpp step trains ddqn-x2 itself (no sweep has that budget); --no-control
+# leaves ddqn-previous-x2 out.
+"$py" experiments/marl.py cpp --smoke --budget-scale 2 --no-control --out "$tmp/marl"
+test -s "$tmp/marl/u02/ddqn-x2/seed0/episodes.csv" && test ! -e "$tmp/marl/u02/ddqn-previous-x2"
+grep -q '"episodes": 32' "$tmp/marl/u02/ddqn-x2/seed0/train/config.json"
 stage "experiments/marl.py --smoke: jobs stopped part-way and resumed (marl_resume.py)"
 # mappo and qmix checkpointed every iteration, the process stopped (exit 75, as if killed) on
 # the 3rd batch of a job (of 4), rerun until done: the same files as the uninterrupted run's.
