@@ -29,19 +29,20 @@ class EpisodeTotals:
     """Per trial n of a batch of N trials collected side by side (episode n + j N of the
     training seed in its j-th episode), the sums of throughput and energy over an episode's
     measurements (its reset's, t = 1, and every step's), handed to a TrainingLog as each
-    episode ends, in episode order."""
+    episode ends, in episode order. A resumed job starts with each trial's `per_trial` episodes
+    ended and the `seconds` its log has spent so far."""
 
-    def __init__(self, train_log: Any, n: int) -> None:
+    def __init__(self, train_log: Any, n: int, per_trial: int = 0, seconds: float = 0.0) -> None:
         import numpy as np
 
         self.log, self.n = train_log, n
         self.bits = np.zeros(n)
         self.joules = np.zeros(n)
-        self.count = np.zeros(n, dtype=np.int64)
+        self.count = np.full(n, per_trial, dtype=np.int64)
         self.epsilon = [math.nan] * n
         self.fresh = [True] * n
-        self.seconds = 0.0  # spent in the log (its heuristics' episodes)
-        self.ended = 0
+        self.seconds = seconds  # spent in the log (its heuristics' episodes)
+        self.ended = per_trial * n
 
     def add_steps(self, first: Any, steps: Any, done: Any, epsilon: float = math.nan) -> None:
         """`first`, `steps`: [N, S, 2] (bits, joules) of each step's start measurement and of
@@ -128,10 +129,7 @@ def train_benchmarl(plan: Plan, algo: str, u: int, k: int, folder: str, name: st
     )
     append_rows(train_log.path, rows)
     train_log.episodes = done_episodes
-    totals = EpisodeTotals(train_log, n)
-    totals.count[:] = per_env
-    totals.ended = done_episodes
-    totals.seconds = float(driver.get("log_s", 0.0))
+    totals = EpisodeTotals(train_log, n, per_env, float(driver.get("log_s", 0.0)))
     stop_after, batches = stop_after_batches(), [0]
     progress = Progress("%s U = %d seed %d" % (name, u, k), cfg.get_max_n_frames(on_policy),
                         "frames", done_frames)  # fmt: skip
