@@ -61,6 +61,8 @@ PYTHON_LEARNERS = ("mappo", "ippo", "qmix", "vdn", "sb3-ppo")  # marl.py's defau
 EXPECTED = CPP_LEARNERS + PYTHON_LEARNERS
 RUN = "`.venv-marl/bin/python experiments/marl.py --out runs/marl --uavs %d`"
 NOT_RUN = "not yet run"
+# A budget scale K != 1 in a job's name, "-xK" (marl_plan.Plan.budget_suffix: "-x10", "-x0p5").
+BUDGET_PART = re.compile(r"-x[0-9p]+")
 
 
 def fmt(m: MeanCi, digits: int = 3) -> str:
@@ -182,7 +184,7 @@ def share_cell(m: MeanCi | None) -> str:
 
 def reference_for(name: str, learners: dict[str, dict[int, str]]) -> str:
     """ddqn at the same budget scale (ddqn-xK for NAME-xK...) if there is one, else ddqn."""
-    m = re.search(r"-x[0-9p]+", name)
+    m = BUDGET_PART.search(name)
     if m and LEARNED + m.group(0) in learners:
         return LEARNED + m.group(0)
     return LEARNED
@@ -197,7 +199,7 @@ def against_improved(learners: dict[str, dict[int, str]], names: Sequence[str]) 
         return []
     cells = []
     for name in names:
-        if name in CPP_LEARNERS or not learners.get(name) or re.search(r"-x[0-9p]+", name):
+        if name in CPP_LEARNERS or not learners.get(name) or BUDGET_PART.search(name):
             continue  # (NAME-xK: another budget, at which ddqn-improved has no run)
         m = paired_diff(learners[name], name, improved, IMPROVED)
         if m.n:
@@ -215,10 +217,10 @@ def against_quick(learners: dict[str, dict[int, str]], names: Sequence[str]) -> 
     to_quick: list[str] = []
     to_improved: list[str] = []
     for name in names:
-        m = re.fullmatch(r"(.+)-x[0-9p]+", name)
-        if not m or not learners.get(name):
+        m = BUDGET_PART.search(name)
+        if not m or m.end() != len(name) or not learners.get(name):  # NAME-xK only
             continue
-        base = m.group(1)
+        base = name[: m.start()]
         for ref, cells in ((base, to_quick), (IMPROVED, to_improved)):
             if ref == IMPROVED and base in CPP_LEARNERS:
                 continue  # (the C++ learners are compared with ddqn-xK in the table)
