@@ -61,8 +61,9 @@ PYTHON_LEARNERS = ("mappo", "ippo", "qmix", "vdn", "sb3-ppo")  # marl.py's defau
 EXPECTED = CPP_LEARNERS + PYTHON_LEARNERS
 RUN = "`.venv-marl/bin/python experiments/marl.py --out runs/marl --uavs %d`"
 NOT_RUN = "not yet run"
-# A budget scale K != 1 in a job's name, "-xK" (marl_plan.Plan.budget_suffix: "-x10", "-x0p5").
-BUDGET_PART = re.compile(r"-x[0-9p]+")
+# A budget scale K != 1 in a job's name, "-xK" (marl_plan.Plan.budget_suffix: "-x10", "-x0p5"),
+# before the end of the name or a tag ("mappo-x10", "mappo-x10-lr1e3").
+BUDGET_PART = re.compile(r"-x[0-9p]+(?=-|$)")
 
 
 def fmt(m: MeanCi, digits: int = 3) -> str:
@@ -211,26 +212,27 @@ def against_improved(learners: dict[str, dict[int, str]], names: Sequence[str]) 
 
 def against_quick(learners: dict[str, dict[int, str]], names: Sequence[str]) -> list[str]:
     """The lines under a table that answer "does K times the budget change it?": each learner
-    NAME-xK against NAME at the quick budget, and each Python one against ddqn-improved at the
+    NAME-xK against NAME at the quick budget (a tagged variant NAME-xK-TAG against NAME-TAG:
+    the same settings at the quick budget), and each Python one against ddqn-improved at the
     quick budget (which has no K-times run), paired as Δ vs ddqn is (per seed k the mean
     difference over the trials to the other's seed k, CI over the seeds)."""
     to_quick: list[str] = []
     to_improved: list[str] = []
     for name in names:
         m = BUDGET_PART.search(name)
-        if not m or m.end() != len(name) or not learners.get(name):  # NAME-xK only
+        if not m or not learners.get(name):  # NAME-xK[-TAG] only
             continue
-        base = name[: m.start()]
+        base = name[: m.start()] + name[m.end() :]
         for ref, cells in ((base, to_quick), (IMPROVED, to_improved)):
-            if ref == IMPROVED and base in CPP_LEARNERS:
+            if ref == IMPROVED and name[: m.start()] in CPP_LEARNERS:
                 continue  # (the C++ learners are compared with ddqn-xK in the table)
             d = paired_diff(learners[name], name, learners.get(ref, {}), ref)
             if d.n:
                 cells.append("%s %s" % (name, diff_cell(d, LEARNED)))
     lines = []
     if to_quick:
-        lines += ["", "Against the quick budget (NAME-xK − NAME, paired as Δ vs ddqn): %s."
-                  % "; ".join(to_quick)]  # fmt: skip
+        lines += ["", "Against the quick budget (NAME-xK − NAME, NAME-xK-TAG − NAME-TAG; "
+                  "paired as Δ vs ddqn): %s." % "; ".join(to_quick)]  # fmt: skip
     if to_improved:
         lines += ["", "Against %s at the quick budget (paired alike): %s."
                   % (IMPROVED, "; ".join(to_improved))]  # fmt: skip

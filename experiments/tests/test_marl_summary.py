@@ -222,8 +222,8 @@ def test_a_larger_budget_against_the_quick_one(run: str, tmp_path) -> None:
     # 0.2333; deviations -0.0333, -0.0333, 0.0667, sum of squares 0.006667, / 2 / 3, sqrt
     # 0.03333 x t(2) 4.303 = 0.143; 0.233 - 0.143 > 0: higher.
     assert (
-        "Against the quick budget (NAME-xK − NAME, paired as Δ vs ddqn): ddqn-x10 0.100 (1 seed); "
-        "mappo-x10 0.233 ± 0.143 (higher)."
+        "Against the quick budget (NAME-xK − NAME, NAME-xK-TAG − NAME-TAG; paired as Δ vs ddqn): "
+        "ddqn-x10 0.100 (1 seed); mappo-x10 0.233 ± 0.143 (higher)."
     ) in text
     # mappo-x10 against ddqn-improved's 2.0: 0.1, 0.0, 0.2 -> 0.1; deviations 0, -0.1, 0.1, sum
     # of squares 0.02, / 2 / 3, sqrt 0.05774 x 4.303 = 0.248: tied. Not ddqn-x10 (C++: it is
@@ -235,6 +235,30 @@ def test_a_larger_budget_against_the_quick_one(run: str, tmp_path) -> None:
         "mappo-x10"
         not in [x for x in text.splitlines() if x.startswith("Against ddqn-improved (")][0]
     )
+
+
+def test_a_tagged_larger_budget_against_its_tag_at_the_quick_budget(run: str, tmp_path) -> None:
+    import shutil
+
+    ms = driver("marl_summary")
+    moved = str(tmp_path / "run")
+    shutil.copytree(run, moved)
+    u = os.path.join(moved, "u02")
+    # mappo-lr1e3 (one seed: 1.6, 1.8) and mappo-x10-lr1e3 (one seed: 1.5, 1.5): the same
+    # settings at two budgets; and mappo-x2init, whose tag only starts like a budget.
+    for name, a, b in (
+        ("mappo-lr1e3", 1.6, 1.8),
+        ("mappo-x10-lr1e3", 1.5, 1.5),
+        ("mappo-x2init", 1.0, 1.0),
+    ):
+        write_job(os.path.join(u, name, "seed0"), [(0, name, 1, a), (1, name, 1, b)], 11)
+    text = ms.fleet_table(moved, 2)
+    # mappo-x10-lr1e3 - mappo-lr1e3: (1.5 - 1.6 + 1.5 - 1.8) / 2 = -0.2 (one seed); not against
+    # mappo (1.8, 2.0: that would be -0.4), and mappo-x2init is no budget variant (no line, and
+    # its row is against ddqn, not a ddqn-x2).
+    [line] = [x for x in text.splitlines() if x.startswith("Against the quick budget")]
+    assert line.endswith(": mappo-x10-lr1e3 -0.200 (1 seed).")
+    assert "vs ddqn-x2" not in row(text, "mappo-x2init")
 
 
 def test_heuristic_rows(run: str) -> None:
