@@ -26,7 +26,9 @@ the same layout. Written into DOC between ``<!-- generated: NAME -->`` markers:
   U = 20 ran: of marl.py's default algorithms, the two with the highest normalised EE at the
   quick budget averaged over U = 6 and 20 (per fleet size the mean over the 3 seeds' means),
   once every one of them has all its seeds at both; until then, what it waits for;
-- tuning: the same tables for TUNING_DIR's fleet sizes.
+- curves: the training curves of every budget variant (NAME-xK) and its quick partner, per
+  window of the quick budget's episodes (marl_curves);
+- tuning: the same tables (and curves) for TUNING_DIR's fleet sizes.
 
 A learner at a budget scale K != 1 (NAME-xK) is compared with ddqn-xK where that exists. A
 fleet size or learner without data says "not yet run". Statistics from fwuav.stats (Student t);
@@ -42,6 +44,7 @@ import re
 import sys
 from collections.abc import Sequence
 
+from marl_curves import curves_table
 from paper_doc import splice
 from worlds_summary import oracle_shares, verdict
 
@@ -183,6 +186,20 @@ def share_cell(m: MeanCi | None) -> str:
     return fmt(MeanCi(100 * m.mean, 100 * m.ci95, m.n), 1)
 
 
+def is_cpp(name: str) -> bool:
+    """A C++ learner or a variant of one (ddqn-previous, ddqn-x10, ddqn-lr3e4...)."""
+    return any(name == c or name.startswith(c + "-") for c in CPP_LEARNERS)
+
+
+def budget_variant(name: str) -> tuple[str, float] | None:
+    """A budget variant's partner at the quick budget and its scale K (NAME-xK: NAME; NAME-xK-TAG:
+    NAME-TAG, the same settings; "-x0p5" is K = 0.5), None for any other name."""
+    m = BUDGET_PART.search(name)
+    if m is None:
+        return None
+    return name[: m.start()] + name[m.end() :], float(m.group(0)[2:].replace("p", "."))
+
+
 def reference_for(name: str, learners: dict[str, dict[int, str]]) -> str:
     """ddqn at the same budget scale (ddqn-xK for NAME-xK...) if there is one, else ddqn."""
     m = BUDGET_PART.search(name)
@@ -219,12 +236,12 @@ def against_quick(learners: dict[str, dict[int, str]], names: Sequence[str]) -> 
     to_quick: list[str] = []
     to_improved: list[str] = []
     for name in names:
-        m = BUDGET_PART.search(name)
-        if not m or not learners.get(name):  # NAME-xK[-TAG] only
+        variant = budget_variant(name)
+        if variant is None or not learners.get(name):  # NAME-xK[-TAG] only
             continue
-        base = name[: m.start()] + name[m.end() :]
+        base = variant[0]
         for ref, cells in ((base, to_quick), (IMPROVED, to_improved)):
-            if ref == IMPROVED and name[: m.start()] in CPP_LEARNERS:
+            if ref == IMPROVED and is_cpp(base):
                 continue  # (the C++ learners are compared with ddqn-xK in the table)
             d = paired_diff(learners[name], name, learners.get(ref, {}), ref)
             if d.n:
@@ -406,7 +423,14 @@ def tuning(tuning_dir: str | None) -> str:
     )
     if not fleets:
         return todo
-    return "\n\n".join(fleet_table(tuning_dir, u, ()) for u in fleets)
+    tables = [fleet_table(tuning_dir, u, ()) for u in fleets]
+    return "\n\n".join(tables + [c for c in [curves(tuning_dir, fleets)] if c])
+
+
+def curves(data_dir: str, fleets: Sequence[int]) -> str:
+    """The training curves of the budget variants and their quick partners (marl_curves), ""
+    without a budget variant."""
+    return curves_table({u: learner_files(data_dir, u) for u in fleets}, budget_variant)
 
 
 def sections(data_dir: str, tuning_dir: str | None = None) -> dict[str, str]:
@@ -414,6 +438,7 @@ def sections(data_dir: str, tuning_dir: str | None = None) -> dict[str, str]:
     for u in FLEETS:
         parts[uu(u)] = fleet_table(data_dir, u)
     parts["best-two"] = best_two(data_dir)
+    parts["curves"] = curves(data_dir, FLEETS) or "No larger-budget run yet."
     parts["tuning"] = tuning(tuning_dir)
     return parts
 

@@ -75,4 +75,5 @@ grep -q "resume.pt: written by another job or other settings" "$tmp/other.err"
 cp docs/results-marl.md "$tmp/results-marl.md"  # its tables from the smoke run, in a copy
 "$py" experiments/marl_summary.py "$tmp/results-marl.md" "$tmp/marl"
 grep -q '^| mappo | team | 1 |' "$tmp/results-marl.md"
+grep -q '^| 2 | ddqn-x2 | 1 | [0-9.]* | [0-9.]* | ' "$tmp/results-marl.md"  # its curve: 2 windows
 stage "done"

@@ -282,6 +282,17 @@ READINGS = [
         ),
         {"0.001"},  # the oracle-strength threshold (test_oracle_strength_table_and_its_reading)
     ),
+    (
+        "docs/results-marl.md",
+        (
+            "Qualitative (the numbers are the tables')",
+            "- **Who wins.**",
+            "- **No library algorithm beats ddqn-improved.**",
+            "At U = 6, one training seed per variant",
+            "**After the 10× runs at U = 6",
+        ),
+        set(),
+    ),
 ]
 
 
