@@ -217,7 +217,7 @@ def against_improved(learners: dict[str, dict[int, str]], names: Sequence[str]) 
         return []
     cells = []
     for name in names:
-        if name in CPP_LEARNERS or not learners.get(name) or BUDGET_PART.search(name):
+        if is_cpp(name) or not learners.get(name) or budget_variant(name) is not None:
             continue  # (NAME-xK: another budget, at which ddqn-improved has no run)
         m = paired_diff(learners[name], name, improved, IMPROVED)
         if m.n:
@@ -423,8 +423,9 @@ def tuning(tuning_dir: str | None) -> str:
     )
     if not fleets:
         return todo
-    tables = [fleet_table(tuning_dir, u, ()) for u in fleets]
-    return "\n\n".join(tables + [c for c in [curves(tuning_dir, fleets)] if c])
+    parts = [fleet_table(tuning_dir, u, ()) for u in fleets]
+    training = curves(tuning_dir, fleets)
+    return "\n\n".join(parts + [training] if training else parts)
 
 
 def curves(data_dir: str, fleets: Sequence[int]) -> str:
