@@ -80,13 +80,14 @@ def curves_table(
             if got is None or got[1] <= 1:
                 continue
             partner, scale = got
-            for name in (partner, variant):
-                if name in learners and not any(f[:2] == (u, name) for f in found):
-                    curves = seed_curves(learners[name], name)
-                    if curves:
-                        found.append((u, name, curves))
-                        if name == variant:
-                            windows[int(round(len(curves[0][1]) / scale))] = curves[0][0]
+            mine = seed_curves(learners[variant], variant)
+            if not mine:  # (no training.csv: nothing to show, its partner's row neither)
+                continue
+            windows[int(round(len(mine[0][1]) / scale))] = mine[0][0]
+            theirs = seed_curves(learners.get(partner, {}), partner)
+            for name, curves in ((partner, theirs), (variant, mine)):
+                if curves and not any(f[:2] == (u, name) for f in found):
+                    found.append((u, name, curves))
     if not found:
         return ""
     if len(windows) != 1:

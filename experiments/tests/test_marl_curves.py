@@ -61,6 +61,12 @@ def test_windows_seeds_and_peak(tmp_path) -> None:
         "| 2 | mappo-x2 | 2 | 1.600 | 1.400 | 1–150 |",
     ]
     assert ms.curves(str(tmp_path), [6]) == ""  # no such fleet: no budget variant, no table
+    # A variant without training.csv (evaluated from elsewhere): no row, nor its partner's.
+    only = tmp_path / "only" / "u02"
+    write_job(str(only / "mappo" / "seed0"), "mappo", [1.5] * 150)
+    write_job(str(only / "mappo-x2" / "seed0"), "mappo-x2", [1.5] * 300)
+    os.remove(str(only / "mappo-x2" / "seed0" / "training.csv"))
+    assert ms.curves(str(tmp_path / "only"), [2]) == ""
 
 
 def test_the_window_is_the_runs_quick_budget(tmp_path) -> None:
