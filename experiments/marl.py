@@ -27,11 +27,13 @@ Steps (default: all four, in this order; each skips what is already done):
 - ``cpp``: the C++ learners. ddqn and ddqn-improved: the checkpoints of ``--cpp-sweep``
   (default runs/worlds/paper: uNN/seedK/ and uNN/ddqn-improved/seedK/) flown greedy by
   ``fwuav simulate --strategy ddqn --checkpoint`` on the evaluation trials (OUT/uNN/NAME/seedK/)
-  and the shared trials (OUT/oracle/uNN/NAME-seedK/); the control ddqn-previous (the paper's
-  learner with ``ddqn.communication = previous``: its neighbours' actions of the last
-  timestep, what the Python learners' simultaneous moves see) trained by ``fwuav train
-  --preset quick`` on the training trials of ddqn's sweep job (its train seed; without the
-  sweep, those of 1000 + k) into
+  and the shared trials (OUT/oracle/uNN/NAME-seedK/), each job's training record (the sweep
+  job's config.json and training.csv) copied into OUT/uNN/NAME/seedK/train/; the control
+  ddqn-previous (the paper's learner with ``ddqn.communication = previous``: its neighbours'
+  actions of the last timestep, what the Python learners' simultaneous moves see) trained by
+  ``fwuav train --preset quick`` on the training trials of ddqn's sweep job (the train seed of
+  its config.json, which a sweep's committed small files have too, e.g. docs/data/worlds/paper;
+  without the sweep, those of 1000 + k) into
   OUT/uNN/ddqn-previous/seedK/train/ and flown the same way. With ``--budget-scale K`` != 1
   no sweep checkpoint has that budget: ddqn-xK (the quick preset's ddqn) and
   ddqn-previous-xK are trained here instead. ``--no-control`` leaves the control out.

@@ -120,16 +120,34 @@ def reference_matches(plan: Plan, src: str) -> bool:
 # -- the C++ learners ----------------------------------------------------------------------------
 
 
-def sweep_checkpoint(plan: Plan, u: int, learner: str, k: int) -> str | None:
-    """The train folder of `learner`'s seed-k job at U = u in --cpp-sweep (uNN/[NAME/]seedK/, or
-    uNN/[NAME/] for a one-seed sweep), or None."""
+def sweep_job(plan: Plan, u: int, learner: str, k: int, needs: str) -> str | None:
+    """The folder of `learner`'s seed-k job at U = u in --cpp-sweep (uNN/[NAME/]seedK/, or
+    uNN/[NAME/] for a one-seed sweep) if it holds the file `needs`, else None: a checkpoint to
+    fly needs the sweep's run folder (checkpoint.safetensors), a train seed or the training
+    record only its small files (config.json, training.csv), as committed in docs/data/worlds."""
     base = os.path.join(plan.cpp_sweep, uu(u))
     if learner != "ddqn":
         base = os.path.join(base, learner)
     for d in (os.path.join(base, "seed%d" % k), base if k == 0 else None):
-        if d and os.path.isfile(os.path.join(d, "checkpoint.safetensors")):
+        if d and os.path.isfile(os.path.join(d, needs)):
             return d
     return None
+
+
+def copy_sweep_training(plan: Plan, u: int, k: int, learner: str) -> None:
+    """The sweep job's training record (its config.json and training.csv) into the flown job's
+    train/ folder, where the learners the cpp step trains have theirs: so that the data folder
+    holds every learner's training (fwuav report's Fig. 3, marl_curves.py). Once per job; each
+    file copied whole (training.csv last: it marks the copy done)."""
+    src = sweep_job(plan, u, learner, k, "training.csv")
+    dst = os.path.join(plan.out, uu(u), learner, "seed%d" % k, "train")
+    if src is None or os.path.isfile(os.path.join(dst, "training.csv")):
+        return
+    os.makedirs(dst, exist_ok=True)
+    for f in ("config.json", "training.csv"):
+        tmp = os.path.join(dst, ".%s.partial" % f)
+        shutil.copyfile(os.path.join(src, f), tmp)
+        os.replace(tmp, os.path.join(dst, f))
 
 
 def cpp_evaluate(
@@ -188,9 +206,9 @@ def cpp_train(plan: Plan, u: int, k: int, name: str, extra: list[str]) -> None:
         return
     train_dir = os.path.join(folder, "train")
     done = os.path.join(folder, "train-timing.json")
-    ddqn = sweep_checkpoint(plan, u, "ddqn", k)
+    ddqn = sweep_job(plan, u, "ddqn", k, "config.json")
     seed, source = train_seed(k), "train_seed(k) = %d + k" % TRAIN_SEED_BASE
-    if ddqn is not None and os.path.isfile(os.path.join(ddqn, "config.json")):
+    if ddqn is not None:
         seed = int(read_json(os.path.join(ddqn, "config.json"))["seed"])
         source = "the train seed of %s" % ddqn
     steps = plan.horizon
@@ -230,15 +248,15 @@ def step_cpp(plan: Plan) -> None:
             if sx == "":
                 for learner in CPP_CHECKPOINTS:
                     folder = os.path.join(plan.out, uu(u), learner, "seed%d" % k)
-                    if os.path.isfile(os.path.join(folder, "episodes.csv")):
-                        continue
-                    ckpt = sweep_checkpoint(plan, u, learner, k)
-                    if ckpt is None:
-                        log("%s at U = %d, seed %d: no checkpoint in %s, skipped"
-                            % (learner, u, k, plan.cpp_sweep))  # fmt: skip
-                        continue
-                    log("%s at U = %d, seed %d: %s" % (learner, u, k, ckpt))
-                    cpp_evaluate(plan, u, k, learner, ckpt, sweep_timing(ckpt, plan.horizon))
+                    if not os.path.isfile(os.path.join(folder, "episodes.csv")):
+                        ckpt = sweep_job(plan, u, learner, k, "checkpoint.safetensors")
+                        if ckpt is None:
+                            log("%s at U = %d, seed %d: no checkpoint in %s, skipped"
+                                % (learner, u, k, plan.cpp_sweep))  # fmt: skip
+                            continue
+                        log("%s at U = %d, seed %d: %s" % (learner, u, k, ckpt))
+                        cpp_evaluate(plan, u, k, learner, ckpt, sweep_timing(ckpt, plan.horizon))
+                    copy_sweep_training(plan, u, k, learner)
             else:  # no sweep has this budget: the paper's ddqn trained here too
                 cpp_train(plan, u, k, "ddqn" + sx, [])
             if plan.control:

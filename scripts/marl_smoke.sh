@@ -44,11 +44,19 @@ test -s "$tmp/sb3-ppo/episodes.csv"
 stage "experiments/marl.py --smoke"
 "$py" experiments/marl.py --smoke --out "$tmp/marl"
 test -s "$tmp/marl/u02/mappo/seed0/episodes.csv" && test -s "$tmp/marl/u02/sb3-ppo/seed0/training.csv"
+# The sweep's ddqn flown, and its training record copied beside it.
+cmp "$tmp/marl/smoke-sweep/u02/training.csv" "$tmp/marl/u02/ddqn/seed0/train/training.csv"
 # A larger budget: the cpp step trains ddqn-x2 itself (no sweep has that budget); --no-control
-# leaves ddqn-previous-x2 out.
-"$py" experiments/marl.py cpp --smoke --budget-scale 2 --no-control --out "$tmp/marl"
+# leaves ddqn-previous-x2 out. The sweep given as its small files only (no checkpoint, as
+# committed in docs/data/worlds): ddqn-x2 still trains on the sweep's training trials (its
+# train seed 1, not 1000 + k).
+mkdir -p "$tmp/sweep-small/u02"
+cp "$tmp/marl/smoke-sweep/u02/config.json" "$tmp/sweep-small/u02/"
+"$py" experiments/marl.py cpp --smoke --budget-scale 2 --no-control --out "$tmp/marl" \
+  --cpp-sweep "$tmp/sweep-small"
 test -s "$tmp/marl/u02/ddqn-x2/seed0/episodes.csv" && test ! -e "$tmp/marl/u02/ddqn-previous-x2"
 grep -q '"episodes": 32' "$tmp/marl/u02/ddqn-x2/seed0/train/config.json"
+grep -q '^  "seed": 1,$' "$tmp/marl/u02/ddqn-x2/seed0/train/config.json"
 stage "experiments/marl.py --smoke: jobs stopped part-way and resumed (marl_resume.py)"
 # mappo and qmix checkpointed every iteration, the process stopped (exit 75, as if killed) on
 # the 3rd batch of a job (of 4), rerun until done: the same files as the uninterrupted run's.
