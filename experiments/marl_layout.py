@@ -97,7 +97,7 @@ def fresh_folder(folder: str) -> None:
 
 def step_sync(plan: Plan) -> None:
     """Copies the small files (SMALL_FILES: no weights, logs or BenchMARL folders) of every
-    finished job of OUT (a folder with episodes.csv, and a C++ control's train/ below it) to
+    finished job of OUT (a folder with episodes.csv, and a C++ learner's train/ below it) to
     --dest, in the same layout: what is committed, and what marl_summary.py and fwuav report
     read. Rerun it as jobs finish."""
     jobs = 0
