@@ -25,7 +25,8 @@ from fwuav.stats import sample_mean
 
 def training_file(episodes_csv: str) -> str | None:
     """A job's training.csv: beside its episodes.csv (a Python learner) or in its train/
-    folder (a C++ learner trained by the cpp step); None if it has none (a sweep's)."""
+    folder (a C++ learner: trained by the cpp step, or flown from a sweep whose training
+    record the cpp step copied there); None if it has none."""
     seed_dir = os.path.dirname(episodes_csv)
     for p in (
         os.path.join(seed_dir, "training.csv"),
