@@ -20,8 +20,9 @@ the same layout. Written into DOC between ``<!-- generated: NAME -->`` markers:
   the seeds; heuristics: CI over the trials), the training wall time and env steps per second
   (mean over the seeds; timing.json; † where the seeds ran on different CPUs), the CPUs the jobs
   ran on, and every Python learner of the quick budget against ddqn-improved, paired alike (does
-  a library algorithm beat our learner?), and every NAME-xK against NAME and (a Python learner)
-  against ddqn-improved, both at the quick budget, paired alike (does more budget change it?);
+  a library algorithm beat our learner?), and every NAME-xK against NAME and against
+  ddqn-improved, both at the quick budget, paired alike (does more budget change it? does it
+  reach our learner's quick budget?);
 - best-two: the two library algorithms that get the 10x budget, by the rule declared before
   U = 20 ran: of marl.py's default algorithms, the two with the highest normalised EE at the
   quick budget averaged over U = 6 and 20 (per fleet size the mean over the 3 seeds' means),
@@ -230,9 +231,10 @@ def against_improved(learners: dict[str, dict[int, str]], names: Sequence[str]) 
 def against_quick(learners: dict[str, dict[int, str]], names: Sequence[str]) -> list[str]:
     """The lines under a table that answer "does K times the budget change it?": each learner
     NAME-xK against NAME at the quick budget (a tagged variant NAME-xK-TAG against NAME-TAG:
-    the same settings at the quick budget), and each Python one against ddqn-improved at the
-    quick budget (which has no K-times run), paired as Δ vs ddqn is (per seed k the mean
-    difference over the trials to the other's seed k, CI over the seeds)."""
+    the same settings at the quick budget), and each against ddqn-improved at the quick budget
+    (which has no K-times run: does K times the paper's reward reach what the difference reward
+    reaches in one?), paired as Δ vs ddqn is (per seed k the mean difference over the trials to
+    the other's seed k, CI over the seeds)."""
     to_quick: list[str] = []
     to_improved: list[str] = []
     for name in names:
@@ -241,8 +243,8 @@ def against_quick(learners: dict[str, dict[int, str]], names: Sequence[str]) -> 
             continue
         base = variant[0]
         for ref, cells in ((base, to_quick), (IMPROVED, to_improved)):
-            if ref == IMPROVED and is_cpp(base):
-                continue  # (the C++ learners are compared with ddqn-xK in the table)
+            if ref == IMPROVED and base == IMPROVED:
+                continue  # (ddqn-improved-xK: its own quick budget is the line above)
             d = paired_diff(learners[name], name, learners.get(ref, {}), ref)
             if d.n:
                 cells.append("%s %s" % (name, diff_cell(d, LEARNED)))

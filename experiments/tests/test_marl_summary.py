@@ -225,11 +225,12 @@ def test_a_larger_budget_against_the_quick_one(run: str, tmp_path) -> None:
         "Against the quick budget (NAME-xK − NAME, NAME-xK-TAG − NAME-TAG; paired as Δ vs ddqn): "
         "ddqn-x10 0.100 (1 seed); mappo-x10 0.233 ± 0.143 (higher)."
     ) in text
-    # mappo-x10 against ddqn-improved's 2.0: 0.1, 0.0, 0.2 -> 0.1; deviations 0, -0.1, 0.1, sum
-    # of squares 0.02, / 2 / 3, sqrt 0.05774 x 4.303 = 0.248: tied. Not ddqn-x10 (C++: it is
-    # in the table against ddqn-xK), and not in the quick budget's line against ddqn-improved.
+    # Against ddqn-improved's 2.0: ddqn-x10 seed 0 (1.6, 1.8) -> -0.3 (one seed); mappo-x10
+    # 0.1, 0.0, 0.2 -> 0.1; deviations 0, -0.1, 0.1, sum of squares 0.02, / 2 / 3, sqrt
+    # 0.05774 x 4.303 = 0.248: tied. Not in the quick budget's line against ddqn-improved.
     assert (
-        "Against ddqn-improved at the quick budget (paired alike): mappo-x10 0.100 ± 0.248 (tied)."
+        "Against ddqn-improved at the quick budget (paired alike): ddqn-x10 -0.300 (1 seed); "
+        "mappo-x10 0.100 ± 0.248 (tied)."
     ) in text
     assert (
         "mappo-x10"
