@@ -286,7 +286,7 @@ READINGS = [
         "docs/results-marl.md",
         (
             "Qualitative (the numbers are the tables')",
-            "**So far at 10×",
+            "**At 10× (U = 6 and 20",
             "- **Who wins.**",
             "- **No library algorithm beats ddqn-improved.**",
             "At U = 6, one training seed per variant",
