@@ -233,8 +233,8 @@ def against_quick(learners: dict[str, dict[int, str]], names: Sequence[str]) -> 
     NAME-xK against NAME at the quick budget (a tagged variant NAME-xK-TAG against NAME-TAG:
     the same settings at the quick budget), and each against ddqn-improved at the quick budget
     (which has no K-times run: does K times the budget reach what ddqn-improved reaches in
-    one?), paired as Δ vs ddqn is (per seed k the mean difference over the trials to
-    the other's seed k, CI over the seeds)."""
+    one?), paired as Δ vs ddqn is (per seed k the mean difference over the trials to the
+    other's seed k, CI over the seeds)."""
     to_quick: list[str] = []
     to_improved: list[str] = []
     for name in names:
